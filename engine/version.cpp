@@ -1,0 +1,5 @@
+#include "engine/version.hpp"
+
+namespace csgeval {
+const char* version_string() { return "csgeval " CSGEVAL_VERSION; }
+}  // namespace csgeval

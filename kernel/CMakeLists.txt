@@ -1,0 +1,2 @@
+add_library(csgeval_kernel INTERFACE)
+target_link_libraries(csgeval_kernel INTERFACE csgeval_options)

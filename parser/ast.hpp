@@ -1,0 +1,101 @@
+// The syntax tree of an OpenSCAD `.csg` file: calls with arguments, children, modifiers and
+// source locations. Node names are not interpreted here (that is engine/compile's job).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace csgeval::parser {
+
+struct SourceLocation {
+  uint32_t line = 0;    // 1-based
+  uint32_t column = 0;  // 1-based, in bytes
+  friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
+};
+
+// `[begin : step : end]`; a two-element range `[begin : end]` has step 1.
+struct Range {
+  double begin = 0, step = 1, end = 0;
+  friend bool operator==(const Range&, const Range&) = default;
+};
+
+struct Undef {
+  friend bool operator==(Undef, Undef) { return true; }
+};
+
+// A literal value. Numbers are doubles exactly as OpenSCAD reads them (`1e999` is inf).
+class Value {
+ public:
+  using Vector = std::vector<Value>;
+
+  Value() = default;
+  explicit Value(bool b) : v_(b) {}
+  explicit Value(double d) : v_(d) {}
+  explicit Value(std::string s) : v_(std::move(s)) {}
+  explicit Value(Vector v) : v_(std::move(v)) {}
+  explicit Value(Range r) : v_(r) {}
+
+  bool is_undef() const { return std::holds_alternative<Undef>(v_); }
+  bool is_bool() const { return std::holds_alternative<bool>(v_); }
+  bool is_number() const { return std::holds_alternative<double>(v_); }
+  bool is_string() const { return std::holds_alternative<std::string>(v_); }
+  bool is_vector() const { return std::holds_alternative<Vector>(v_); }
+  bool is_range() const { return std::holds_alternative<Range>(v_); }
+
+  // Accessors; precondition: the value holds that kind.
+  bool boolean() const { return std::get<bool>(v_); }
+  double number() const { return std::get<double>(v_); }
+  const std::string& string() const { return std::get<std::string>(v_); }
+  const Vector& vector() const { return std::get<Vector>(v_); }
+  Vector& vector() { return std::get<Vector>(v_); }
+  const Range& range() const { return std::get<Range>(v_); }
+
+  friend bool operator==(const Value&, const Value&) = default;
+
+ private:
+  std::variant<Undef, bool, double, std::string, Vector, Range> v_;
+};
+
+// `name = value` or a positional `value` (empty name).
+struct Argument {
+  std::string name;
+  Value value;
+  SourceLocation location;
+  friend bool operator==(const Argument&, const Argument&) = default;
+};
+
+// OpenSCAD's modifier characters; several may prefix one call (`!#cube();`).
+enum Modifier : uint8_t {
+  kNoModifier = 0,
+  kRoot = 1 << 0,        // !
+  kHighlight = 1 << 1,   // #
+  kBackground = 1 << 2,  // %
+  kDisable = 1 << 3,     // *
+};
+
+struct Node {
+  std::string name;
+  std::vector<Argument> arguments;
+  std::vector<Node> children;
+  uint8_t modifiers = kNoModifier;
+  SourceLocation location;
+
+  // The named argument, or nullptr.
+  const Argument* find(std::string_view argument_name) const {
+    for (const Argument& a : arguments)
+      if (a.name == argument_name) return &a;
+    return nullptr;
+  }
+  friend bool operator==(const Node&, const Node&) = default;
+};
+
+struct Ast {
+  std::string file;         // as given to the parser; used in messages
+  std::vector<Node> roots;  // top-level statements, in order
+  friend bool operator==(const Ast&, const Ast&) = default;
+};
+
+}  // namespace csgeval::parser

@@ -1,0 +1,1 @@
+# The csgeval CLI lands with the parser.
