@@ -1,0 +1,252 @@
+// Every predicate against a brute-force rational evaluation, on random, lattice-degenerate and
+// near-degenerate (one ulp away) inputs: >= 10^6 cases per predicate.
+#include "kernel/predicates.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "kernel/constructions.hpp"
+#include "random_inputs.hpp"
+#include "rational_reference.hpp"
+
+namespace csgeval::kernel {
+namespace {
+
+using testing::Flavor;
+constexpr int kCases = 1000000;
+
+// A case generator: random points of a flavor, exactly degenerate lattice configurations, or
+// degenerate configurations nudged by one ulp.
+struct PointSource {
+  std::mt19937_64 rng;
+  explicit PointSource(uint64_t seed) : rng(seed) {}
+  int kind(int i) const { return i % 6; }  // 0-3: flavors, 4: degenerate, 5: nudged
+};
+
+TEST(Orient2dDouble, MatchesRational) {
+  for (int i = 0; i < kCases; ++i) {
+    uint64_t seed = 1000000 + i;
+    std::mt19937_64 rng(seed);
+    int kind = i % 6;
+    Vec3 a, b, c;
+    int axis = int(rng() % 3);
+    if (kind < 4) {
+      a = testing::random_point(rng, testing::kFlavors[kind]);
+      b = testing::random_point(rng, testing::kFlavors[kind]);
+      c = testing::random_point(rng, testing::kFlavors[kind]);
+    } else {
+      double offset = std::ldexp(1.0, int(rng() % 30));
+      a = testing::random_lattice_point(rng, offset);
+      b = testing::random_lattice_point(rng, offset);
+      int t = int(rng() % 7) - 3;  // c on the line ab
+      c = a + double(t) * (b - a);
+      if (kind == 5) c = testing::nudge(rng, c);
+    }
+    Sign expected = reference::orient2d(reference::q(a), reference::q(b), reference::q(c), axis);
+    ASSERT_EQ(orient2d(a, b, c, axis), expected) << "seed " << seed;
+    // Permutations agree with the determinant's antisymmetry.
+    ASSERT_EQ(orient2d(b, a, c, axis), -expected) << "seed " << seed;
+  }
+}
+
+TEST(Orient3dDouble, MatchesRational) {
+  for (int i = 0; i < kCases; ++i) {
+    uint64_t seed = 2000000 + i;
+    std::mt19937_64 rng(seed);
+    int kind = i % 6;
+    Vec3 a, b, c, d;
+    if (kind < 4) {
+      a = testing::random_point(rng, testing::kFlavors[kind]);
+      b = testing::random_point(rng, testing::kFlavors[kind]);
+      c = testing::random_point(rng, testing::kFlavors[kind]);
+      d = testing::random_point(rng, testing::kFlavors[kind]);
+    } else {
+      double offset = std::ldexp(1.0, int(rng() % 30));
+      a = testing::random_lattice_point(rng, offset);
+      b = testing::random_lattice_point(rng, offset);
+      c = testing::random_lattice_point(rng, offset);
+      int s = int(rng() % 5) - 2, t = int(rng() % 5) - 2;  // d in the plane abc
+      d = a + double(s) * (b - a) + double(t) * (c - a);
+      if (kind == 5) d = testing::nudge(rng, d);
+    }
+    Sign expected = reference::orient3d(reference::q(a), reference::q(b), reference::q(c), reference::q(d));
+    ASSERT_EQ(orient3d(a, b, c, d), expected) << "seed " << seed;
+    ASSERT_EQ(orient3d(a, c, b, d), -expected) << "seed " << seed;
+  }
+}
+
+// --- predicates on constructed (homogeneous) points ---
+
+// A constructed point with its exact, interval and rational forms.
+struct Constructed {
+  ExactPoint3 exact;
+  IntervalPoint3 box;
+  reference::Q3 rational;
+};
+
+// Builds the point `target` (a lattice point) by one of the three constructions, from random
+// lattice inputs through it: exact degenerate configurations of constructed points.
+ExactPoint3 construct_through(std::mt19937_64& rng, Vec3 target) {
+  auto dir = [&] {
+    std::uniform_int_distribution<int> d(-4, 4);
+    Vec3 v;
+    do v = {d(rng) * 0.25, d(rng) * 0.5, d(rng) * 0.125};
+    while (v.x == 0 && v.y == 0 && v.z == 0);
+    return v;
+  };
+  for (;;) {
+    int kind = int(rng() % 3);
+    if (kind == 0) {
+      Vec3 d = dir(), u = dir(), v = dir();
+      Vec3 p = target - d, q = target + 2.0 * d;
+      Vec3 a = target + u, b = target + v, c = target - u - v;
+      if (orient3d(a, b, c, p) == orient3d(a, b, c, q)) continue;  // parallel or degenerate
+      return segment_plane_exact(p, q, a, b, c);
+    }
+    if (kind == 1) {
+      Vec3 planes[3][3];
+      for (auto& pl : planes) {
+        Vec3 u = dir(), v = dir();
+        pl[0] = target + u;
+        pl[1] = target + v;
+        pl[2] = target - u - v;
+      }
+      Vec3 n[3];
+      bool flat = false;
+      for (int k = 0; k < 3; ++k) {
+        n[k] = cross(planes[k][1] - planes[k][0], planes[k][2] - planes[k][0]);
+        flat |= n[k] == Vec3{};
+      }
+      if (flat || dot(n[0], cross(n[1], n[2])) == 0) continue;  // small lattice: exact in doubles
+      return three_planes_exact(planes[0], planes[1], planes[2]);
+    }
+    Vec3 d1 = dir(), d2 = dir();
+    Vec3 nrm = cross(d1, d2);
+    if (nrm == Vec3{}) continue;
+    int axis = std::fabs(nrm.x) >= std::fabs(nrm.y) && std::fabs(nrm.x) >= std::fabs(nrm.z) ? 0
+               : std::fabs(nrm.y) >= std::fabs(nrm.z)                                   ? 1
+                                                                                         : 2;
+    return coplanar_lines_exact(target - d1, target + d1, target - d2, target + 2.0 * d2, axis);
+  }
+}
+
+ExactPoint3 construct_random(std::mt19937_64& rng) {
+  auto p = [&] { return testing::random_point(rng, Flavor::Uniform); };
+  int kind = int(rng() % 3);
+  if (kind == 0) return segment_plane_exact(p(), p(), p(), p(), p());
+  if (kind == 1) {
+    Vec3 a[3] = {p(), p(), p()}, b[3] = {p(), p(), p()}, c[3] = {p(), p(), p()};
+    return three_planes_exact(a, b, c);
+  }
+  return coplanar_lines_exact(p(), p(), p(), p(), int(rng() % 3));
+}
+
+Constructed make_constructed(ExactPoint3 e) {
+  Constructed c{e, interval_point(e), reference::q(e)};
+  return c;
+}
+
+// A pool of points: random constructed ones, and lattice points each built several ways, so
+// that random picks give exactly degenerate (collinear, coplanar, cocircular, equal) tuples.
+std::vector<Constructed> make_pool(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Constructed> pool;
+  for (int i = 0; i < 300; ++i) pool.push_back(make_constructed(construct_random(rng)));
+  // A small 3D lattice (3x3x2): many degenerate tuples.
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y)
+      for (int z = 0; z < 2; ++z)
+        for (int rep = 0; rep < 6; ++rep) {
+          Vec3 t{1000.0 + x, 1000.0 + y * 0.5, 1000.0 + z * 2.0};
+          pool.push_back(make_constructed(construct_through(rng, t)));
+        }
+  for (int i = 0; i < 100; ++i) pool.push_back(make_constructed(exact_point(testing::random_lattice_point(rng, 1000.0))));
+  return pool;
+}
+
+// Filter first, exact when undecided: how the arrangement evaluates predicates.
+template <class Filter, class Exact>
+Sign filtered(Filter filter, Exact exact) {
+  Sign s = filter();
+  return s != Sign::Zero ? s : exact();
+}
+
+class ConstructedPredicates : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { pool_ = new std::vector<Constructed>(make_pool(7)); }
+  static void TearDownTestSuite() { delete pool_; }
+  static const Constructed& pick(std::mt19937_64& rng) { return (*pool_)[rng() % pool_->size()]; }
+  // Mostly degenerate lattice points, some random ones.
+  static const Constructed& pick_lattice(std::mt19937_64& rng) {
+    return (*pool_)[300 + rng() % (pool_->size() - 300)];
+  }
+  static const Constructed& choose(std::mt19937_64& rng, int i) { return i % 4 == 0 ? pick(rng) : pick_lattice(rng); }
+  static std::vector<Constructed>* pool_;
+};
+std::vector<Constructed>* ConstructedPredicates::pool_ = nullptr;
+
+TEST_F(ConstructedPredicates, Orient2d) {
+  for (int i = 0; i < kCases; ++i) {
+    uint64_t seed = 3000000 + i;
+    std::mt19937_64 rng(seed);
+    const Constructed &a = choose(rng, i), &b = choose(rng, i), &c = choose(rng, i);
+    int axis = int(rng() % 3);
+    Sign expected = reference::orient2d(a.rational, b.rational, c.rational, axis);
+    Sign got = filtered([&] { return orient2d(a.box, b.box, c.box, axis); },
+                        [&] { return orient2d(a.exact, b.exact, c.exact, axis); });
+    ASSERT_EQ(got, expected) << "seed " << seed;
+    if (i % 16 == 0) {ASSERT_EQ(orient2d(a.exact, b.exact, c.exact, axis), expected) << "seed " << seed;}
+  }
+}
+
+TEST_F(ConstructedPredicates, Orient3d) {
+  for (int i = 0; i < kCases; ++i) {
+    uint64_t seed = 4000000 + i;
+    std::mt19937_64 rng(seed);
+    const Constructed &a = choose(rng, i), &b = choose(rng, i), &c = choose(rng, i), &d = choose(rng, i);
+    Sign expected = reference::orient3d(a.rational, b.rational, c.rational, d.rational);
+    Sign got = filtered([&] { return orient3d(a.box, b.box, c.box, d.box); },
+                        [&] { return orient3d(a.exact, b.exact, c.exact, d.exact); });
+    ASSERT_EQ(got, expected) << "seed " << seed;
+    if (i % 16 == 0) {ASSERT_EQ(orient3d(a.exact, b.exact, c.exact, d.exact), expected) << "seed " << seed;}
+  }
+}
+
+TEST_F(ConstructedPredicates, Incircle) {
+  for (int i = 0; i < kCases; ++i) {
+    uint64_t seed = 5000000 + i;
+    std::mt19937_64 rng(seed);
+    const Constructed &a = choose(rng, i), &b = choose(rng, i), &c = choose(rng, i), &d = choose(rng, i);
+    int axis = int(rng() % 3);
+    Sign expected = reference::incircle(a.rational, b.rational, c.rational, d.rational, axis);
+    Sign got = filtered([&] { return incircle(a.box, b.box, c.box, d.box, axis); },
+                        [&] { return incircle(a.exact, b.exact, c.exact, d.exact, axis); });
+    ASSERT_EQ(got, expected) << "seed " << seed;
+  }
+}
+
+TEST_F(ConstructedPredicates, CompareCoordinate) {
+  for (int i = 0; i < kCases; ++i) {
+    uint64_t seed = 6000000 + i;
+    std::mt19937_64 rng(seed);
+    const Constructed &a = choose(rng, i), &b = choose(rng, i);
+    int k = int(rng() % 3);
+    Sign expected = reference::sign_q(a.rational[k] - b.rational[k]);
+    std::optional<Sign> f = compare_coordinate(a.box, b.box, k);
+    if (f) {ASSERT_EQ(*f, expected) << "seed " << seed;}
+    ASSERT_EQ(compare_coordinate(a.exact, b.exact, k), expected) << "seed " << seed;
+  }
+}
+
+// Intervals of exact points are certain.
+TEST_F(ConstructedPredicates, EnclosuresHoldTheRationalPoint) {
+  for (const Constructed& c : *pool_)
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_TRUE(reference::encloses(c.box.c[k], c.rational[k]));
+    }
+}
+
+}  // namespace
+}  // namespace csgeval::kernel
