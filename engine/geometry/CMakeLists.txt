@@ -1,0 +1,37 @@
+# OpenSCAD-faithful geometry for every node of the .csg format (see geometry.hpp).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+target_sources(csgeval_engine PRIVATE
+  arguments.cpp
+  boolean_operand.cpp
+  clipper_booleans.cpp
+  convexity.cpp
+  cube.cpp
+  cylinder.cpp
+  degree_trig.cpp
+  evaluate_2d.cpp
+  evaluate_3d.cpp
+  fragments.cpp
+  hull.cpp
+  import_dxf.cpp
+  import_mesh_formats.cpp
+  import_off.cpp
+  import_stl.cpp
+  import_svg.cpp
+  linear_extrude.cpp
+  minkowski.cpp
+  node_support.cpp
+  planarity.cpp
+  polyhedron.cpp
+  polyset.cpp
+  projection.cpp
+  quantize.cpp
+  rotate_extrude.cpp
+  sphere.cpp
+  square_circle.cpp
+  surface.cpp
+  transform.cpp
+  triangulate.cpp
+)
+target_link_libraries(csgeval_engine PRIVATE CGAL::CGAL PkgConfig::PC_POLYCLIPPING PkgConfig::PC_LIB3MF
+                                             PkgConfig::PC_GMPXX PkgConfig::PC_GMP Eigen3::Eigen)

@@ -1,0 +1,113 @@
+// The path of a PolySet into a CGAL boolean in OpenSCAD 2021.01
+// (cgalutils.cc createNefPolyhedronFromPolySet, cgalutils-polyhedron.cc CGAL_Build_PolySet).
+#include <map>
+#include <unordered_map>
+
+#include "engine/geometry/grid.hpp"
+#include "engine/geometry/operations.hpp"
+#include "engine/geometry/planarity.hpp"
+
+namespace csgeval::geometry {
+namespace {
+
+// Indexed triangles with one vertex per distinct position.
+class MeshBuilder {
+ public:
+  uint32_t vertex(const Vec3& p) {
+    auto [it, inserted] = index_.emplace(p, uint32_t(mesh_.vertices.size()));
+    if (inserted) mesh_.vertices.push_back(p);
+    return it->second;
+  }
+  void triangle(uint32_t a, uint32_t b, uint32_t c) {
+    if (a != b && b != c && a != c) mesh_.triangles.push_back({a, b, c});
+  }
+  TriangleMesh take() { return std::move(mesh_); }
+
+ private:
+  TriangleMesh mesh_;
+  std::map<Vec3, uint32_t> index_;
+};
+
+// Why CGAL's Polyhedron builder + is_closed() would refuse the mesh: an edge used twice in one
+// direction, an edge without its opposite, or a vertex whose faces form more than one fan.
+std::string closedness_problem(const TriangleMesh& m) {
+  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  for (const Triangle& t : m.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (++directed[{t[k], t[(k + 1) % 3]}] > 1) return "an edge is used twice in the same direction";
+  for (const auto& [e, n] : directed)
+    if (!directed.count({e.second, e.first})) return "The given mesh is not closed!";
+  // Link of each vertex: in triangle (a, v, b) the link goes b -> a around v.
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> link(m.vertices.size());
+  for (const Triangle& t : m.triangles)
+    for (int k = 0; k < 3; ++k) link[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
+  for (const auto& l : link) {
+    if (l.empty()) continue;
+    std::unordered_map<uint32_t, uint32_t> next;
+    for (const auto& [a, b] : l) next[a] = b;
+    size_t steps = 0;
+    uint32_t start = l[0].first, cur = start;
+    do {
+      cur = next[cur];
+      ++steps;
+    } while (cur != start && steps <= l.size());
+    if (steps != l.size()) return "a vertex is not manifold (its faces form several fans)";
+  }
+  return {};
+}
+
+}  // namespace
+
+BooleanOperand to_boolean_operand(const PolySet& ps, bool snap_to_grid) {
+  BooleanOperand out;
+  if (ps.empty()) return out;
+  PolySet psq = ps;
+  if (snap_to_grid) quantize_vertices(psq);
+  // The convexity test runs on a tessellated copy (non-planar faces fool it otherwise).
+  const PolySet ps_tri = tessellate_faces(psq);
+  if (is_convex(ps_tri)) {
+    out.convex_hull = true;
+    PolySet hull;
+    if (hull_3d(psq.points, hull)) {
+      MeshBuilder b;
+      for (size_t i = 0; i < hull.polygon_count(); ++i) {
+        auto f = hull.polygon(i);
+        const uint32_t v0 = b.vertex(f[0]);
+        for (size_t k = 1; k + 1 < f.size(); ++k) b.triangle(v0, b.vertex(f[k]), b.vertex(f[k + 1]));
+      }
+      out.mesh = b.take();
+    }
+    return out;
+  }
+  // CGAL's Nef construction asserts on a face of > 3 vertices that is not exactly planar; OpenSCAD
+  // then retries with the tessellated copy (float vertices, snapped again by the builder).
+  bool planar = true;
+  for (size_t i = 0; i < psq.polygon_count() && planar; ++i) planar = is_exactly_planar(psq.polygon(i));
+  MeshBuilder b;
+  if (planar) {
+    std::vector<std::array<uint32_t, 3>> tris;
+    for (size_t i = 0; i < psq.polygon_count(); ++i) {
+      auto f = psq.polygon(i);
+      tris.clear();
+      triangulate_polygon(f, tris);
+      for (const auto& t : tris) b.triangle(b.vertex(f[t[0]]), b.vertex(f[t[1]]), b.vertex(f[t[2]]));
+    }
+  } else {
+    out.nonplanar_fallback = true;
+    Grid3 grid;
+    for (size_t i = 0; i < ps_tri.polygon_count(); ++i) {
+      auto f = ps_tri.polygon(i);
+      Vec3 v[3] = {f[0], f[1], f[2]};
+      // The builder visits each polygon's vertices in reverse order.
+      if (snap_to_grid)
+        for (int k = 2; k >= 0; --k) grid.align(v[k]);
+      b.triangle(b.vertex(v[0]), b.vertex(v[1]), b.vertex(v[2]));
+    }
+  }
+  out.mesh = b.take();
+  out.note = closedness_problem(out.mesh);
+  out.openscad_drops = !out.note.empty();
+  return out;
+}
+
+}  // namespace csgeval::geometry

@@ -1,0 +1,46 @@
+// What every geometry function needs to know about where it runs: the input file (for
+// messages), the folder imports are relative to, where warnings go, options, and the seam to the
+// boolean engine for 3D subtrees whose result is a boolean.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "engine/mesh/triangle_mesh.hpp"
+#include "parser/ast.hpp"
+#include "parser/diagnostics.hpp"
+
+namespace csgeval::geometry {
+
+struct Options {
+  // OpenSCAD 2021.01 snaps every boolean operand to a 2^-20 grid; off = exact input coordinates.
+  bool snap_to_grid = true;
+  // OpenSCAD warns about a missing import file and carries on with nothing; csgeval stops with an
+  // error naming the file and the line, unless this is false (then it warns as OpenSCAD does).
+  bool missing_import_is_error = true;
+};
+
+struct Context {
+  std::string file;               // the .csg file name, as used in messages
+  std::filesystem::path folder;   // import() and surface() paths are relative to it
+  Warnings& warnings;
+  Options options{};
+  // Evaluates a 3D subtree whose OpenSCAD result is a boolean (a union, difference or
+  // intersection of several solids) to a closed triangle mesh in the subtree's coordinates.
+  // Needed by hull, minkowski, projection and resize over such subtrees; empty means "not
+  // available" and those cases raise an error.
+  std::function<TriangleMesh(const parser::Node&)> evaluate_3d{};
+
+  Error error(const parser::Node& node, const std::string& message) const {
+    return Error(file, node.location, message);
+  }
+  Error error(parser::SourceLocation where, const std::string& message) const {
+    return Error(file, where, message);
+  }
+  void warn(const parser::Node& node, const std::string& message) const {
+    warnings.add(file, node.location, message);
+  }
+};
+
+}  // namespace csgeval::geometry

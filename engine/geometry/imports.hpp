@@ -1,0 +1,47 @@
+// File formats read by import() and surface(), as OpenSCAD 2021.01 reads them. Each reader
+// throws ImportFailure with a message (the caller adds the .csg location); a file that cannot be
+// opened throws MissingFile.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "engine/geometry/fragments.hpp"
+#include "engine/geometry/polyset.hpp"
+
+namespace csgeval {
+class Warnings;
+}
+
+namespace csgeval::geometry {
+
+struct ImportFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct MissingFile : ImportFailure {
+  using ImportFailure::ImportFailure;
+};
+
+// Binary when the size is 84 + 50 * (count at byte 80); else ASCII when it starts with "solid".
+PolySet import_stl(const std::filesystem::path& file);
+// OFF via CGAL's Polyhedron reader, faces as CGAL stores them.
+PolySet import_off(const std::filesystem::path& file);
+PolySet import_amf(const std::filesystem::path& file);
+PolySet import_3mf(const std::filesystem::path& file);
+
+// surface(): a .dat heightmap (rows of numbers, '#' comments) or PNG is not read here.
+PolySet import_surface(const std::filesystem::path& file, bool center, bool invert, int convexity);
+
+struct DxfOptions {
+  std::string layer;  // "" = all layers
+  double origin_x = 0, origin_y = 0, scale = 1;
+  Resolution res;
+};
+// DxfData(...).toPolygon2d(): paths joined from LINE/ARC/CIRCLE/ELLIPSE/LWPOLYLINE/POLYLINE/SPLINE.
+Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& options, Warnings& warnings);
+
+// SVG shapes and paths (libsvg's subset), y flipped, scaled from `dpi`, optionally centered.
+Polygon2d import_svg(const std::filesystem::path& file, double dpi, bool center, const Resolution& res);
+
+}  // namespace csgeval::geometry

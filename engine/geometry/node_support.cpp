@@ -1,0 +1,188 @@
+#include "engine/geometry/node_support.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "engine/geometry/geometry.hpp"
+
+namespace csgeval::geometry {
+
+using parser::Node;
+using parser::Value;
+
+bool is_set_operation(const std::string& n) {
+  return n == "group" || n == "union" || n == "difference" || n == "intersection" || n == "multmatrix" ||
+         n == "color" || n == "render";
+}
+
+bool participates(const Node& child) {
+  return !(child.modifiers & (parser::kBackground | parser::kDisable));
+}
+
+std::vector<PolySet> children_3d(const Node& node, const Context& ctx) {
+  std::vector<PolySet> out;
+  for (const Node& c : node.children) {
+    if (!participates(c)) continue;
+    const Dimension d = dimension_of(c);
+    if (d == Dimension::k2) {
+      ctx.warn(c, "Ignoring 2D child object for 3D operation");
+      out.emplace_back();
+      continue;
+    }
+    if (d == Dimension::kNone) {
+      out.emplace_back();
+      continue;
+    }
+    out.push_back(evaluate_polyset(c, ctx));
+  }
+  return out;
+}
+
+namespace {
+
+PolySet boolean_of(const Node& node, const Context& ctx) {
+  if (!ctx.evaluate_3d)
+    throw ctx.error(node, node.name + "(): this subtree is a 3D boolean; its geometry needs the boolean engine (Context::evaluate_3d)");
+  return polyset_from_mesh(ctx.evaluate_3d(node));
+}
+
+// The children's union as OpenSCAD: no non-empty child -> empty, one -> itself, more -> boolean.
+PolySet union_of(std::vector<PolySet> children, const Node& node, const Context& ctx) {
+  size_t non_empty = 0, which = 0;
+  for (size_t i = 0; i < children.size(); ++i)
+    if (!children[i].empty()) ++non_empty, which = i;
+  if (non_empty == 0) return PolySet{};
+  if (non_empty == 1) return std::move(children[which]);
+  return boolean_of(node, ctx);
+}
+
+}  // namespace
+
+PolySet union_3d(const Node& node, const Context& ctx) { return union_of(children_3d(node, ctx), node, ctx); }
+
+PolySet set_operation_3d(const Node& node, const Context& ctx) {
+  std::vector<PolySet> children = children_3d(node, ctx);
+  if (node.name == "difference" || node.name == "intersection") {
+    if (children.empty()) return PolySet{};
+    if (children.size() == 1) return std::move(children[0]);
+    if (children[0].empty()) return PolySet{};
+    if (node.name == "intersection")
+      for (const PolySet& c : children)
+        if (c.empty()) return PolySet{};
+    return boolean_of(node, ctx);  // OpenSCAD's result is a Nef polyhedron here
+  }
+  if (node.name == "multmatrix") {
+    const Matrix4 m = multmatrix_of(node, ctx);
+    if (has_non_finite(m)) {
+      ctx.warn(node, "Transformation matrix contains Not-a-Number and/or Infinity - removing object.");
+      return PolySet{};
+    }
+    PolySet ps = union_of(std::move(children), node, ctx);
+    if (!ps.from_boolean) transform(ps, m);  // a boolean result comes back already transformed
+    return ps;
+  }
+  PolySet ps = union_of(std::move(children), node, ctx);
+  if (node.name == "render") {
+    const Arguments a(node, ctx, {"convexity"});
+    ps.convexity = int(a.number("convexity", 1));
+  }
+  return ps;
+}
+
+std::optional<Polygon2d> union_2d_children(const Node& node, const Context& ctx) {
+  std::vector<std::optional<Polygon2d>> kids;
+  for (const Node& c : node.children) {
+    if (!participates(c)) continue;
+    const Dimension d = dimension_of(c);
+    if (d == Dimension::k3) {
+      ctx.warn(c, "Ignoring 3D child object for 2D operation");
+      kids.emplace_back();
+      continue;
+    }
+    if (d == Dimension::kNone) {
+      kids.emplace_back();
+      continue;
+    }
+    Polygon2d p = evaluate_2d(c, ctx);
+    if (p.empty()) kids.emplace_back();
+    else kids.emplace_back(std::move(p));
+  }
+  if (kids.empty()) return std::nullopt;
+  if (kids.size() == 1) return kids[0];
+  std::vector<const Polygon2d*> ptrs;
+  for (const auto& k : kids) ptrs.push_back(k ? &*k : nullptr);
+  return clip(ptrs, ClipOp::kUnion);
+}
+
+std::optional<std::filesystem::path> import_path(const Arguments& a, const Context& ctx) {
+  auto file = a.maybe_string("file");
+  if (!file) file = a.maybe_string("filename");
+  if (!file || file->empty()) {
+    if (ctx.options.missing_import_is_error) throw a.error("file", "no file given");
+    a.warn("no file given; the result is empty");
+    return std::nullopt;
+  }
+  std::filesystem::path p(*file);
+  if (p.is_relative()) p = ctx.folder / p;
+  return p;
+}
+
+std::string lower_extension(const std::filesystem::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return e;
+}
+
+void missing_file(const Arguments& a, const Context& ctx, const std::filesystem::path& p) {
+  const std::string line = std::to_string(a.node().location.line);
+  if (ctx.options.missing_import_is_error)
+    throw a.error("file", "Can't open import file '" + p.string() + "' (" + a.node().name + "() at line " + line + ")");
+  a.warn("Can't open import file '" + p.string() + "', " + a.node().name + "() at line " + line);
+}
+
+void read_resize(const Arguments& a, double* newsize, bool* autosize, int dims) {
+  if (const Value* ns = a.get("newsize"); ns && ns->is_vector())
+    for (int i = 0; i < dims && i < int(ns->vector().size()); ++i) {
+      const Value& v = ns->vector()[i];
+      newsize[i] = v.is_number() ? v.number() : 0;
+    }
+  if (const Value* au = a.get("auto")) {
+    if (au->is_vector()) {
+      for (int i = 0; i < dims && i < int(au->vector().size()); ++i) {
+        const Value& v = au->vector()[i];
+        autosize[i] = v.is_bool() ? v.boolean() : v.is_number() ? v.number() != 0 : v.is_string() ? !v.string().empty()
+                                                                  : v.is_vector() ? !v.vector().empty() : v.is_range();
+      }
+    } else if (au->is_bool()) {
+      for (int i = 0; i < dims; ++i) autosize[i] = au->boolean();
+    }
+  }
+}
+
+// Leaves by name, import by extension, operations by their first child with a dimension
+// (OpenSCAD decides by the first geometry; a mixed group warns).
+Dimension dimension_of(const Node& node) {
+  const std::string& n = node.name;
+  if (n == "square" || n == "circle" || n == "polygon" || n == "text" || n == "projection" || n == "offset")
+    return Dimension::k2;
+  if (n == "cube" || n == "sphere" || n == "cylinder" || n == "polyhedron" || n == "surface" ||
+      n == "linear_extrude" || n == "rotate_extrude")
+    return Dimension::k3;
+  if (n == "import") {
+    const parser::Argument* f = node.find("file");
+    if (!f && !node.arguments.empty() && node.arguments[0].name.empty()) f = &node.arguments[0];
+    if (f && f->value.is_string()) {
+      const std::string e = lower_extension(f->value.string());
+      if (e == ".dxf" || e == ".svg") return Dimension::k2;
+    }
+    return Dimension::k3;
+  }
+  for (const Node& c : node.children) {
+    if (!participates(c)) continue;
+    const Dimension d = dimension_of(c);
+    if (d != Dimension::kNone) return d;
+  }
+  return Dimension::kNone;
+}
+
+}  // namespace csgeval::geometry

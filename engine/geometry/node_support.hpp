@@ -1,0 +1,41 @@
+// Shared pieces of node evaluation: child collection with OpenSCAD's dimension rules, file
+// lookup for import()/surface(), and the pass-through of set operations.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/geometry/arguments.hpp"
+#include "engine/geometry/polyset.hpp"
+
+namespace csgeval::geometry {
+
+bool is_set_operation(const std::string& name);  // group union difference intersection multmatrix color render
+// True when a child takes part in its parent's geometry (not `%` background nor `*` disabled).
+bool participates(const parser::Node& child);
+
+// The 3D children's PolySets (2D children are ignored with OpenSCAD's warning, as empty).
+std::vector<PolySet> children_3d(const parser::Node& node, const Context& ctx);
+// OpenSCAD's applyToChildren3D(UNION) result as a PolySet: empty, the one non-empty child, or the
+// engine's boolean (Context::evaluate_3d on `node`).
+PolySet union_3d(const parser::Node& node, const Context& ctx);
+// group/union/difference/intersection/multmatrix/color/render over 3D children.
+PolySet set_operation_3d(const parser::Node& node, const Context& ctx);
+PolySet minkowski_3d_node(const parser::Node& node, const Context& ctx);
+
+// The 2D children's union as applyToChildren2D(UNION): nullopt when there are none.
+std::optional<Polygon2d> union_2d_children(const parser::Node& node, const Context& ctx);
+
+// The `file` argument resolved against the .csg folder; nullopt (after a warning) when absent.
+std::optional<std::filesystem::path> import_path(const Arguments& a, const Context& ctx);
+std::string lower_extension(const std::filesystem::path& p);
+// A file that cannot be opened: an Error naming file and line, or OpenSCAD's warning when
+// Options::missing_import_is_error is off.
+void missing_file(const Arguments& a, const Context& ctx, const std::filesystem::path& p);
+
+// resize(newsize, auto): numbers from a vector (missing ones 0), auto as a bool or a vector.
+void read_resize(const Arguments& a, double* newsize, bool* autosize, int dims);
+
+}  // namespace csgeval::geometry
