@@ -2,6 +2,8 @@
 // source locations. Node names are not interpreted here (that is engine/compile's job).
 #pragma once
 
+#include <bit>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -16,10 +18,19 @@ struct SourceLocation {
   friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
 };
 
+// Numbers compare as literals: the same bits, except that every NaN of one sign is the same NaN
+// (so an Ast holding `nan` equals itself, and `-0` differs from `0` as the text does).
+inline bool same_number(double a, double b) {
+  if (a != a && b != b) return std::signbit(a) == std::signbit(b);
+  return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b);
+}
+
 // `[begin : step : end]`; a two-element range `[begin : end]` has step 1.
 struct Range {
   double begin = 0, step = 1, end = 0;
-  friend bool operator==(const Range&, const Range&) = default;
+  friend bool operator==(const Range& a, const Range& b) {
+    return same_number(a.begin, b.begin) && same_number(a.step, b.step) && same_number(a.end, b.end);
+  }
 };
 
 struct Undef {
@@ -53,7 +64,10 @@ class Value {
   Vector& vector() { return std::get<Vector>(v_); }
   const Range& range() const { return std::get<Range>(v_); }
 
-  friend bool operator==(const Value&, const Value&) = default;
+  friend bool operator==(const Value& a, const Value& b) {
+    if (a.is_number() && b.is_number()) return same_number(a.number(), b.number());
+    return a.v_ == b.v_;
+  }
 
  private:
   std::variant<Undef, bool, double, std::string, Vector, Range> v_;

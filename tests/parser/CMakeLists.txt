@@ -1,0 +1,13 @@
+csgeval_add_gtest(parser_test
+  SOURCES
+    blanks_test.cpp
+    corpus_test.cpp
+    errors_test.cpp
+    grammar_test.cpp
+    locator_test.cpp
+    nesting_test.cpp
+    number_literal_test.cpp
+    string_literal_test.cpp
+    to_csg_test.cpp
+  LIBS csgeval_parser)
+
