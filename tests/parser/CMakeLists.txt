@@ -11,3 +11,6 @@ csgeval_add_gtest(parser_test
     to_csg_test.cpp
   LIBS csgeval_parser)
 
+csgeval_add_gtest(cli_test SOURCES cli_test.cpp LIBS csgeval_parser)
+target_compile_definitions(cli_test PRIVATE CSGEVAL_CLI_PATH="$<TARGET_FILE:csgeval>")
+add_dependencies(cli_test csgeval)
