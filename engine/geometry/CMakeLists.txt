@@ -33,5 +33,5 @@ target_sources(csgeval_engine PRIVATE
   transform.cpp
   triangulate.cpp
 )
-target_link_libraries(csgeval_engine PRIVATE CGAL::CGAL PkgConfig::PC_POLYCLIPPING PkgConfig::PC_LIB3MF
+target_link_libraries(csgeval_engine PRIVATE CGAL::CGAL PkgConfig::PC_POLYCLIPPING
                                              PkgConfig::PC_GMPXX PkgConfig::PC_GMP Eigen3::Eigen)
