@@ -30,6 +30,10 @@ struct Harness {
     const PolySet ps = evaluate_polyset(node, ctx);
     const BooleanOperand op = to_boolean_operand(ps, true);
     if (op.mesh.empty()) return {};
+    if (op.openscad_drops) {
+      ADD_FAILURE() << "our operand is not a closed manifold: " << op.note << "\n" << to_csg(node);
+      return {};
+    }
     return nef_vertices(op.mesh);
   }
 
