@@ -1,0 +1,15 @@
+target_sources(csgeval_engine PRIVATE
+  soup.cpp
+  point_key.cpp
+  lazy_point.cpp
+  box_intersection.cpp
+  triangle_intersection.cpp
+  triangle_remesh.cpp
+  corefine.cpp
+  face_merge.cpp
+  edge_fans.cpp
+  patches.cpp
+  radial_sort.cpp
+  nesting.cpp
+  cells.cpp
+  arrangement.cpp)

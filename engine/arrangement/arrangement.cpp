@@ -1,0 +1,29 @@
+#include "engine/arrangement/arrangement.hpp"
+
+#include "engine/arrangement/cells.hpp"
+#include "engine/arrangement/corefine.hpp"
+#include "engine/arrangement/edge_fans.hpp"
+#include "engine/arrangement/face_merge.hpp"
+#include "engine/arrangement/patches.hpp"
+
+namespace csgeval::arrangement {
+
+Arrangement build_arrangement(std::span<const TriangleMesh> operands) {
+  Arrangement arr;
+  arr.soup = std::make_unique<Soup>(make_soup(operands));
+  arr.stats.input_triangles = arr.soup->triangles.size();
+  Corefinement co = corefine(*arr.soup);
+  arr.stats.candidate_pairs = co.stats.candidate_pairs;
+  arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
+  arr.stats.remeshed_triangles = co.stats.remeshed_triangles;
+  arr.vertices = std::move(co.vertices);
+  arr.faces = merge_faces(*arr.soup, co.faces);
+  arr.stats.faces = arr.faces.size();
+  EdgeFans fans = build_edge_fans(arr.faces);
+  check_closed(fans, arr.faces);
+  arr.patches = build_patches(arr.faces, fans);
+  build_cells(arr, fans);
+  return arr;
+}
+
+}  // namespace csgeval::arrangement

@@ -1,0 +1,82 @@
+// The mesh arrangement of N operands (Zhou et al. 2016): the co-refined faces, grouped into
+// patches (faces joined by manifold edges), the cells of space the patches bound, and the
+// winding-number vector of every cell. Any boolean function of the winding numbers is then
+// extracted from it without further geometry.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/arrangement/lazy_point.hpp"
+#include "engine/arrangement/soup.hpp"
+#include "engine/arrangement/winding_vector.hpp"
+#include "engine/mesh/triangle_mesh.hpp"
+
+namespace csgeval::arrangement {
+
+// Thrown when operands are not PWN (piecewise-constant winding number: closed, possibly
+// self-intersecting): their boundary does not cancel along some edge.
+class NotClosedError : public std::runtime_error {
+ public:
+  NotClosedError(std::vector<uint32_t> operands, const std::string& what)
+      : std::runtime_error(what), operands_(std::move(operands)) {}
+  const std::vector<uint32_t>& operands() const { return operands_; }
+
+ private:
+  std::vector<uint32_t> operands_;
+};
+
+// Thrown when an invariant of the construction fails (a bug, never bad input).
+class ArrangementError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
+struct ArrangementFace {
+  std::array<uint32_t, 3> v;  // vertices; the face's normal follows this order
+  uint32_t parent;            // a soup triangle it lies in (for its plane)
+  WindingVector jump;         // w(back) - w(front): the operands' boundaries it carries
+  uint32_t patch = 0;
+  bool flipped = false;       // orientation opposite to its patch's
+};
+
+struct Patch {
+  std::vector<uint32_t> faces;
+  WindingVector jump;  // in the patch's orientation
+  uint32_t component = 0;
+  uint32_t front_cell = 0, back_cell = 0;  // the cells its normal points to / away from
+};
+
+struct Cell {
+  uint32_t component = 0;
+  WindingVector winding;
+};
+
+struct ArrangementStats {
+  size_t input_triangles = 0;
+  size_t candidate_pairs = 0;
+  size_t intersecting_pairs = 0;
+  size_t remeshed_triangles = 0;
+  size_t faces = 0;
+  size_t nonmanifold_edges = 0;
+  size_t components = 0;
+};
+
+struct Arrangement {
+  std::unique_ptr<Soup> soup;       // owned: vertices refer to it
+  std::vector<LazyPoint> vertices;  // lexicographically increasing
+  std::vector<ArrangementFace> faces;
+  std::vector<Patch> patches;
+  std::vector<Cell> cells;
+  uint32_t component_count = 0;
+  ArrangementStats stats;
+};
+
+// Builds the arrangement of the operands (each a PWN triangle mesh). Throws NotClosedError.
+Arrangement build_arrangement(std::span<const TriangleMesh> operands);
+
+}  // namespace csgeval::arrangement

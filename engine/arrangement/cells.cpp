@@ -1,0 +1,215 @@
+#include "engine/arrangement/cells.hpp"
+
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <map>
+
+#include "engine/arrangement/nesting.hpp"
+#include "engine/arrangement/radial_sort.hpp"
+#include "engine/arrangement/union_find.hpp"
+#include "kernel/interval.hpp"
+
+namespace csgeval::arrangement {
+
+using kernel::Interval;
+using kernel::Sign;
+
+namespace {
+
+uint32_t side_index(uint32_t patch, bool front) { return 2 * patch + (front ? 0 : 1); }
+
+// The patch side that faces the +n side of a fan entry (n: the normal of (a, b, c), i.e. the
+// face's normal when it runs a -> b).
+uint32_t positive_side(const std::vector<ArrangementFace>& faces, const FanEntry& e) {
+  const ArrangementFace& f = faces[e.face];
+  bool face_front = e.forward;
+  return side_index(f.patch, face_front != f.flipped);
+}
+uint32_t negative_side(const std::vector<ArrangementFace>& faces, const FanEntry& e) {
+  return positive_side(faces, e) ^ 1u;
+}
+
+// 6 x the signed volume enclosed by each patch in its orientation, relative to `origin`.
+Interval patch_volume(const Arrangement& arr, const Patch& p, Vec3 origin) {
+  Interval sum(0.0);
+  for (uint32_t f : p.faces) {
+    const ArrangementFace& face = arr.faces[f];
+    Interval r[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) r[i][k] = arr.vertices[face.v[i]].box().c[k] - Interval(origin[k]);
+    Interval det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+                   r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+    sum += face.flipped ? -det : det;
+  }
+  return sum;
+}
+
+mpq_class exact_patch_volume(const Arrangement& arr, const Patch& p) {
+  mpq_class sum = 0;
+  for (uint32_t f : p.faces) {
+    const ArrangementFace& face = arr.faces[f];
+    mpq_class c[3][3];
+    for (int i = 0; i < 3; ++i) {
+      const kernel::ExactPoint3& e = arr.vertices[face.v[i]].exact();
+      mpq_class w = e.w.to_mpq();
+      for (int k = 0; k < 3; ++k) c[i][k] = e.x[k].to_mpq() / w;
+    }
+    mpq_class det = c[0][0] * (c[1][1] * c[2][2] - c[1][2] * c[2][1]) - c[0][1] * (c[1][0] * c[2][2] - c[1][2] * c[2][0]) +
+                    c[0][2] * (c[1][0] * c[2][1] - c[1][1] * c[2][0]);
+    sum += face.flipped ? mpq_class(-det) : det;
+  }
+  return sum;
+}
+
+// The unbounded cell of each component: the one whose boundary, oriented away from it,
+// encloses negative volume.
+std::vector<uint32_t> outer_cells(const Arrangement& arr, uint32_t components) {
+  Vec3 origin = arr.soup->vertices.empty() ? Vec3{} : arr.soup->vertices.front();
+  std::vector<Interval> patch_vol(arr.patches.size());
+  for (size_t p = 0; p < arr.patches.size(); ++p) patch_vol[p] = patch_volume(arr, arr.patches[p], origin);
+  std::vector<Interval> cell_vol(arr.cells.size(), Interval(0.0));
+  for (size_t p = 0; p < arr.patches.size(); ++p) {
+    cell_vol[arr.patches[p].back_cell] += patch_vol[p];
+    cell_vol[arr.patches[p].front_cell] -= patch_vol[p];
+  }
+  std::vector<std::vector<uint32_t>> cells_of(components);
+  for (uint32_t c = 0; c < arr.cells.size(); ++c) cells_of[arr.cells[c].component].push_back(c);
+  std::vector<uint32_t> outer(components);
+  for (uint32_t comp = 0; comp < components; ++comp) {
+    std::vector<uint32_t> negative, undecided;
+    for (uint32_t c : cells_of[comp]) {
+      Sign s = cell_vol[c].certain_sign();
+      if (s == Sign::Negative) negative.push_back(c);
+      if (s == Sign::Zero) undecided.push_back(c);
+    }
+    if (!undecided.empty()) {
+      // Exact volumes for the undecided cells of this component.
+      std::map<uint32_t, mpq_class> exact;
+      for (uint32_t c : undecided) exact[c] = 0;
+      for (const Patch& p : arr.patches) {
+        bool b = exact.count(p.back_cell), f = exact.count(p.front_cell);
+        if (!b && !f) continue;
+        mpq_class v = exact_patch_volume(arr, p);
+        if (b) exact[p.back_cell] += v;
+        if (f) exact[p.front_cell] -= v;
+      }
+      for (auto& [c, v] : exact)
+        if (sgn(v) < 0) negative.push_back(c);
+    }
+    if (negative.size() != 1) throw ArrangementError("a component without exactly one unbounded cell");
+    outer[comp] = negative[0];
+  }
+  return outer;
+}
+
+}  // namespace
+
+void build_cells(Arrangement& arr, const EdgeFans& fans) {
+  const uint32_t patch_count = uint32_t(arr.patches.size());
+  UnionFind sides(2 * patch_count), components(patch_count);
+  size_t nonmanifold = 0;
+  for (const EdgeFan& fan : fans.fans) {
+    if (fan.end - fan.begin <= 2) continue;
+    ++nonmanifold;
+    std::vector<FanEntry> sorted = radial_sort(*arr.soup, arr.faces, fans, fan);
+    for (size_t i = 0; i < sorted.size(); ++i) {
+      const FanEntry &cur = sorted[i], &next = sorted[(i + 1) % sorted.size()];
+      // The wedge from cur (counter-clockwise) to next: cur's +n side, next's -n side.
+      sides.unite(positive_side(arr.faces, cur), negative_side(arr.faces, next));
+      components.unite(arr.faces[cur.face].patch, arr.faces[next.face].patch);
+    }
+  }
+  arr.stats.nonmanifold_edges = nonmanifold;
+
+  // Number components and cells in order of first appearance (deterministic).
+  std::vector<uint32_t> component_id(patch_count, ~0u), cell_id(2 * patch_count, ~0u);
+  uint32_t next_component = 0;
+  arr.cells.clear();
+  for (uint32_t p = 0; p < patch_count; ++p) {
+    uint32_t root = components.find(p);
+    if (component_id[root] == ~0u) component_id[root] = next_component++;
+    Patch& patch = arr.patches[p];
+    patch.component = component_id[root];
+    for (bool front : {true, false}) {
+      uint32_t s = sides.find(side_index(p, front));
+      if (cell_id[s] == ~0u) {
+        cell_id[s] = uint32_t(arr.cells.size());
+        arr.cells.push_back({patch.component, {}});
+      }
+      (front ? patch.front_cell : patch.back_cell) = cell_id[s];
+    }
+    if (patch.front_cell == patch.back_cell) throw ArrangementError("a patch with the same cell on both sides");
+  }
+  arr.component_count = next_component;
+  arr.stats.components = next_component;
+  if (patch_count == 0) return;
+
+  // Winding numbers within each component, from its unbounded cell.
+  std::vector<uint32_t> outer = outer_cells(arr, next_component);
+  std::vector<std::vector<uint32_t>> cell_patches(arr.cells.size());
+  for (uint32_t p = 0; p < patch_count; ++p) {
+    cell_patches[arr.patches[p].front_cell].push_back(p);
+    cell_patches[arr.patches[p].back_cell].push_back(p);
+  }
+  std::vector<char> known(arr.cells.size(), 0);
+  for (uint32_t comp = 0; comp < next_component; ++comp) {
+    std::vector<uint32_t> stack{outer[comp]};
+    known[outer[comp]] = 1;
+    while (!stack.empty()) {
+      uint32_t c = stack.back();
+      stack.pop_back();
+      for (uint32_t p : cell_patches[c]) {
+        const Patch& patch = arr.patches[p];
+        bool from_back = patch.back_cell == c;
+        uint32_t other = from_back ? patch.front_cell : patch.back_cell;
+        WindingVector w = arr.cells[c].winding;
+        w.add(patch.jump, from_back ? -1 : 1);  // w(front) = w(back) - jump
+        if (known[other]) {
+          if (!(arr.cells[other].winding == w)) throw ArrangementError("inconsistent winding numbers");
+          continue;
+        }
+        arr.cells[other].winding = std::move(w);
+        known[other] = 1;
+        stack.push_back(other);
+      }
+    }
+  }
+
+  // Nesting: each component sees the others' winding numbers at one of its vertices.
+  if (next_component < 2) return;
+  std::vector<std::vector<uint32_t>> faces_of(next_component);
+  for (uint32_t f = 0; f < arr.faces.size(); ++f) faces_of[arr.patches[arr.faces[f].patch].component].push_back(f);
+  struct Bounds {
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  };
+  std::vector<Bounds> bounds(next_component);
+  std::vector<uint32_t> probe(next_component, ~0u);
+  for (uint32_t comp = 0; comp < next_component; ++comp)
+    for (uint32_t f : faces_of[comp])
+      for (uint32_t v : arr.faces[f].v) {
+        const auto& box = arr.vertices[v].box();
+        for (int k = 0; k < 3; ++k) {
+          bounds[comp].lo[k] = std::min(bounds[comp].lo[k], box.c[k].lo);
+          bounds[comp].hi[k] = std::max(bounds[comp].hi[k], box.c[k].hi);
+        }
+        // Prefer an input vertex: its predicates are cheaper.
+        if (probe[comp] == ~0u || (arr.vertices[v].is_input() && !arr.vertices[probe[comp]].is_input()))
+          probe[comp] = v;
+      }
+  std::vector<WindingVector> offset(next_component);
+  for (uint32_t c = 0; c < next_component; ++c) {
+    const auto& x = arr.vertices[probe[c]].box();
+    for (uint32_t d = 0; d < next_component; ++d) {
+      if (d == c) continue;
+      bool inside_box = true;
+      for (int k = 0; k < 3; ++k)
+        inside_box &= x.c[k].hi >= bounds[d].lo[k] && x.c[k].lo <= bounds[d].hi[k];
+      if (!inside_box) continue;
+      offset[c].add(winding_at(arr, probe[c], faces_of[d]));
+    }
+  }
+  for (Cell& cell : arr.cells) cell.winding.add(offset[cell.component]);
+}
+
+}  // namespace csgeval::arrangement

@@ -1,0 +1,192 @@
+#include "engine/arrangement/corefine.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <numeric>
+#include <unordered_map>
+
+#include "engine/arrangement/box_intersection.hpp"
+#include "engine/arrangement/triangle_intersection.hpp"
+#include "engine/arrangement/triangle_remesh.hpp"
+#include "kernel/predicates.hpp"
+
+namespace csgeval::arrangement {
+
+using kernel::Sign;
+
+namespace {
+
+std::vector<Box3> triangle_boxes(const Soup& soup) {
+  std::vector<Box3> boxes(soup.triangles.size());
+  for (size_t t = 0; t < boxes.size(); ++t) {
+    Box3& b = boxes[t];
+    for (int k = 0; k < 3; ++k) {
+      double x = soup.corner(uint32_t(t), 0)[k], y = soup.corner(uint32_t(t), 1)[k], z = soup.corner(uint32_t(t), 2)[k];
+      b.lo[k] = std::min({x, y, z});
+      b.hi[k] = std::max({x, y, z});
+    }
+  }
+  return boxes;
+}
+
+std::array<uint32_t, 2> edge_vertices(const SoupTriangle& t, uint8_t e) {
+  return {t.v[edge_start(e)], t.v[edge_end(e)]};
+}
+
+// The edge simplex of a triangle holding both simplices (precondition: on_same_edge).
+uint8_t common_edge(uint8_t s1, uint8_t s2) {
+  if (is_edge(s1)) return s1;
+  if (is_edge(s2)) return s2;
+  return uint8_t(kE0 + (3 - s1 - s2));  // two vertices: the edge opposite the third
+}
+
+bool edge_in_plane(const Soup& soup, const SoupTriangle& t, uint8_t e, uint32_t plane) {
+  auto [a, b] = edge_vertices(t, e);
+  Vec3 p0 = soup.corner(plane, 0), p1 = soup.corner(plane, 1), p2 = soup.corner(plane, 2);
+  return kernel::orient3d(p0, p1, p2, soup.point(a)) == Sign::Zero &&
+         kernel::orient3d(p0, p1, p2, soup.point(b)) == Sign::Zero;
+}
+
+// The construction of an intersection point of triangles t and u.
+PointKey key_of(const Soup& soup, uint32_t t, uint32_t u, const IntersectionPoint& ip, bool coplanar) {
+  const SoupTriangle &T = soup.triangles[t], &U = soup.triangles[u];
+  if (is_vertex(ip.in_first)) return vertex_key(T.v[ip.in_first]);
+  if (is_vertex(ip.in_second)) return vertex_key(U.v[ip.in_second]);
+  if (ip.in_second == kT) {
+    auto [a, b] = edge_vertices(T, ip.in_first);
+    return edge_plane_key(a, b, u);
+  }
+  if (ip.in_first == kT) {
+    auto [a, b] = edge_vertices(U, ip.in_second);
+    return edge_plane_key(a, b, t);
+  }
+  // Edge against edge.
+  auto [a0, a1] = edge_vertices(T, ip.in_first);
+  auto [b0, b1] = edge_vertices(U, ip.in_second);
+  if (coplanar) {
+    Vec3 p = soup.corner(t, 0), q = soup.corner(t, 1), r = soup.corner(t, 2);
+    return coplanar_edges_key(a0, a1, b0, b1, dominant_axis(p, q, r));
+  }
+  if (!edge_in_plane(soup, T, ip.in_first, u)) return edge_plane_key(a0, a1, u);
+  return edge_plane_key(b0, b1, t);
+}
+
+// Adds what the intersection of `self` with `other` puts into `self`'s re-triangulation.
+// `mine(ip)` is the point's simplex in self, `theirs(ip)` in other.
+template <class Mine, class Theirs>
+void add_to(const Soup& soup, uint32_t other, const TriangleIntersection& r, const std::vector<PointKey>& keys,
+            Mine mine, Theirs theirs, RemeshInput& in) {
+  for (size_t i = 0; i < keys.size(); ++i)
+    if (!is_vertex(mine(r.points[i]))) in.points.push_back(keys[i]);
+  for (auto [i, j] : r.segments) {
+    const IntersectionPoint &p = r.points[i], &q = r.points[j];
+    if (on_same_edge(mine(p), mine(q))) continue;  // along self's boundary: its points suffice
+    Support s;
+    if (r.coplanar) {
+      uint8_t e = common_edge(theirs(p), theirs(q));
+      auto [a, b] = edge_vertices(soup.triangles[other], e);
+      s = {Support::Kind::Line, a, b};
+    } else {
+      s = {Support::Kind::Plane, other, 0};
+    }
+    in.segments.push_back({keys[i], keys[j], s});
+  }
+}
+
+}  // namespace
+
+Corefinement corefine(const Soup& soup) {
+  Corefinement result;
+  std::vector<Box3> boxes = triangle_boxes(soup);
+  std::vector<std::pair<uint32_t, uint32_t>> pairs = intersecting_pairs(boxes);
+  result.stats.candidate_pairs = pairs.size();
+
+  std::vector<TriangleIntersection> hits(pairs.size());
+  tbb::parallel_for(size_t(0), pairs.size(), [&](size_t i) {
+    hits[i] = intersect_triangles(soup, pairs[i].first, pairs[i].second);
+  });
+
+  // What each intersected triangle must contain.
+  std::vector<int> slot(soup.triangles.size(), -1);
+  std::vector<RemeshInput> inputs;
+  auto input_for = [&](uint32_t t) -> RemeshInput& {
+    if (slot[t] < 0) {
+      slot[t] = int(inputs.size());
+      inputs.push_back(RemeshInput{t, {}, {}});
+    }
+    return inputs[slot[t]];
+  };
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const TriangleIntersection& r = hits[i];
+    if (r.points.empty()) continue;
+    auto [t, u] = pairs[i];
+    std::vector<PointKey> keys;
+    for (const IntersectionPoint& ip : r.points) keys.push_back(key_of(soup, t, u, ip, r.coplanar));
+    auto first = [](const IntersectionPoint& ip) { return ip.in_first; };
+    auto second = [](const IntersectionPoint& ip) { return ip.in_second; };
+    RemeshInput scratch_t{t, {}, {}}, scratch_u{u, {}, {}};
+    add_to(soup, u, r, keys, first, second, scratch_t);
+    add_to(soup, t, r, keys, second, first, scratch_u);
+    bool any = false;
+    for (auto* s : {&scratch_t, &scratch_u}) {
+      if (s->points.empty() && s->segments.empty()) continue;
+      any = true;
+      RemeshInput& in = input_for(s->triangle);
+      in.points.insert(in.points.end(), s->points.begin(), s->points.end());
+      in.segments.insert(in.segments.end(), s->segments.begin(), s->segments.end());
+    }
+    result.stats.intersecting_pairs += any;
+  }
+  result.stats.remeshed_triangles = inputs.size();
+
+  std::vector<RemeshOutput> outputs(inputs.size());
+  tbb::parallel_for(size_t(0), inputs.size(), [&](size_t i) { outputs[i] = remesh_triangle(soup, inputs[i]); });
+
+  // One global table of distinct points: first by recipe, then by exact coordinates.
+  std::vector<PointKey> keys;
+  for (const RemeshOutput& o : outputs) keys.insert(keys.end(), o.vertices.begin(), o.vertices.end());
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t)
+    if (slot[t] < 0)
+      for (uint32_t v : soup.triangles[t].v) keys.push_back(vertex_key(v));
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<LazyPoint> points;
+  points.reserve(keys.size());
+  for (const PointKey& k : keys) points.emplace_back(k, soup);
+  std::vector<uint32_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    Sign s = lexicographic_compare(points[a], points[b]);
+    return s == Sign::Negative || (s == Sign::Zero && keys[a] < keys[b]);
+  });
+  std::vector<uint32_t> global(points.size());
+  std::vector<uint32_t> representative;
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (i == 0 || lexicographic_compare(points[order[i]], points[order[i - 1]]) != Sign::Zero)
+      representative.push_back(order[i]);
+    global[order[i]] = uint32_t(representative.size() - 1);
+  }
+  auto global_of = [&](const PointKey& k) {
+    return global[size_t(std::lower_bound(keys.begin(), keys.end(), k) - keys.begin())];
+  };
+  result.vertices.reserve(representative.size());
+  for (uint32_t r : representative) result.vertices.push_back(std::move(points[r]));
+
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t) {
+    if (slot[t] >= 0) continue;
+    const SoupTriangle& st = soup.triangles[t];
+    result.faces.push_back({{global_of(vertex_key(st.v[0])), global_of(vertex_key(st.v[1])), global_of(vertex_key(st.v[2]))}, t});
+  }
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const RemeshOutput& o = outputs[i];
+    for (const auto& tri : o.triangles) {
+      CorefinedFace f{{global_of(o.vertices[tri[0]]), global_of(o.vertices[tri[1]]), global_of(o.vertices[tri[2]])},
+                      inputs[i].triangle};
+      result.faces.push_back(f);
+    }
+  }
+  return result;
+}
+
+}  // namespace csgeval::arrangement

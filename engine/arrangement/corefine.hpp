@@ -1,0 +1,34 @@
+// Co-refinement of a soup (Lévy 2.1): candidate pairs, exact triangle intersections, a CDT of
+// every intersected triangle, and one global table of distinct vertices, so that faces meet
+// only in shared vertices and edges. Vertices are numbered in lexicographic order.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/arrangement/lazy_point.hpp"
+#include "engine/arrangement/soup.hpp"
+
+namespace csgeval::arrangement {
+
+struct CorefinedFace {
+  std::array<uint32_t, 3> v;  // global vertices, oriented like the parent
+  uint32_t parent;            // soup triangle it lies in
+};
+
+struct CorefineStats {
+  size_t candidate_pairs = 0;
+  size_t intersecting_pairs = 0;
+  size_t remeshed_triangles = 0;
+};
+
+struct Corefinement {
+  std::vector<LazyPoint> vertices;  // distinct, lexicographically increasing
+  std::vector<CorefinedFace> faces;
+  CorefineStats stats;
+};
+
+Corefinement corefine(const Soup& soup);
+
+}  // namespace csgeval::arrangement

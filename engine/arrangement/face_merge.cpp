@@ -1,0 +1,56 @@
+#include "engine/arrangement/face_merge.hpp"
+
+#include <tbb/parallel_sort.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace csgeval::arrangement {
+
+namespace {
+
+// The sorted vertex triple, and whether the face's order is an even permutation of it.
+std::array<uint32_t, 3> sorted_key(const std::array<uint32_t, 3>& v, bool& even) {
+  std::array<uint32_t, 3> s = v;
+  int swaps = 0;
+  if (s[0] > s[1]) std::swap(s[0], s[1]), ++swaps;
+  if (s[1] > s[2]) std::swap(s[1], s[2]), ++swaps;
+  if (s[0] > s[1]) std::swap(s[0], s[1]), ++swaps;
+  even = swaps % 2 == 0;
+  return s;
+}
+
+}  // namespace
+
+std::vector<ArrangementFace> merge_faces(const Soup& soup, const std::vector<CorefinedFace>& faces) {
+  struct Item {
+    std::array<uint32_t, 3> key;
+    bool even;
+    uint32_t face;
+  };
+  std::vector<Item> items(faces.size());
+  for (uint32_t i = 0; i < faces.size(); ++i) {
+    bool even;
+    items[i].key = sorted_key(faces[i].v, even);
+    items[i].even = even;
+    items[i].face = i;
+  }
+  tbb::parallel_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    return a.key < b.key || (a.key == b.key && a.face < b.face);
+  });
+  std::vector<ArrangementFace> out;
+  for (size_t i = 0; i < items.size();) {
+    size_t j = i;
+    const CorefinedFace& first = faces[items[i].face];
+    ArrangementFace merged{first.v, first.parent, {}, 0, false};
+    for (; j < items.size() && items[j].key == items[i].key; ++j) {
+      int sign = items[j].even == items[i].even ? 1 : -1;
+      merged.jump.add(WindingVector::unit(soup.triangles[faces[items[j].face].parent].operand, sign));
+    }
+    if (!merged.jump.is_zero()) out.push_back(std::move(merged));
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace csgeval::arrangement

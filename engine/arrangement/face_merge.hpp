@@ -1,0 +1,15 @@
+// Identical co-refined faces (from duplicated or overlapping coplanar input) become one face
+// whose winding jump sums theirs, signed by orientation (Lévy 2.2.3, Zhou 5.1). Faces whose
+// jumps cancel bound nothing and are dropped.
+#pragma once
+
+#include <vector>
+
+#include "engine/arrangement/arrangement.hpp"
+#include "engine/arrangement/corefine.hpp"
+
+namespace csgeval::arrangement {
+
+std::vector<ArrangementFace> merge_faces(const Soup& soup, const std::vector<CorefinedFace>& faces);
+
+}  // namespace csgeval::arrangement

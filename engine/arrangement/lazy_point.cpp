@@ -1,0 +1,38 @@
+#include "engine/arrangement/lazy_point.hpp"
+
+namespace csgeval::arrangement {
+
+using kernel::Sign;
+
+Sign orient2d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis) {
+  if (a.is_input() && b.is_input() && c.is_input()) return kernel::orient2d(a.input(), b.input(), c.input(), axis);
+  Sign s = kernel::orient2d(a.box(), b.box(), c.box(), axis);
+  if (s != Sign::Zero) return s;
+  return kernel::orient2d(a.exact(), b.exact(), c.exact(), axis);
+}
+
+Sign orient3d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const LazyPoint& d) {
+  if (a.is_input() && b.is_input() && c.is_input() && d.is_input())
+    return kernel::orient3d(a.input(), b.input(), c.input(), d.input());
+  Sign s = kernel::orient3d(a.box(), b.box(), c.box(), d.box());
+  if (s != Sign::Zero) return s;
+  return kernel::orient3d(a.exact(), b.exact(), c.exact(), d.exact());
+}
+
+Sign incircle(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const LazyPoint& d, int axis) {
+  Sign s = kernel::incircle(a.box(), b.box(), c.box(), d.box(), axis);
+  if (s != Sign::Zero) return s;
+  return kernel::incircle(a.exact(), b.exact(), c.exact(), d.exact(), axis);
+}
+
+Sign lexicographic_compare(const LazyPoint& a, const LazyPoint& b) {
+  if (a.key() == b.key()) return Sign::Zero;
+  for (int k = 0; k < 3; ++k) {
+    std::optional<Sign> s = kernel::compare_coordinate(a.box(), b.box(), k);
+    if (!s) s = kernel::compare_coordinate(a.exact(), b.exact(), k);
+    if (*s != Sign::Zero) return *s;
+  }
+  return Sign::Zero;
+}
+
+}  // namespace csgeval::arrangement

@@ -1,0 +1,41 @@
+// A point of the arrangement as predicates see it: its recipe, an interval enclosure, and
+// exact coordinates computed only when a filter cannot decide. Predicates on lazy points:
+// exact double arithmetic when every point is an input vertex, else interval filter, then GMP.
+// A lazy point is not shared between threads while its exact value may still be computed.
+#pragma once
+
+#include <memory>
+
+#include "engine/arrangement/point_key.hpp"
+#include "kernel/predicates.hpp"
+
+namespace csgeval::arrangement {
+
+class LazyPoint {
+ public:
+  LazyPoint(const PointKey& key, const Soup& soup)
+      : key_(key), soup_(&soup), box_(interval_of(key, soup)) {}
+
+  const PointKey& key() const { return key_; }
+  bool is_input() const { return key_.kind == PointKind::Vertex; }
+  Vec3 input() const { return soup_->point(key_.id[0]); }  // precondition: is_input()
+  const kernel::IntervalPoint3& box() const { return box_; }
+  const kernel::ExactPoint3& exact() const {
+    if (!exact_) exact_ = std::make_unique<kernel::ExactPoint3>(exact_of(key_, *soup_));
+    return *exact_;
+  }
+
+ private:
+  PointKey key_;
+  const Soup* soup_;
+  kernel::IntervalPoint3 box_;
+  mutable std::unique_ptr<kernel::ExactPoint3> exact_;
+};
+
+kernel::Sign orient2d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis);
+kernel::Sign orient3d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const LazyPoint& d);
+// Not perturbed: Zero when the four points are co-circular.
+kernel::Sign incircle(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const LazyPoint& d, int axis);
+kernel::Sign lexicographic_compare(const LazyPoint& a, const LazyPoint& b);
+
+}  // namespace csgeval::arrangement

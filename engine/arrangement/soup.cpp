@@ -1,0 +1,52 @@
+#include "engine/arrangement/soup.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "kernel/predicates.hpp"
+
+namespace csgeval::arrangement {
+
+namespace {
+
+// -0.0 and 0.0 are the same point.
+Vec3 canonical(Vec3 p) { return {p.x + 0.0, p.y + 0.0, p.z + 0.0}; }
+
+bool collinear(Vec3 a, Vec3 b, Vec3 c) {
+  using kernel::Sign;
+  return kernel::orient2d(a, b, c, 0) == Sign::Zero && kernel::orient2d(a, b, c, 1) == Sign::Zero &&
+         kernel::orient2d(a, b, c, 2) == Sign::Zero;
+}
+
+}  // namespace
+
+Soup make_soup(std::span<const TriangleMesh> operands) {
+  Soup soup;
+  soup.operand_count = uint32_t(operands.size());
+  // All vertices, sorted and made unique; remember where each operand's vertices went.
+  std::vector<Vec3> all;
+  for (const TriangleMesh& m : operands)
+    for (Vec3 p : m.vertices) all.push_back(canonical(p));
+  std::vector<uint32_t> order(all.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return all[a] < all[b]; });
+  std::vector<uint32_t> global(all.size());
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (i == 0 || all[order[i]] != all[order[i - 1]]) soup.vertices.push_back(all[order[i]]);
+    global[order[i]] = uint32_t(soup.vertices.size() - 1);
+  }
+  size_t base = 0;
+  for (uint32_t op = 0; op < operands.size(); ++op) {
+    const TriangleMesh& m = operands[op];
+    for (const Triangle& t : m.triangles) {
+      std::array<uint32_t, 3> v{global[base + t[0]], global[base + t[1]], global[base + t[2]]};
+      if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;
+      if (collinear(soup.vertices[v[0]], soup.vertices[v[1]], soup.vertices[v[2]])) continue;
+      soup.triangles.push_back({v, op});
+    }
+    base += m.vertices.size();
+  }
+  return soup;
+}
+
+}  // namespace csgeval::arrangement

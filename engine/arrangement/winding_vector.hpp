@@ -1,0 +1,63 @@
+// A sparse integer vector indexed by operand: a cell's winding numbers, or the jump of the
+// winding numbers across a face (Zhou et al. 2016, 3.1: w_i per operand i). Entries sorted by
+// operand, no zeros, so that equal vectors compare equal.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace csgeval::arrangement {
+
+class WindingVector {
+ public:
+  using Entry = std::pair<uint32_t, int32_t>;  // (operand, value)
+
+  WindingVector() = default;
+  static WindingVector unit(uint32_t operand, int32_t value) {
+    WindingVector w;
+    if (value != 0) w.entries_.push_back({operand, value});
+    return w;
+  }
+
+  int32_t operator[](uint32_t operand) const {
+    for (const Entry& e : entries_)
+      if (e.first == operand) return e.second;
+    return 0;
+  }
+  bool is_zero() const { return entries_.empty(); }
+  const std::vector<Entry>& entries() const { return entries_; }
+
+  // *this + scale * other
+  void add(const WindingVector& other, int32_t scale = 1) {
+    std::vector<Entry> out;
+    out.reserve(entries_.size() + other.entries_.size());
+    size_t i = 0, j = 0;
+    while (i < entries_.size() || j < other.entries_.size()) {
+      if (j == other.entries_.size() || (i < entries_.size() && entries_[i].first < other.entries_[j].first)) {
+        out.push_back(entries_[i++]);
+      } else if (i == entries_.size() || other.entries_[j].first < entries_[i].first) {
+        out.push_back({other.entries_[j].first, scale * other.entries_[j].second});
+        ++j;
+      } else {
+        int32_t v = entries_[i].second + scale * other.entries_[j].second;
+        if (v != 0) out.push_back({entries_[i].first, v});
+        ++i;
+        ++j;
+      }
+    }
+    entries_ = std::move(out);
+  }
+  WindingVector negated() const {
+    WindingVector w = *this;
+    for (Entry& e : w.entries_) e.second = -e.second;
+    return w;
+  }
+
+  friend bool operator==(const WindingVector&, const WindingVector&) = default;
+
+ private:
+  std::vector<Entry> entries_;
+};
+
+}  // namespace csgeval::arrangement

@@ -1,0 +1,22 @@
+#include "engine/extract/extract.hpp"
+
+namespace csgeval::extract {
+
+std::vector<std::array<uint32_t, 3>> extract_boundary(const arrangement::Arrangement& arr, const InsideFunction& inside) {
+  std::vector<char> cell_inside(arr.cells.size());
+  for (size_t c = 0; c < arr.cells.size(); ++c) cell_inside[c] = inside(arr.cells[c].winding) ? 1 : 0;
+  std::vector<std::array<uint32_t, 3>> out;
+  for (const arrangement::Patch& p : arr.patches) {
+    bool back = cell_inside[p.back_cell], front = cell_inside[p.front_cell];
+    if (back == front) continue;
+    for (uint32_t f : p.faces) {
+      const arrangement::ArrangementFace& face = arr.faces[f];
+      // Patch orientation keeps the inside behind when the back cell is inside.
+      bool keep = back != face.flipped;
+      out.push_back(keep ? face.v : std::array<uint32_t, 3>{face.v[0], face.v[2], face.v[1]});
+    }
+  }
+  return out;
+}
+
+}  // namespace csgeval::extract
