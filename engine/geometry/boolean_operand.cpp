@@ -1,6 +1,7 @@
 // The path of a PolySet into a CGAL boolean in OpenSCAD 2021.01
 // (cgalutils.cc createNefPolyhedronFromPolySet, cgalutils-polyhedron.cc CGAL_Build_PolySet).
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "engine/geometry/grid.hpp"
@@ -18,6 +19,21 @@ class MeshBuilder {
     if (inserted) mesh_.vertices.push_back(p);
     return it->second;
   }
+  // CGAL's Polyhedron_incremental_builder_3::test_facet: a face that would reuse a directed edge
+  // is left out (silently, in OpenSCAD); the others are accepted and their edges taken.
+  bool accept_face(std::span<const Vec3> face) {
+    std::vector<uint32_t> idx;
+    for (const Vec3& p : face) {
+      const uint32_t i = vertex(p);
+      if (idx.empty() || idx.back() != i) idx.push_back(i);
+    }
+    if (idx.size() > 1 && idx.front() == idx.back()) idx.pop_back();
+    if (idx.size() < 3) return false;
+    for (size_t k = 0; k < idx.size(); ++k)
+      if (edges_.count({idx[k], idx[(k + 1) % idx.size()]})) return false;
+    for (size_t k = 0; k < idx.size(); ++k) edges_.insert({idx[k], idx[(k + 1) % idx.size()]});
+    return true;
+  }
   void triangle(uint32_t a, uint32_t b, uint32_t c) {
     if (a != b && b != c && a != c) mesh_.triangles.push_back({a, b, c});
   }
@@ -26,6 +42,7 @@ class MeshBuilder {
  private:
   TriangleMesh mesh_;
   std::map<Vec3, uint32_t> index_;
+  std::set<std::pair<uint32_t, uint32_t>> edges_;
 };
 
 // Why CGAL's Polyhedron builder + is_closed() would refuse the mesh: an edge used twice in one
@@ -84,10 +101,15 @@ BooleanOperand to_boolean_operand(const PolySet& ps, bool snap_to_grid) {
   bool planar = true;
   for (size_t i = 0; i < psq.polygon_count() && planar; ++i) planar = is_exactly_planar(psq.polygon(i));
   MeshBuilder b;
+  size_t skipped = 0;
   if (planar) {
     std::vector<std::array<uint32_t, 3>> tris;
     for (size_t i = 0; i < psq.polygon_count(); ++i) {
       auto f = psq.polygon(i);
+      if (!b.accept_face(f)) {
+        ++skipped;
+        continue;
+      }
       tris.clear();
       triangulate_polygon(f, tris);
       for (const auto& t : tris) b.triangle(b.vertex(f[t[0]]), b.vertex(f[t[1]]), b.vertex(f[t[2]]));
@@ -101,12 +123,17 @@ BooleanOperand to_boolean_operand(const PolySet& ps, bool snap_to_grid) {
       // The builder visits each polygon's vertices in reverse order.
       if (snap_to_grid)
         for (int k = 2; k >= 0; --k) grid.align(v[k]);
+      if (!b.accept_face(std::span<const Vec3>(v, 3))) {
+        ++skipped;
+        continue;
+      }
       b.triangle(b.vertex(v[0]), b.vertex(v[1]), b.vertex(v[2]));
     }
   }
   out.mesh = b.take();
   out.note = closedness_problem(out.mesh);
   out.openscad_drops = !out.note.empty();
+  if (skipped) out.note += (out.note.empty() ? "" : "; ") + std::to_string(skipped) + " face(s) left out as CGAL's builder does (an edge used twice)";
   return out;
 }
 
