@@ -1,5 +1,6 @@
 # csgeval_parser: `.csg` text <-> Ast. Spirit X3 is confined to grammar.cpp.
 add_library(csgeval_parser STATIC
+  ast_compare.cpp
   blanks.cpp
   grammar.cpp
   identifier.cpp

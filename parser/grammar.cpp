@@ -31,23 +31,18 @@ ParseState& state_of(const Context& ctx) {
   return x3::get<state_tag>(ctx);
 }
 
-// Skips blanks and comments; throws for an unterminated comment.
-void skip(const char*& p, const char* end) {
-  if (skip_blanks(p, end) == BlankScan::kUnterminatedComment)
-    throw SyntaxError(end, "expected '*/'", p, "comment");
-}
-
 // ---- Primitives -------------------------------------------------------------------------------
 
 // The skipper.
 struct blanks_parser : x3::parser<blanks_parser> {
   using attribute_type = x3::unused_type;
-  static bool const has_attribute = false;
 
   template <class It, class Context, class RContext, class Attribute>
   bool parse(It& first, It const& last, Context const&, RContext&, Attribute&) const {
+    // X3 asks before every token, and mostly there is nothing to skip: answer that inline.
+    if (first == last || !(is_blank(*first) || *first == '/')) return false;
     const char* p = first;
-    skip(p, last);
+    skip_blanks_or_throw(p, last);
     bool moved = p != first;
     first = p;
     return moved;
@@ -97,6 +92,7 @@ struct identifier_parser : x3::parser<identifier_parser> {
 
 // `word` at `p`, not followed by an identifier character.
 bool match_keyword(const char*& p, const char* end, std::string_view word) {
+  if (p == end || *p != word[0]) return false;  // the usual answer, without a memcmp call
   if (std::size_t(end - p) < word.size() || std::string_view(p, word.size()) != word) return false;
   const char* after = p + word.size();
   if (after != end && is_identifier_char(*after)) return false;
@@ -106,7 +102,6 @@ bool match_keyword(const char*& p, const char* end, std::string_view word) {
 
 struct keyword_parser : x3::parser<keyword_parser> {
   using attribute_type = x3::unused_type;
-  static bool const has_attribute = false;
   std::string_view word;
 
   template <class It, class Context, class RContext, class Attribute>
@@ -130,7 +125,7 @@ struct signed_number_parser : x3::parser<signed_number_parser> {
       negative ^= *p == '-';
       has_sign = true;
       ++p;
-      skip(p, last);
+      skip_blanks_or_throw(p, last);
     }
     double value;
     if (scan_number(p, last, value)) {
@@ -299,7 +294,8 @@ auto const value_def = signed_number[set_number]
 // `[]`, `[,,]`, `[a, b, ...,]`, `[a : end]`, `[a : step : end]`: as parser.y's `primary`. A
 // separator is one or more commas; trailing commas are allowed, leading ones only when empty.
 auto const vector_def = (open_bracket[open_vector] > vector_content)[take_vector];
-auto const element = here[mark_element] >> value[push_element];
+// Numbers, by far the most common element, go straight into the vector.
+auto const element = here[mark_element] >> (signed_number[push_number_element] | value[push_element]);
 auto const list_tail = *(+x3::lit(',') > list_element) > close_list;
 auto const range_tail = x3::lit(':')[start_range] > range_number > range_after_end;
 auto const vector_content_def = (+x3::lit(',') > close_bracket)
@@ -316,7 +312,7 @@ auto const close_bracket_def = x3::lit(']')[close_vector];
 // not followed by '=' is read again as a value (`inf`, `true`).
 auto const argument_def =
     here[start_argument] >>
-    ((argument_identifier[name_argument] >> x3::lit('=') > named_value)
+    (((argument_identifier[name_argument] >> x3::lit('=')) > named_value)
      | value[push_positional_argument]);
 auto const named_value_def = value[push_named_argument];
 auto const arguments_def = x3::lit(')') | (argument > *(+x3::lit(',') > argument) > close_arguments);
@@ -339,8 +335,8 @@ SyntaxError to_syntax_error(const x3::expectation_failure<const char*>& e, const
                             const ParseState& s) {
   const char* where = e.where();
   skip_blanks(where, end);  // point at the offending token, not at the blanks before it
-  SyntaxError error(where, "expected " + e.which());
-  std::string_view which = e.which();
+  std::string which = e.which();  // a copy: which() returns by value
+  SyntaxError error(where, "expected " + which);
   if (s.vector_depth > 0 && (which == kCloseList || which == kCloseRangeMiddle || which == kCloseBracket)) {
     error.opener = s.open_vectors[s.vector_depth - 1].opener;
     error.opened = "vector";
@@ -349,6 +345,11 @@ SyntaxError to_syntax_error(const x3::expectation_failure<const char*>& e, const
 }
 
 }  // namespace
+
+void skip_blanks_or_throw(const char*& p, const char* end) {
+  if (skip_blanks(p, end) == BlankScan::kUnterminatedComment)
+    throw SyntaxError(end, "expected '*/'", p, "comment");
+}
 
 bool starts_call(char c) {
   return is_identifier_char(c) || c == '$' || c == '!' || c == '#' || c == '%' || c == '*';

@@ -8,6 +8,9 @@
 
 namespace csgeval::parser {
 
+// Skips blanks and comments (blanks.hpp); throws SyntaxError for a comment that never ends.
+void skip_blanks_or_throw(const char*& p, const char* end);
+
 // True when a call can start with this byte (a modifier or an identifier character).
 bool starts_call(char c);
 

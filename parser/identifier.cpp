@@ -8,6 +8,7 @@ namespace csgeval::parser {
 namespace {
 
 bool is_keyword(std::string_view word, NameUse use) {
+  if (word.size() < 2 || word.size() > 8) return false;  // the lengths of the keywords below
   static constexpr std::array<std::string_view, 7> kAlways = {
       "module", "function", "if", "else", "true", "false", "undef"};
   static constexpr std::array<std::string_view, 5> kNotModuleNames = {

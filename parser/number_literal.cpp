@@ -1,5 +1,6 @@
 #include "parser/number_literal.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -21,7 +22,7 @@ const char* skip_digits(const char* p, const char* end) {
 // above 308, underflow below -323, so its sign suffices. Saturating arithmetic keeps absurdly long
 // tokens (a megabyte of digits, an exponent of 10^30) exact enough for that sign.
 double out_of_range_value(const char* first, const char* last) {
-  constexpr int64_t kCap = int64_t{1} << 60;
+  constexpr int64_t kCap = int64_t{1} << 59;  // kCap * 10 + 9 and 2 * kCap fit in int64_t
   auto saturate = [&](int64_t v) { return v > kCap ? kCap : v < -kCap ? -kCap : v; };
   int64_t magnitude = 0;  // position of the first significant digit relative to the point
   bool seen_significant = false, after_point = false;
@@ -41,10 +42,57 @@ double out_of_range_value(const char* first, const char* last) {
     ++p;
     bool negative = *p == '-';
     if (*p == '-' || *p == '+') ++p;
-    for (; p != last; ++p) exponent = saturate(exponent * 10 + (*p - '0'));
+    for (; p != last; ++p) exponent = std::min(kCap, exponent * 10 + (*p - '0'));
     if (negative) exponent = -exponent;
   }
   return saturate(magnitude + exponent) > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+}
+
+// Clinger's fast path: with at most 15 significant digits the digits are an exact double m, and
+// 10^k is exact for k <= 22, so m * 10^k and m / 10^k, each rounded once, are correctly rounded,
+// which is what strtod returns. Most numbers OpenSCAD writes ("0", "750", "0.866025") qualify.
+bool fast_value(const char* first, const char* last, double& value) {
+  static constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                            1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  uint64_t mantissa = 0;
+  int digits = 0, scale = 0;  // value = mantissa * 10^scale
+  bool after_point = false;
+  const char* p = first;
+  for (; p != last && *p != 'e' && *p != 'E'; ++p) {
+    if (*p == '.') {
+      after_point = true;
+      continue;
+    }
+    if (digits == 0 && *p == '0') {
+      if (after_point) --scale;
+      continue;
+    }
+    if (++digits > 15) return false;
+    mantissa = mantissa * 10 + uint64_t(*p - '0');
+    if (after_point) --scale;
+  }
+  if (p != last) {
+    ++p;
+    bool negative = *p == '-';
+    if (*p == '-' || *p == '+') ++p;
+    int exponent = 0;
+    for (; p != last; ++p) {
+      if (exponent > 1000) return false;
+      exponent = exponent * 10 + (*p - '0');
+    }
+    scale += negative ? -exponent : exponent;
+  }
+  if (mantissa == 0) {
+    value = 0;
+  } else if (scale >= 0 && scale <= 22) {
+    value = double(mantissa) * kPowersOfTen[scale];
+  } else if (scale < 0 && scale >= -22) {
+    value = double(mantissa) / kPowersOfTen[-scale];
+  } else {
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -65,6 +113,10 @@ bool scan_number(const char*& pos, const char* end, double& value) {
     if (q != end && (*q == '+' || *q == '-')) ++q;
     const char* exponent_end = skip_digits(q, end);
     if (exponent_end != q) p = exponent_end;  // "1e" is the number 1 followed by "e"
+  }
+  if (fast_value(pos, p, value)) {
+    pos = p;
+    return true;
   }
   auto [last, error] = std::from_chars(pos, p, value, std::chars_format::general);
   if (error == std::errc::result_out_of_range) {

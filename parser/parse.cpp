@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "parser/blanks.hpp"
 #include "parser/grammar.hpp"
 #include "parser/identifier.hpp"
 #include "parser/parse.hpp"
@@ -35,7 +34,7 @@ class StatementReader {
 
   std::vector<Node> read() {
     while (true) {
-      skip();
+      skip_blanks_or_throw(pos_, end_);
       if (pos_ == end_) {
         if (!open_.empty()) throw unclosed();
         return std::move(roots_);
@@ -62,11 +61,6 @@ class StatementReader {
   Locator& locator() { return state_.locator; }
 
  private:
-  void skip() {
-    if (skip_blanks(pos_, end_) == BlankScan::kUnterminatedComment)
-      throw SyntaxError(end_, "expected '*/'", pos_, "comment");
-  }
-
   void read_call() {
     Node node;
     const char* start = pos_;

@@ -1,5 +1,6 @@
 csgeval_add_gtest(parser_test
   SOURCES
+    ast_compare_test.cpp
     blanks_test.cpp
     corpus_test.cpp
     errors_test.cpp

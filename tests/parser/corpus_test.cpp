@@ -70,7 +70,7 @@ TEST(Corpus, RoundTripThroughToCsg) {
     Ast ast = parse(original, "model.csg");
     std::string written = to_csg(ast);
     Ast again = parse(written, "model.csg");
-    ASSERT_EQ(without_locations(again), without_locations(ast));
+    ASSERT_TRUE(equal_ignoring_locations(again, ast));
     ASSERT_EQ(to_csg(again), written);  // canonical: writing is a fixed point
     expect_locations_point_into(written, again);
     // Both write OpenSCAD's layout; only numbers OpenSCAD rounds to 6 digits may be spelled

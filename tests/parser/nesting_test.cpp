@@ -25,7 +25,7 @@ TEST(Nesting, StatementsAtTheLimitAreRead) {
   EXPECT_EQ(depth(ast), n + 1);
   std::string written = to_csg(ast);
   EXPECT_EQ(written.size(), text.size() + n * n);  // plus a tab per level on every line
-  EXPECT_EQ(without_locations(parse_text(written)), without_locations(ast));
+  EXPECT_TRUE(equal_ignoring_locations(parse_text(written), ast));
 }
 
 TEST(Nesting, HundredThousandBlocksAreRefused) {

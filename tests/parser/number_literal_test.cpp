@@ -86,6 +86,9 @@ TEST(NumberLiteral, OverflowIsInfinityAndUnderflowIsZero) {
   EXPECT_EQ(read("1.7976931348623159e308"), inf);
   EXPECT_EQ(read("1" + std::string(400, '0')), inf);
   EXPECT_EQ(read("0.0001e999999999999999999999999"), inf);
+  EXPECT_EQ(read("9e" + std::string(100, '9')), inf);  // exponents beyond any integer type
+  EXPECT_EQ(read("9e-" + std::string(100, '9')), 0);
+  EXPECT_EQ(read(std::string(500, '9') + "e" + std::string(100, '9')), inf);
   EXPECT_EQ(read("1e-400"), 0);
   EXPECT_EQ(read("2.4e-324"), 0);
   EXPECT_EQ(read("0." + std::string(400, '0') + "1"), 0);

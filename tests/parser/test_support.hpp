@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "parser/ast_compare.hpp"
 #include "parser/diagnostics.hpp"
 #include "parser/parse.hpp"
 
@@ -27,25 +28,6 @@ inline SourceLocation at(uint32_t line, uint32_t column) { return {line, column}
 
 inline Value number(double d) { return Value(d); }
 inline Value vec(std::initializer_list<Value> elements) { return Value(Value::Vector(elements)); }
-
-// The same tree with every location cleared, to compare texts that differ only in layout.
-inline void clear_locations(std::vector<Node>& nodes) {
-  std::vector<std::vector<Node>*> todo{&nodes};
-  while (!todo.empty()) {
-    std::vector<Node>* v = todo.back();
-    todo.pop_back();
-    for (Node& n : *v) {
-      n.location = {};
-      for (Argument& a : n.arguments) a.location = {};
-      todo.push_back(&n.children);
-    }
-  }
-}
-
-inline Ast without_locations(Ast ast) {
-  clear_locations(ast.roots);
-  return ast;
-}
 
 // Every node's location points at its name in `text`, every argument's at its name or value.
 inline void expect_locations_point_into(const std::string& text, const Ast& ast) {

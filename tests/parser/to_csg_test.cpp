@@ -48,7 +48,8 @@ TEST(ToCsg, RoundTripsBuiltTrees) {
   Node& child = root.children.emplace_back();
   child.name = "for";
   Ast back = parse(to_csg(ast), "built.csg");
-  EXPECT_EQ(without_locations(back), ast);
+  EXPECT_TRUE(equal_ignoring_locations(back, ast));
+  EXPECT_NE(back, ast);  // the locations differ
 }
 
 TEST(ToCsg, RefusesWhatNoTextExpresses) {
