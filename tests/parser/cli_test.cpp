@@ -50,6 +50,16 @@ class Cli : public ::testing::Test {
     return r;
   }
 
+  // `input -o out.stl` fails with exit status 1 and "csgeval: <message>", and writes nothing.
+  void expect_failure(const std::string& input, const std::string& message) {
+    SCOPED_TRACE(input);
+    Outcome r = run(input + " -o out.stl");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err, "csgeval: " + message + "\n");
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(fs::exists(dir_ / "out.stl"));
+  }
+
   fs::path dir_;
 };
 
@@ -83,50 +93,32 @@ TEST_F(Cli, BadUsage) {
 
 TEST_F(Cli, ParseErrorExitsOneWithTheMessageAndWritesNothing) {
   file("bad.csg", "group() {\n\tcube(size = [1, 2);\n}\n");
-  Outcome r = run("bad.csg -o out.stl");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "csgeval: bad.csg:2:19: expected ',' or ']' to close the vector opened at 2:14, found ')'\n");
-  EXPECT_EQ(r.out, "");
-  EXPECT_FALSE(fs::exists(dir_ / "out.stl"));
+  expect_failure("bad.csg", "bad.csg:2:19: expected ',' or ']' to close the vector opened at 2:14, found ')'");
 }
 
 TEST_F(Cli, BinaryInput) {
   file("bin.csg", std::string("\x7F" "ELF\x02\x01\x01\0\0\0", 10));
-  Outcome r = run("bin.csg -o out.stl");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "csgeval: bin.csg:1:8: expected text, found a NUL byte (a binary file?)\n");
-  EXPECT_FALSE(fs::exists(dir_ / "out.stl"));
+  expect_failure("bin.csg", "bin.csg:1:8: expected text, found a NUL byte (a binary file?)");
 }
 
 TEST_F(Cli, UnreadableInput) {
-  Outcome r = run("missing.csg -o out.stl");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "csgeval: missing.csg: cannot read the file: No such file or directory\n");
-  EXPECT_FALSE(fs::exists(dir_ / "out.stl"));
+  expect_failure("missing.csg", "missing.csg: cannot read the file: No such file or directory");
 }
 
 TEST_F(Cli, EmptyTopLevel) {
   // An empty file is a valid, empty program (OpenSCAD: "Current top level object is empty.").
   file("empty.csg", "");
+  expect_failure("empty.csg", "empty.csg: the top level object is empty");
   file("groups.csg", "group() { group(); %cube(); *sphere(); }\n");
-  for (std::string name : {"empty.csg", "groups.csg"}) {
-    Outcome r = run(name + " -o out.stl");
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err, "csgeval: " + name + ": the top level object is empty\n");
-    EXPECT_FALSE(fs::exists(dir_ / "out.stl"));
-  }
+  expect_failure("groups.csg", "groups.csg: the top level object is empty");
 }
 
 TEST_F(Cli, EvaluationIsNotSupportedYet) {
   file("m.csg", "group() {\n\t%cube();\n\tmultmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) {\n"
                 "\t\tsphere(r = 1);\n\t}\n}\n");
-  Outcome r = run("m.csg -o out.stl");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "csgeval: not supported yet: sphere at m.csg:4:3\n");
-  EXPECT_FALSE(fs::exists(dir_ / "out.stl"));
-
+  expect_failure("m.csg", "not supported yet: sphere at m.csg:4:3");
   file("root.csg", "cube();\ngroup() { !cylinder(); }\n");
-  EXPECT_EQ(run("root.csg -o out.stl").err, "csgeval: not supported yet: cylinder at root.csg:2:12\n");
+  expect_failure("root.csg", "not supported yet: cylinder at root.csg:2:12");
 }
 
 TEST_F(Cli, DumpAst) {

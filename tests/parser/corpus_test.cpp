@@ -1,5 +1,6 @@
 // The ThingiCSG corpus: every file parses, and survives parse -> to_csg -> parse unchanged.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,9 +13,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The corpus folder: CSGEVAL_CORPUS_DIR from the environment, else the one configured in CMake.
+fs::path corpus_dir() {
+  const char* from_environment = std::getenv("CSGEVAL_CORPUS_DIR");
+  return from_environment ? from_environment : CSGEVAL_CORPUS_DIR;
+}
+
 std::vector<fs::path> corpus_files() {
   std::vector<fs::path> files;
-  fs::path root = CSGEVAL_CORPUS_DIR;
+  fs::path root = corpus_dir();
   std::error_code error;
   if (!fs::is_directory(root, error)) return files;
   for (const auto& entry : fs::recursive_directory_iterator(root))
@@ -43,9 +50,17 @@ std::size_t statement_depth(const std::vector<Node>& nodes) {
   return deepest;
 }
 
-TEST(Corpus, EveryFileParses) {
-  std::vector<fs::path> files = corpus_files();
-  if (files.empty()) GTEST_SKIP() << "no corpus at " << CSGEVAL_CORPUS_DIR;
+// Skips (reported as skipped, not passed) when the corpus is absent.
+class Corpus : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    files = corpus_files();
+    if (files.empty()) GTEST_SKIP() << "no corpus at " << corpus_dir();
+  }
+  std::vector<fs::path> files;
+};
+
+TEST_F(Corpus, EveryFileParses) {
   std::size_t deepest = 0;
   for (const fs::path& path : files) {
     SCOPED_TRACE(path.string());
@@ -60,9 +75,7 @@ TEST(Corpus, EveryFileParses) {
   EXPECT_LE(deepest, kMaxStatementDepth);
 }
 
-TEST(Corpus, RoundTripThroughToCsg) {
-  std::vector<fs::path> files = corpus_files();
-  if (files.empty()) GTEST_SKIP() << "no corpus at " << CSGEVAL_CORPUS_DIR;
+TEST_F(Corpus, RoundTripThroughToCsg) {
   std::size_t identical_to_openscad = 0;
   for (const fs::path& path : files) {
     SCOPED_TRACE(path.string());

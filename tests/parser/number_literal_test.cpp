@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "parser/number_literal.hpp"
 
@@ -39,25 +40,19 @@ void expect_as_openscad(const std::string& token) {
 }
 
 TEST(NumberLiteral, TokenShapesOfTheLexer) {
-  std::size_t n;
-  EXPECT_EQ(read("12", &n), 12);
-  EXPECT_EQ(n, 2u);
-  EXPECT_EQ(read("1.", &n), 1);
-  EXPECT_EQ(n, 2u);
-  EXPECT_EQ(read(".25", &n), 0.25);
-  EXPECT_EQ(n, 3u);
-  EXPECT_EQ(read("1.5e3x", &n), 1500);
-  EXPECT_EQ(n, 5u);
-  EXPECT_EQ(read("2E-2", &n), 0.02);
-  EXPECT_EQ(n, 4u);
-  EXPECT_EQ(read("1e+06", &n), 1e6);
-  EXPECT_EQ(n, 5u);
-  EXPECT_EQ(read("1e", &n), 1);  // "1" then the word "e"
-  EXPECT_EQ(n, 1u);
-  EXPECT_EQ(read("3e+", &n), 3);
-  EXPECT_EQ(n, 1u);
-  EXPECT_EQ(read("1.2.3", &n), 1.2);
-  EXPECT_EQ(n, 3u);
+  struct Case {
+    std::string text;
+    double value;
+    std::size_t length;  // of the token at the start of `text`
+  };
+  for (const Case& c : std::vector<Case>{{"12", 12, 2}, {"1.", 1, 2}, {".25", 0.25, 3}, {"1.5e3x", 1500, 5},
+                                         {"2E-2", 0.02, 4}, {"1e+06", 1e6, 5},
+                                         {"1e", 1, 1},  // "1" then the word "e"
+                                         {"3e+", 3, 1}, {"1.2.3", 1.2, 3}}) {
+    std::size_t length;
+    EXPECT_EQ(read(c.text, &length), c.value) << c.text;
+    EXPECT_EQ(length, c.length) << c.text;
+  }
 }
 
 TEST(NumberLiteral, NotNumbers) {
