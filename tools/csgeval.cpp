@@ -29,7 +29,9 @@ constexpr const char* kHelp =
     "  -o, --output FILE  write the result to FILE\n"
     "  --dump-ast         print the parsed tree as canonical .csg text on stdout\n"
     "  --help             print this help and exit\n"
-    "  --version          print the version and exit\n";
+    "  --version          print the version and exit\n"
+    "\n"
+    "exit status: 0 success, 1 error (the message is on stderr), 2 bad usage\n";
 
 struct CommandLine {
   bool help = false;
