@@ -4,6 +4,7 @@ target_sources(csgeval_engine PRIVATE
   lazy_point.cpp
   box_intersection.cpp
   triangle_intersection.cpp
+  planar_oracle.cpp
   triangle_remesh.cpp
   corefine.cpp
   face_merge.cpp

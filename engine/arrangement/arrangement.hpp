@@ -74,6 +74,9 @@ struct Arrangement {
   std::vector<Cell> cells;
   uint32_t component_count = 0;
   ArrangementStats stats;
+
+  // Distinct regions of space: each component's unbounded cell is a cell of what surrounds it.
+  size_t region_count() const { return component_count == 0 ? 1 : cells.size() - component_count + 1; }
 };
 
 // Builds the arrangement of the operands (each a PWN triangle mesh). Throws NotClosedError.

@@ -13,6 +13,7 @@
 #include <array>
 #include <deque>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "kernel/sign.hpp"
@@ -107,14 +108,37 @@ class ConstrainedDelaunay {
         edge = o == Sign::Positive ? index_of(u, l) : index_of(u, r);
       }
       if (restarted) continue;
-      force_edge(a, target, crossed);
-      auto [et, ei] = find_edge(a, target);
-      set_constraint(et, ei, cid);
+      force_edge(a, target, crossed, cid);
       a = target;
     }
   }
 
   const std::vector<Tri>& triangles() const { return tris_; }
+
+  // Checks the combinatorial invariants (for tests and debugging); returns "" when valid.
+  std::string validate() const {
+    for (size_t t = 0; t < tris_.size(); ++t) {
+      const Tri& T = tris_[t];
+      if (g_.orient2d(T.v[0], T.v[1], T.v[2]) != Sign::Positive) return "triangle " + std::to_string(t) + " not CCW";
+      for (int i = 0; i < 3; ++i) {
+        int u = T.n[i];
+        if (u == kNone) continue;
+        const Tri& U = tris_[u];
+        int j = index_of_neighbor(u, int(t));
+        if (U.n[j] != int(t)) return "neighbour link not symmetric at " + std::to_string(t);
+        int a = T.v[(i + 1) % 3], b = T.v[(i + 2) % 3];
+        if (U.v[(j + 1) % 3] != b || U.v[(j + 2) % 3] != a) return "neighbour edge mismatch at " + std::to_string(t);
+        if ((T.c[i] == kNone) != (U.c[j] == kNone)) return "constraint flag not symmetric at " + std::to_string(t);
+      }
+    }
+    for (size_t v = 0; v < vertex_tri_.size(); ++v) {
+      int t = vertex_tri_[v];
+      if (t == kNone) continue;
+      const Tri& T = tris_[t];
+      if (T.v[0] != int(v) && T.v[1] != int(v) && T.v[2] != int(v)) return "stale vertex triangle for " + std::to_string(v);
+    }
+    return "";
+  }
 
  private:
   G& g_;
@@ -339,9 +363,9 @@ class ConstrainedDelaunay {
     return sp != Sign::Zero && sq != Sign::Zero && sp != sq;
   }
 
-  // Sloan's edge forcing: flip the crossed edges away until a c is an edge, then make the
-  // flipped edges Delaunay again.
-  void force_edge(int a, int c, const std::vector<std::pair<int, int>>& crossed_edges) {
+  // Sloan's edge forcing: flip the crossed edges away until a c is an edge, constrain it (so
+  // that nothing flips it back), then make the flipped edges Delaunay again.
+  void force_edge(int a, int c, const std::vector<std::pair<int, int>>& crossed_edges, int cid) {
     std::deque<std::pair<int, int>> queue(crossed_edges.begin(), crossed_edges.end());
     std::vector<std::pair<int, int>> fresh;
     size_t stall = 0;
@@ -365,6 +389,8 @@ class ConstrainedDelaunay {
       else
         fresh.push_back({p, q});
     }
+    auto [et, ei] = find_edge(a, c);
+    set_constraint(et, ei, cid);
     std::vector<std::pair<int, int>> stack;
     for (auto [p, q] : fresh) {
       if ((p == a && q == c) || (p == c && q == a)) continue;

@@ -26,7 +26,7 @@ Sign incircle(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const 
 }
 
 Sign lexicographic_compare(const LazyPoint& a, const LazyPoint& b) {
-  if (a.key() == b.key()) return Sign::Zero;
+  if (a.in_soup() && b.in_soup() && a.key() == b.key()) return Sign::Zero;
   for (int k = 0; k < 3; ++k) {
     std::optional<Sign> s = kernel::compare_coordinate(a.box(), b.box(), k);
     if (!s) s = kernel::compare_coordinate(a.exact(), b.exact(), k);

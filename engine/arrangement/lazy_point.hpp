@@ -15,19 +15,25 @@ class LazyPoint {
  public:
   LazyPoint(const PointKey& key, const Soup& soup)
       : key_(key), soup_(&soup), box_(interval_of(key, soup)) {}
+  // An auxiliary point that is not in the soup (e.g. a bounding triangle's corner).
+  explicit LazyPoint(Vec3 free_point)
+      : key_(vertex_key(~0u)), soup_(nullptr), free_(free_point), box_(kernel::interval_point(free_point)) {}
 
   const PointKey& key() const { return key_; }
+  bool in_soup() const { return soup_ != nullptr; }
   bool is_input() const { return key_.kind == PointKind::Vertex; }
-  Vec3 input() const { return soup_->point(key_.id[0]); }  // precondition: is_input()
+  Vec3 input() const { return soup_ ? soup_->point(key_.id[0]) : free_; }  // precondition: is_input()
   const kernel::IntervalPoint3& box() const { return box_; }
   const kernel::ExactPoint3& exact() const {
-    if (!exact_) exact_ = std::make_unique<kernel::ExactPoint3>(exact_of(key_, *soup_));
+    if (!exact_)
+      exact_ = std::make_unique<kernel::ExactPoint3>(soup_ ? exact_of(key_, *soup_) : kernel::exact_point(free_));
     return *exact_;
   }
 
  private:
   PointKey key_;
   const Soup* soup_;
+  Vec3 free_;
   kernel::IntervalPoint3 box_;
   mutable std::unique_ptr<kernel::ExactPoint3> exact_;
 };

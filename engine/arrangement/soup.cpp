@@ -38,11 +38,12 @@ Soup make_soup(std::span<const TriangleMesh> operands) {
   size_t base = 0;
   for (uint32_t op = 0; op < operands.size(); ++op) {
     const TriangleMesh& m = operands[op];
-    for (const Triangle& t : m.triangles) {
+    for (uint32_t ti = 0; ti < m.triangles.size(); ++ti) {
+      const Triangle& t = m.triangles[ti];
       std::array<uint32_t, 3> v{global[base + t[0]], global[base + t[1]], global[base + t[2]]};
       if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;
       if (collinear(soup.vertices[v[0]], soup.vertices[v[1]], soup.vertices[v[2]])) continue;
-      soup.triangles.push_back({v, op});
+      soup.triangles.push_back({v, op, ti});
     }
     base += m.vertices.size();
   }

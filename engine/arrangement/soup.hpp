@@ -15,6 +15,7 @@ namespace csgeval::arrangement {
 struct SoupTriangle {
   std::array<uint32_t, 3> v;  // counter-clockwise seen from outside its operand
   uint32_t operand;
+  uint32_t source;            // index of the triangle in its operand's mesh
 };
 
 struct Soup {

@@ -4,7 +4,7 @@
 #include <unordered_map>
 
 #include "engine/arrangement/cdt.hpp"
-#include "engine/arrangement/lazy_point.hpp"
+#include "engine/arrangement/planar_oracle.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 
 namespace csgeval::arrangement {
@@ -13,51 +13,19 @@ using kernel::Sign;
 
 namespace {
 
-// The CDT's oracle for one triangle: its points as lazy points in the triangle's dominant
-// projection, mirrored when the triangle is clockwise there so that it is counter-clockwise.
-class TriangleGeometry {
+// The CDT's oracle for one input triangle: its plane's predicates, and the construction of
+// the point where two constraints cross.
+class TriangleGeometry : public PlanarOracle {
  public:
-  TriangleGeometry(const Soup& soup, uint32_t triangle) : soup_(soup), triangle_(triangle) {
-    Vec3 a = soup.corner(triangle, 0), b = soup.corner(triangle, 1), c = soup.corner(triangle, 2);
-    axis_ = dominant_axis(a, b, c);
-    mirror_ = projected_orientation(a, b, c, axis_) > 0 ? Sign::Positive : Sign::Negative;
-  }
+  TriangleGeometry(const Soup& soup, uint32_t triangle)
+      : PlanarOracle(axis_of(soup, triangle), mirror_of(soup, triangle)), soup_(soup), triangle_(triangle) {}
 
-  int add_point(const PointKey& key) {
-    points_.emplace_back(key, soup_);
-    return int(points_.size()) - 1;
-  }
+  int add_point(const PointKey& key) { return add(LazyPoint(key, soup_)); }
   int add_constraint(Support s) {
     supports_.push_back(s);
     return int(supports_.size()) - 1;
   }
-  const PointKey& key(int p) const { return points_[p].key(); }
-
-  Sign orient2d(int a, int b, int c) const {
-    return mirror_ * arrangement::orient2d(points_[a], points_[b], points_[c], axis_);
-  }
-
-  // Delaunay with Simulation of Simplicity (Lévy 2.4): each point's lifted coordinate is
-  // raised by eps^rank, rank = position in the global lexicographic order of points. When the
-  // exact test is zero, the first nonzero coefficient, in increasing rank, decides; the
-  // coefficient of row r of det[(u, v, u^2+v^2, 1)] is (-1)^r orient2d(the other three rows).
-  Sign incircle(int a, int b, int c, int d) const {
-    Sign s = arrangement::incircle(points_[a], points_[b], points_[c], points_[d], axis_);
-    if (s != Sign::Zero) return mirror_ * s;
-    int rows[4] = {a, b, c, d};
-    int order[4] = {0, 1, 2, 3};
-    std::sort(order, order + 4, [&](int x, int y) {
-      return lexicographic_compare(points_[rows[x]], points_[rows[y]]) == Sign::Negative;
-    });
-    for (int r : order) {
-      int others[3], n = 0;
-      for (int i = 0; i < 4; ++i)
-        if (i != r) others[n++] = rows[i];
-      Sign m = orient2d(others[0], others[1], others[2]);
-      if (m != Sign::Zero) return r % 2 == 0 ? m : -m;
-    }
-    throw CdtError("incircle of four collinear points");
-  }
+  const PointKey& key(int p) const { return point(p).key(); }
 
   // Where constraints c1 and c2 cross: the intersection of their supports with this
   // triangle's plane, constructed from input data only.
@@ -72,16 +40,21 @@ class TriangleGeometry {
     else if (s.kind == K::Plane && t.kind == K::Line)
       key = edge_plane_key(t.a, t.b, s.a);
     else
-      key = coplanar_edges_key(s.a, s.b, t.a, t.b, axis_);
+      key = coplanar_edges_key(s.a, s.b, t.a, t.b, axis());
     return add_point(key);
   }
 
  private:
+  static int axis_of(const Soup& soup, uint32_t t) {
+    return dominant_axis(soup.corner(t, 0), soup.corner(t, 1), soup.corner(t, 2));
+  }
+  static Sign mirror_of(const Soup& soup, uint32_t t) {
+    return projected_orientation(soup.corner(t, 0), soup.corner(t, 1), soup.corner(t, 2), axis_of(soup, t)) > 0
+               ? Sign::Positive
+               : Sign::Negative;
+  }
   const Soup& soup_;
   uint32_t triangle_;
-  int axis_;
-  Sign mirror_;
-  std::vector<LazyPoint> points_;
   std::vector<Support> supports_;
 };
 

@@ -1,1 +1,1 @@
-target_sources(csgeval_engine PRIVATE extract.cpp)
+target_sources(csgeval_engine PRIVATE extract.cpp coplanar_merge.cpp)

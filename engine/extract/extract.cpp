@@ -2,7 +2,8 @@
 
 namespace csgeval::extract {
 
-std::vector<std::array<uint32_t, 3>> extract_boundary(const arrangement::Arrangement& arr, const InsideFunction& inside) {
+std::vector<std::array<uint32_t, 3>> extract_boundary(const arrangement::Arrangement& arr, const InsideFunction& inside,
+                                                      std::vector<uint32_t>* faces) {
   std::vector<char> cell_inside(arr.cells.size());
   for (size_t c = 0; c < arr.cells.size(); ++c) cell_inside[c] = inside(arr.cells[c].winding) ? 1 : 0;
   std::vector<std::array<uint32_t, 3>> out;
@@ -14,6 +15,7 @@ std::vector<std::array<uint32_t, 3>> extract_boundary(const arrangement::Arrange
       // Patch orientation keeps the inside behind when the back cell is inside.
       bool keep = back != face.flipped;
       out.push_back(keep ? face.v : std::array<uint32_t, 3>{face.v[0], face.v[2], face.v[1]});
+      if (faces) faces->push_back(f);
     }
   }
   return out;

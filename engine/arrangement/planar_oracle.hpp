@@ -1,0 +1,48 @@
+// The predicates a planar CDT needs, on points of one plane seen in its dominant projection
+// and mirrored so that the plane's reference orientation is counter-clockwise.
+#pragma once
+
+#include <deque>
+#include <vector>
+
+#include "engine/arrangement/lazy_point.hpp"
+
+namespace csgeval::arrangement {
+
+class PlanarOracle {
+ public:
+  using Sign = kernel::Sign;
+
+  PlanarOracle(int axis, Sign mirror) : axis_(axis), mirror_(mirror) {}
+
+  int axis() const { return axis_; }
+  // Adds a point owned elsewhere (it must outlive the oracle) or owned here.
+  int add(const LazyPoint* p) {
+    points_.push_back(p);
+    return int(points_.size()) - 1;
+  }
+  int add(LazyPoint p) {
+    owned_.push_back(std::move(p));
+    return add(&owned_.back());
+  }
+  const LazyPoint& point(int i) const { return *points_[i]; }
+  size_t size() const { return points_.size(); }
+
+  Sign orient2d(int a, int b, int c) const {
+    return mirror_ * arrangement::orient2d(*points_[a], *points_[b], *points_[c], axis_);
+  }
+
+  // Delaunay with Simulation of Simplicity (Lévy 2.4): each point's lifted coordinate is
+  // raised by eps^rank, rank = position in the lexicographic order of points. When the exact
+  // test is zero, the first nonzero coefficient, in increasing rank, decides; the coefficient
+  // of row r of det[(u, v, u^2+v^2, 1)] is (-1)^r orient2d(the other three rows). Never Zero.
+  Sign incircle(int a, int b, int c, int d) const;
+
+ private:
+  int axis_;
+  Sign mirror_;
+  std::vector<const LazyPoint*> points_;
+  std::deque<LazyPoint> owned_;
+};
+
+}  // namespace csgeval::arrangement

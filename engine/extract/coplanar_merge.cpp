@@ -1,0 +1,180 @@
+#include "engine/extract/coplanar_merge.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "engine/arrangement/cdt.hpp"
+#include "engine/arrangement/planar_oracle.hpp"
+#include "engine/arrangement/triangle_intersection.hpp"
+#include "kernel/predicates.hpp"
+
+namespace csgeval::extract {
+
+using arrangement::LazyPoint;
+using arrangement::PlanarOracle;
+using kernel::Sign;
+
+namespace {
+
+using Tri = std::array<uint32_t, 3>;
+
+uint64_t edge_key(uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; }
+
+// The CDT oracle for a region: boundary vertices and a bounding triangle; constraints never cross.
+struct RegionOracle : PlanarOracle {
+  using PlanarOracle::PlanarOracle;
+  int crossing(int, int) { throw arrangement::CdtError("region boundary edges cross"); }
+};
+
+bool same_plane(const arrangement::Soup& soup, uint32_t p, uint32_t q) {
+  if (p == q) return true;
+  for (int k = 0; k < 3; ++k)
+    if (kernel::orient3d(soup.corner(p, 0), soup.corner(p, 1), soup.corner(p, 2), soup.corner(q, k)) != Sign::Zero)
+      return false;
+  return true;
+}
+
+// Re-triangulates one region; returns false when it cannot (then it is kept as it is).
+bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& region, uint32_t parent,
+                   std::vector<Tri>& out) {
+  // Directed boundary edges: those whose reverse is not in the region.
+  std::unordered_map<uint64_t, int> directed;
+  for (const Tri& t : region)
+    for (int k = 0; k < 3; ++k) ++directed[edge_key(t[k], t[(k + 1) % 3])];
+  std::vector<std::pair<uint32_t, uint32_t>> boundary;
+  std::map<uint32_t, int> on_boundary;
+  for (const Tri& t : region)
+    for (int k = 0; k < 3; ++k) {
+      uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (directed.count(edge_key(b, a))) continue;
+      boundary.push_back({a, b});
+      on_boundary[a] = on_boundary[b] = 0;
+    }
+  bool interior = false;
+  for (const Tri& t : region)
+    for (uint32_t v : t) interior |= !on_boundary.count(v);
+  if (!interior) return false;
+
+  const arrangement::Soup& soup = *arr.soup;
+  Vec3 a = soup.corner(parent, 0), b = soup.corner(parent, 1), c = soup.corner(parent, 2);
+  int axis = arrangement::dominant_axis(a, b, c);
+  // Region triangles follow the output orientation; mirror so they are counter-clockwise.
+  const Tri& t0 = region.front();
+  Sign s = arrangement::orient2d(arr.vertices[t0[0]], arr.vertices[t0[1]], arr.vertices[t0[2]], axis);
+  RegionOracle oracle(axis, s);
+  // A bounding triangle around the region's projection.
+  int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (auto& [vertex, unused] : on_boundary) {
+    const auto& box = arr.vertices[vertex].box();
+    lo[0] = std::min(lo[0], box.c[u].lo);
+    hi[0] = std::max(hi[0], box.c[u].hi);
+    lo[1] = std::min(lo[1], box.c[v].lo);
+    hi[1] = std::max(hi[1], box.c[v].hi);
+  }
+  double span = std::ldexp(1.0, std::ilogb(std::max({hi[0] - lo[0], hi[1] - lo[1], 1.0})) + 4);
+  double cu = std::floor(lo[0]), cv = std::floor(lo[1]);
+  auto corner = [&](double du, double dv) {
+    Vec3 p{};
+    p[u] = cu + du;
+    p[v] = cv + dv;
+    return LazyPoint(p);
+  };
+  int s0 = oracle.add(corner(-span, -span)), s1 = oracle.add(corner(4 * span, -span)), s2 = oracle.add(corner(-span, 4 * span));
+  // Counter-clockwise in the mirrored frame.
+  if (oracle.orient2d(s0, s1, s2) != Sign::Positive) std::swap(s1, s2);
+  using Cdt = arrangement::ConstrainedDelaunay<RegionOracle>;
+  Cdt cdt(oracle, s0, s1, s2, Cdt::kNone, Cdt::kNone, Cdt::kNone);
+  std::map<uint32_t, int> local;
+  std::vector<uint32_t> global(3, ~0u);
+  for (auto& [vertex, unused] : on_boundary) {
+    int p = oracle.add(&arr.vertices[vertex]);
+    global.push_back(vertex);
+    int got = cdt.insert_point(p);
+    if (got != p) return false;  // two boundary vertices coincide: impossible, keep the region
+    local[vertex] = p;
+  }
+  for (auto [x, y] : boundary) cdt.insert_constraint(local[x], local[y], 0);
+
+  // Inside: left of a directed boundary edge; spread across unconstrained edges.
+  const auto& tris = cdt.triangles();
+  std::vector<int> inside(tris.size(), -1);
+  std::vector<int> stack;
+  for (size_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      if (tris[i].c[k] == Cdt::kNone) continue;
+      uint32_t x = global[tris[i].v[(k + 1) % 3]], y = global[tris[i].v[(k + 2) % 3]];
+      int verdict = directed.count(edge_key(x, y)) && !directed.count(edge_key(y, x)) ? 1 : 0;
+      if (inside[i] == -1) {
+        inside[i] = verdict;
+        stack.push_back(int(i));
+      } else if (inside[i] != verdict && verdict == 1) {
+        inside[i] = 1;
+      }
+    }
+  while (!stack.empty()) {
+    int i = stack.back();
+    stack.pop_back();
+    for (int k = 0; k < 3; ++k) {
+      int n = tris[i].n[k];
+      if (n == Cdt::kNone || tris[i].c[k] != Cdt::kNone || inside[n] != -1) continue;
+      inside[n] = inside[i];
+      stack.push_back(n);
+    }
+  }
+  std::vector<Tri> result;
+  for (size_t i = 0; i < tris.size(); ++i) {
+    if (inside[i] != 1) continue;
+    Tri t;
+    for (int k = 0; k < 3; ++k) {
+      if (tris[i].v[k] < 3) return false;  // touches the bounding triangle: not a closed region
+      t[k] = global[tris[i].v[k]];
+    }
+    result.push_back(t);
+  }
+  if (result.empty()) return false;
+  out.insert(out.end(), result.begin(), result.end());
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangement& arr, const std::vector<Tri>& triangles,
+                                                    const std::vector<uint32_t>& faces) {
+  // Directed edge -> triangles, to find the neighbour across each edge.
+  std::unordered_map<uint64_t, std::vector<uint32_t>> by_edge;
+  for (uint32_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) by_edge[edge_key(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(t);
+  auto parent = [&](uint32_t t) { return arr.faces[faces[t]].parent; };
+  std::vector<char> seen(triangles.size(), 0);
+  std::vector<Tri> out;
+  for (uint32_t seed = 0; seed < triangles.size(); ++seed) {
+    if (seen[seed]) continue;
+    std::vector<uint32_t> region{seed}, stack{seed};
+    seen[seed] = 1;
+    while (!stack.empty()) {
+      uint32_t t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        auto it = by_edge.find(edge_key(b, a));
+        // Only across manifold edges of the output.
+        if (it == by_edge.end() || it->second.size() != 1 || by_edge[edge_key(a, b)].size() != 1) continue;
+        uint32_t n = it->second[0];
+        if (seen[n] || !same_plane(*arr.soup, parent(seed), parent(n))) continue;
+        seen[n] = 1;
+        region.push_back(n);
+        stack.push_back(n);
+      }
+    }
+    std::vector<Tri> tris;
+    for (uint32_t t : region) tris.push_back(triangles[t]);
+    bool merged = tris.size() > 1 && retriangulate(arr, tris, parent(seed), out);
+    if (!merged) out.insert(out.end(), tris.begin(), tris.end());
+  }
+  return out;
+}
+
+}  // namespace csgeval::extract

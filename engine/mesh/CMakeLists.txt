@@ -1,0 +1,1 @@
+target_sources(csgeval_engine PRIVATE mesh_checks.cpp)

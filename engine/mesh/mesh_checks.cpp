@@ -1,0 +1,106 @@
+#include "engine/mesh/mesh_checks.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "kernel/predicates.hpp"
+
+namespace csgeval {
+
+namespace {
+
+// Vertex index -> index of the first vertex with the same coordinates.
+std::vector<uint32_t> merged_vertices(const TriangleMesh& m) {
+  std::vector<uint32_t> order(m.vertices.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return m.vertices[a] < m.vertices[b] || (m.vertices[a] == m.vertices[b] && a < b);
+  });
+  std::vector<uint32_t> rep(m.vertices.size());
+  for (size_t i = 0; i < order.size(); ++i)
+    rep[order[i]] = (i > 0 && m.vertices[order[i]] == m.vertices[order[i - 1]]) ? rep[order[i - 1]] : order[i];
+  return rep;
+}
+
+}  // namespace
+
+bool is_closed(const TriangleMesh& mesh) {
+  std::map<std::pair<uint32_t, uint32_t>, long> balance;
+  for (const Triangle& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (a < b)
+        ++balance[{a, b}];
+      else
+        --balance[{b, a}];
+    }
+  for (const auto& [edge, n] : balance)
+    if (n != 0) return false;
+  return true;
+}
+
+size_t count_degenerate_triangles(const TriangleMesh& mesh) {
+  size_t n = 0;
+  for (const Triangle& t : mesh.triangles) {
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
+      ++n;
+      continue;
+    }
+    Vec3 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
+    bool flat = true;
+    for (int axis = 0; axis < 3; ++axis) flat &= kernel::orient2d(a, b, c, axis) == kernel::Sign::Zero;
+    n += flat;
+  }
+  return n;
+}
+
+size_t count_components(const TriangleMesh& mesh) {
+  std::vector<uint32_t> rep = merged_vertices(mesh);
+  std::vector<uint32_t> parent(mesh.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const Triangle& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) {
+      uint32_t a = find(rep[t[0]]), b = find(rep[t[k]]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::set<uint32_t> roots;
+  for (const Triangle& t : mesh.triangles) roots.insert(find(rep[t[0]]));
+  return roots.size();
+}
+
+long euler_characteristic(const TriangleMesh& mesh) {
+  std::vector<uint32_t> rep = merged_vertices(mesh);
+  std::set<uint32_t> vertices;
+  std::set<std::pair<uint32_t, uint32_t>> edges;
+  for (const Triangle& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      uint32_t a = rep[t[k]], b = rep[t[(k + 1) % 3]];
+      vertices.insert(a);
+      edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  return long(vertices.size()) - long(edges.size()) + long(mesh.triangles.size());
+}
+
+double signed_volume(const TriangleMesh& mesh) {
+  double v = 0;
+  for (const Triangle& t : mesh.triangles)
+    v += dot(mesh.vertices[t[0]], cross(mesh.vertices[t[1]], mesh.vertices[t[2]]));
+  return v / 6;
+}
+
+double surface_area(const TriangleMesh& mesh) {
+  double a = 0;
+  for (const Triangle& t : mesh.triangles)
+    a += norm(cross(mesh.vertices[t[1]] - mesh.vertices[t[0]], mesh.vertices[t[2]] - mesh.vertices[t[0]]));
+  return a / 2;
+}
+
+}  // namespace csgeval

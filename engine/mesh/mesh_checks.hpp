@@ -1,0 +1,24 @@
+// Exact structural checks of a triangle mesh: what "a valid solid" means for csgeval's output
+// (closed, consistently oriented, no degenerate triangles; self-intersections are checked in
+// engine/round) and the topology figures results are compared by.
+#pragma once
+
+#include <cstddef>
+
+#include "engine/mesh/triangle_mesh.hpp"
+
+namespace csgeval {
+
+// Every edge is used as often in one direction as in the other (vertices compared by index).
+bool is_closed(const TriangleMesh& mesh);
+// Triangles with repeated vertex indices or exactly collinear corners.
+size_t count_degenerate_triangles(const TriangleMesh& mesh);
+// Connected components through shared vertices (equal coordinates count as shared).
+size_t count_components(const TriangleMesh& mesh);
+// V - E + F after merging vertices with equal coordinates.
+long euler_characteristic(const TriangleMesh& mesh);
+// Signed volume and area in double precision.
+double signed_volume(const TriangleMesh& mesh);
+double surface_area(const TriangleMesh& mesh);
+
+}  // namespace csgeval

@@ -1,0 +1,1 @@
+target_sources(csgeval_engine PRIVATE round.cpp self_intersections.cpp)

@@ -1,0 +1,155 @@
+#include "engine/round/round.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "engine/extract/extract.hpp"
+#include "engine/mesh/mesh_checks.hpp"
+#include "engine/round/self_intersections.hpp"
+#include "kernel/predicates.hpp"
+
+namespace csgeval::round {
+
+using kernel::Sign;
+
+namespace {
+
+bool collinear(Vec3 a, Vec3 b, Vec3 c) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (kernel::orient2d(a, b, c, axis) != Sign::Zero) return false;
+  return true;
+}
+
+// For collinear distinct a, b, c: is c strictly between a and b?
+bool between(Vec3 a, Vec3 b, Vec3 c) {
+  for (int k = 0; k < 3; ++k)
+    if (a[k] != b[k]) return (a[k] < c[k] && c[k] < b[k]) || (b[k] < c[k] && c[k] < a[k]);
+  return false;
+}
+
+// Merges equal coordinates and drops triangles with a repeated vertex.
+void merge_equal_vertices(TriangleMesh& m, RoundStats& stats) {
+  std::map<Vec3, uint32_t> index;
+  std::vector<Vec3> vertices;
+  std::vector<uint32_t> remap(m.vertices.size());
+  for (uint32_t v = 0; v < m.vertices.size(); ++v) {
+    Vec3 p{m.vertices[v].x + 0.0, m.vertices[v].y + 0.0, m.vertices[v].z + 0.0};
+    auto [it, fresh] = index.emplace(p, uint32_t(vertices.size()));
+    if (fresh) vertices.push_back(p);
+    remap[v] = it->second;
+  }
+  stats.merged_vertices += m.vertices.size() - vertices.size();
+  std::vector<Triangle> tris;
+  for (Triangle t : m.triangles) {
+    for (uint32_t& v : t) v = remap[v];
+    if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0]) tris.push_back(t);
+  }
+  m.vertices = std::move(vertices);
+  m.triangles = std::move(tris);
+}
+
+// Flat triangles (a, b, c) with c inside edge a b: split the neighbour across b a at c, which
+// is the flip of a b. Keeps the mesh closed.
+void flip_flat_triangles(TriangleMesh& m, RoundStats& stats) {
+  for (int round = 0; round < 64; ++round) {
+    std::multimap<std::pair<uint32_t, uint32_t>, uint32_t> by_edge;
+    for (uint32_t t = 0; t < m.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) by_edge.insert({{m.triangles[t][k], m.triangles[t][(k + 1) % 3]}, t});
+    std::vector<char> dead(m.triangles.size(), 0);
+    std::vector<Triangle> added;
+    bool changed = false;
+    for (uint32_t t = 0; t < m.triangles.size(); ++t) {
+      if (dead[t]) continue;
+      Triangle tri = m.triangles[t];
+      Vec3 p[3] = {m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]};
+      if (!collinear(p[0], p[1], p[2])) continue;
+      // Rotate so that the middle vertex is last: tri = (a, b, c), c between a and b.
+      int mid = between(p[1], p[2], p[0]) ? 0 : between(p[2], p[0], p[1]) ? 1 : 2;
+      uint32_t a = tri[(mid + 1) % 3], b = tri[(mid + 2) % 3], c = tri[mid];
+      auto range = by_edge.equal_range({b, a});
+      uint32_t twin = ~0u;
+      for (auto it = range.first; it != range.second; ++it)
+        if (!dead[it->second] && it->second != t) twin = it->second;
+      if (twin == ~0u) continue;  // neighbour changed this round: next round
+      Triangle tw = m.triangles[twin];
+      int k = tw[0] == b ? 0 : tw[1] == b ? 1 : 2;  // tw = (b, a, d) after rotation
+      uint32_t d = tw[(k + 2) % 3];
+      dead[t] = dead[twin] = 1;
+      changed = true;
+      ++stats.flips;
+      if (d == c) continue;  // two flat triangles back to back: both go
+      added.push_back({b, c, d});
+      added.push_back({c, a, d});
+    }
+    if (!changed) return;
+    std::vector<Triangle> next;
+    for (uint32_t t = 0; t < m.triangles.size(); ++t)
+      if (!dead[t]) next.push_back(m.triangles[t]);
+    next.insert(next.end(), added.begin(), added.end());
+    m.triangles = std::move(next);
+  }
+}
+
+void clean(TriangleMesh& m, RoundStats& stats) {
+  merge_equal_vertices(m, stats);
+  flip_flat_triangles(m, stats);
+}
+
+// The exact self-union of a closed double mesh, rounded again.
+TriangleMesh self_union(const TriangleMesh& m, RoundStats& stats) {
+  arrangement::Arrangement arr = arrangement::build_arrangement(std::span<const TriangleMesh>(&m, 1));
+  auto tris = extract::extract_boundary(arr, [](const arrangement::WindingVector& w) { return w[0] > 0; });
+  return round_vertices(arr, tris, &stats);
+}
+
+}  // namespace
+
+TriangleMesh round_vertices(const arrangement::Arrangement& arr, const std::vector<std::array<uint32_t, 3>>& triangles,
+                            RoundStats* stats_out) {
+  RoundStats local;
+  RoundStats& stats = stats_out ? *stats_out : local;
+  TriangleMesh m;
+  std::unordered_map<uint32_t, uint32_t> index;
+  for (const auto& t : triangles) {
+    Triangle out;
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = index.emplace(t[k], uint32_t(m.vertices.size()));
+      if (fresh) {
+        const arrangement::LazyPoint& p = arr.vertices[t[k]];
+        m.vertices.push_back(p.is_input() ? p.input() : kernel::nearest_double(p.exact()));
+      }
+      out[k] = it->second;
+    }
+    m.triangles.push_back(out);
+  }
+  clean(m, stats);
+  return m;
+}
+
+TriangleMesh round_solid(const arrangement::Arrangement& arr, const std::vector<std::array<uint32_t, 3>>& triangles,
+                         RoundStats* stats_out) {
+  RoundStats local;
+  RoundStats& stats = stats_out ? *stats_out : local;
+  TriangleMesh m = round_vertices(arr, triangles, &stats);
+  for (int pass = 0; pass < 8; ++pass) {
+    auto crossing = find_self_intersections(m);
+    if (crossing.empty() && count_degenerate_triangles(m) == 0) return m;
+    ++stats.repair_passes;
+    if (pass > 0) {
+      // Coarser coordinates for the vertices of crossing triangles (Zhou 6.1).
+      std::set<uint32_t> moved;
+      for (auto [a, b] : crossing)
+        for (uint32_t t : {a, b})
+          for (uint32_t v : m.triangles[t]) moved.insert(v);
+      for (uint32_t v : moved)
+        for (int k = 0; k < 3; ++k) m.vertices[v][k] = double(float(m.vertices[v][k]));
+      clean(m, stats);
+    }
+    m = self_union(m, stats);
+  }
+  throw RoundingError("could not round the exact result to a valid double-precision mesh");
+}
+
+}  // namespace csgeval::round
