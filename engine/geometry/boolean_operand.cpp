@@ -1,8 +1,10 @@
 // The path of a PolySet into a CGAL boolean in OpenSCAD 2021.01
 // (cgalutils.cc createNefPolyhedronFromPolySet, cgalutils-polyhedron.cc CGAL_Build_PolySet).
+#include <cstring>
 #include <map>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "engine/geometry/grid.hpp"
 #include "engine/geometry/operations.hpp"
@@ -10,6 +12,22 @@
 
 namespace csgeval::geometry {
 namespace {
+
+struct Vec3Hash {
+  size_t operator()(const Vec3& v) const {
+    auto bits = [](double d) {
+      uint64_t u;
+      std::memcpy(&u, &d, 8);
+      return d == 0 ? 0 : u;  // +0 and -0 are the same point
+    };
+    uint64_t h = bits(v.x) * 0x9E3779B97F4A7C15ull;
+    h ^= bits(v.y) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= bits(v.z) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+    return size_t(h);
+  }
+};
+
+uint64_t edge_key(uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; }
 
 // Indexed triangles with one vertex per distinct position.
 class MeshBuilder {
@@ -30,8 +48,8 @@ class MeshBuilder {
     if (idx.size() > 1 && idx.front() == idx.back()) idx.pop_back();
     if (idx.size() < 3) return false;
     for (size_t k = 0; k < idx.size(); ++k)
-      if (edges_.count({idx[k], idx[(k + 1) % idx.size()]})) return false;
-    for (size_t k = 0; k < idx.size(); ++k) edges_.insert({idx[k], idx[(k + 1) % idx.size()]});
+      if (edges_.count(edge_key(idx[k], idx[(k + 1) % idx.size()]))) return false;
+    for (size_t k = 0; k < idx.size(); ++k) edges_.insert(edge_key(idx[k], idx[(k + 1) % idx.size()]));
     return true;
   }
   void triangle(uint32_t a, uint32_t b, uint32_t c) {
@@ -41,19 +59,21 @@ class MeshBuilder {
 
  private:
   TriangleMesh mesh_;
-  std::map<Vec3, uint32_t> index_;
-  std::set<std::pair<uint32_t, uint32_t>> edges_;
+  std::unordered_map<Vec3, uint32_t, Vec3Hash> index_;
+  std::unordered_set<uint64_t> edges_;
 };
 
 // Why CGAL's Polyhedron builder + is_closed() would refuse the mesh: an edge used twice in one
 // direction, an edge without its opposite, or a vertex whose faces form more than one fan.
 std::string closedness_problem(const TriangleMesh& m) {
-  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  std::unordered_set<uint64_t> directed;
+  directed.reserve(m.triangles.size() * 3);
   for (const Triangle& t : m.triangles)
     for (int k = 0; k < 3; ++k)
-      if (++directed[{t[k], t[(k + 1) % 3]}] > 1) return "an edge is used twice in the same direction";
-  for (const auto& [e, n] : directed)
-    if (!directed.count({e.second, e.first})) return "The given mesh is not closed!";
+      if (!directed.insert(edge_key(t[k], t[(k + 1) % 3])).second) return "an edge is used twice in the same direction";
+  for (const Triangle& t : m.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (!directed.count(edge_key(t[(k + 1) % 3], t[k]))) return "The given mesh is not closed!";
   // Link of each vertex: in triangle (a, v, b) the link goes b -> a around v.
   std::vector<std::vector<std::pair<uint32_t, uint32_t>>> link(m.vertices.size());
   for (const Triangle& t : m.triangles)
@@ -80,12 +100,23 @@ BooleanOperand to_boolean_operand(const PolySet& ps, bool snap_to_grid) {
   if (ps.empty()) return out;
   PolySet psq = ps;
   if (snap_to_grid) quantize_vertices(psq);
-  // The convexity test runs on a tessellated copy (non-planar faces fool it otherwise).
-  const PolySet ps_tri = tessellate_faces(psq);
-  if (is_convex(ps_tri)) {
+  // The convexity test runs on a tessellated copy (non-planar faces fool it otherwise); a PolySet
+  // flagged convex skips the test, and needs the copy only if it were not.
+  PolySet ps_tri;
+  const bool flagged = psq.convex == Convexity::kConvex || psq.empty();
+  if (!flagged) ps_tri = tessellate_faces(psq);
+  if (flagged || is_convex(ps_tri)) {
     out.convex_hull = true;
     PolySet hull;
-    if (hull_3d(psq.points, hull)) {
+    // The hull of the distinct points (duplicates change neither the hull nor its Nef).
+    std::vector<Vec3> distinct;
+    {
+      std::unordered_set<Vec3, Vec3Hash> seen;
+      seen.reserve(psq.points.size());
+      for (const Vec3& p : psq.points)
+        if (seen.insert(p).second) distinct.push_back(p);
+    }
+    if (hull_3d(distinct, hull)) {
       MeshBuilder b;
       for (size_t i = 0; i < hull.polygon_count(); ++i) {
         auto f = hull.polygon(i);

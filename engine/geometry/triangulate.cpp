@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <list>
+#include <cstring>
 #include <map>
+#include <unordered_map>
 
 #include "engine/geometry/operations.hpp"
 
@@ -153,7 +155,16 @@ PolySet tessellate_faces(const PolySet& ps, int* degenerate) {
   out.convexity = ps.convexity;
   out.from_boolean = ps.from_boolean;
   // Reindexer<Vector3f>: one index per distinct float position.
-  std::map<std::array<float, 3>, uint32_t> index_of;
+  struct FloatHash {
+    size_t operator()(const std::array<float, 3>& f) const {
+      uint32_t u[3];
+      std::memcpy(u, f.data(), 12);
+      for (int k = 0; k < 3; ++k)
+        if (f[k] == 0) u[k] = 0;  // +0 and -0 are equal keys
+      return size_t((uint64_t(u[0]) * 0x9E3779B97F4A7C15ull) ^ (uint64_t(u[1]) * 0xC2B2AE3D27D4EB4Full) ^ u[2]);
+    }
+  };
+  std::unordered_map<std::array<float, 3>, uint32_t, FloatHash> index_of;
   std::vector<Vec3> verts;
   auto lookup = [&](const Vec3& p) {
     const std::array<float, 3> f{float(p.x), float(p.y), float(p.z)};
