@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #include "engine/arrangement/nesting.hpp"
 #include "engine/arrangement/radial_sort.hpp"
@@ -103,6 +104,27 @@ std::vector<uint32_t> outer_cells(const Arrangement& arr, uint32_t components) {
   return outer;
 }
 
+// A point of a component that lies on no other: an unshared vertex (an input vertex when
+// possible: cheaper predicates), else the centroid of a face (components touch only at
+// vertices, never inside a face).
+LocatedPoint probe_point(const Arrangement& arr, const std::vector<uint32_t>& faces, const std::vector<char>& shared) {
+  std::optional<uint32_t> best;
+  for (uint32_t f : faces)
+    for (uint32_t v : arr.faces[f].v) {
+      if (shared[v]) continue;
+      if (!best || (arr.vertices[v].is_input() && !arr.vertices[*best].is_input())) best = v;
+    }
+  if (best) return {arr.vertices[*best].box(), arr.vertices[*best].exact()};
+  const ArrangementFace& face = arr.faces[faces.front()];
+  const kernel::ExactPoint3 &a = arr.vertices[face.v[0]].exact(), &b = arr.vertices[face.v[1]].exact(),
+                            &c = arr.vertices[face.v[2]].exact();
+  // (a/wa + b/wb + c/wc) / 3 = (a wb wc + b wa wc + c wa wb) / (3 wa wb wc)
+  kernel::ExactPoint3 m;
+  for (int k = 0; k < 3; ++k) m.x[k] = a.x[k] * b.w * c.w + b.x[k] * a.w * c.w + c.x[k] * a.w * b.w;
+  m.w = kernel::BigFloat(3.0) * a.w * b.w * c.w;
+  return {kernel::interval_point(m), m};
+}
+
 }  // namespace
 
 void build_cells(Arrangement& arr, const EdgeFans& fans) {
@@ -184,29 +206,34 @@ void build_cells(Arrangement& arr, const EdgeFans& fans) {
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   };
   std::vector<Bounds> bounds(next_component);
-  std::vector<uint32_t> probe(next_component, ~0u);
+  // Vertices on faces of two components (they touch there) cannot locate either.
+  std::vector<uint32_t> vertex_component(arr.vertices.size(), ~0u);
+  std::vector<char> shared(arr.vertices.size(), 0);
   for (uint32_t comp = 0; comp < next_component; ++comp)
     for (uint32_t f : faces_of[comp])
       for (uint32_t v : arr.faces[f].v) {
+        if (vertex_component[v] != ~0u && vertex_component[v] != comp) shared[v] = 1;
+        vertex_component[v] = comp;
         const auto& box = arr.vertices[v].box();
         for (int k = 0; k < 3; ++k) {
           bounds[comp].lo[k] = std::min(bounds[comp].lo[k], box.c[k].lo);
           bounds[comp].hi[k] = std::max(bounds[comp].hi[k], box.c[k].hi);
         }
-        // Prefer an input vertex: its predicates are cheaper.
-        if (probe[comp] == ~0u || (arr.vertices[v].is_input() && !arr.vertices[probe[comp]].is_input()))
-          probe[comp] = v;
       }
   std::vector<WindingVector> offset(next_component);
   for (uint32_t c = 0; c < next_component; ++c) {
-    const auto& x = arr.vertices[probe[c]].box();
+    std::optional<LocatedPoint> probe;
     for (uint32_t d = 0; d < next_component; ++d) {
       if (d == c) continue;
+      bool overlap = true;
+      for (int k = 0; k < 3; ++k) overlap &= bounds[c].hi[k] >= bounds[d].lo[k] && bounds[c].lo[k] <= bounds[d].hi[k];
+      if (!overlap) continue;
+      if (!probe) probe = probe_point(arr, faces_of[c], shared);
       bool inside_box = true;
       for (int k = 0; k < 3; ++k)
-        inside_box &= x.c[k].hi >= bounds[d].lo[k] && x.c[k].lo <= bounds[d].hi[k];
+        inside_box &= probe->box.c[k].hi >= bounds[d].lo[k] && probe->box.c[k].lo <= bounds[d].hi[k];
       if (!inside_box) continue;
-      offset[c].add(winding_at(arr, probe[c], faces_of[d]));
+      offset[c].add(winding_at(arr, *probe, faces_of[d]));
     }
   }
   for (Cell& cell : arr.cells) cell.winding.add(offset[cell.component]);

@@ -4,6 +4,8 @@
 // A lazy point is not shared between threads while its exact value may still be computed.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "engine/arrangement/point_key.hpp"
@@ -13,8 +15,9 @@ namespace csgeval::arrangement {
 
 class LazyPoint {
  public:
-  LazyPoint(const PointKey& key, const Soup& soup)
-      : key_(key), soup_(&soup), box_(interval_of(key, soup)) {}
+  LazyPoint(const PointKey& key, const Soup& soup) : key_(key), soup_(&soup), box_(interval_of(key, soup)) {
+    if (!tight(box_)) box_ = kernel::interval_point(exact());  // near-degenerate construction
+  }
   // An auxiliary point that is not in the soup (e.g. a bounding triangle's corner).
   explicit LazyPoint(Vec3 free_point)
       : key_(vertex_key(~0u)), soup_(nullptr), free_(free_point), box_(kernel::interval_point(free_point)) {}
@@ -31,6 +34,15 @@ class LazyPoint {
   }
 
  private:
+  // A box the filters can use: finite and narrow relative to its position.
+  static bool tight(const kernel::IntervalPoint3& b) {
+    for (const kernel::Interval& c : b.c) {
+      if (!std::isfinite(c.lo) || !std::isfinite(c.hi)) return false;
+      double w = c.hi - c.lo, m = std::max(std::fabs(c.lo), std::fabs(c.hi));
+      if (!(w <= 0x1p-30 * m + 0x1p-900)) return false;
+    }
+    return true;
+  }
   PointKey key_;
   const Soup* soup_;
   Vec3 free_;

@@ -13,13 +13,9 @@ using kernel::Sign;
 
 namespace {
 
-// The far end of the ray: exact and as a box.
-struct Probe {
-  IntervalPoint3 box;
-  ExactPoint3 exact;
-};
+using Probe = LocatedPoint;
 
-// A point as orient3d below sees it: a lazy vertex or the probe.
+// A point as orient3d below sees it: a lazy vertex or an explicit point.
 struct View {
   const LazyPoint* lazy = nullptr;
   const Probe* probe = nullptr;
@@ -41,18 +37,16 @@ Vec3 direction(int attempt) {
 
 enum class Outcome { Counted, Degenerate };
 
-Outcome cast(const Arrangement& arr, uint32_t origin, const std::vector<uint32_t>& faces, Vec3 r, double length,
+Outcome cast(const Arrangement& arr, const Probe& x, const std::vector<uint32_t>& faces, Vec3 r, double length,
              WindingVector& result) {
-  const LazyPoint& x = arr.vertices[origin];
   Probe q;
-  for (int k = 0; k < 3; ++k) q.box.c[k] = x.box().c[k] + Interval(length) * Interval(r[k]);
-  const ExactPoint3& xe = x.exact();
-  q.exact = xe;
-  for (int k = 0; k < 3; ++k) q.exact.x[k] = xe.x[k] + kernel::BigFloat(length * r[k]) * xe.w;
-  View vx{&x, nullptr}, vq{nullptr, &q};
+  for (int k = 0; k < 3; ++k) q.box.c[k] = x.box.c[k] + Interval(length) * Interval(r[k]);
+  q.exact = x.exact;
+  for (int k = 0; k < 3; ++k) q.exact.x[k] = x.exact.x[k] + kernel::BigFloat(length * r[k]) * x.exact.w;
+  View vx{nullptr, &x}, vq{nullptr, &q};
   IntervalPoint3 span;
   for (int k = 0; k < 3; ++k)
-    span.c[k] = {std::min(x.box().c[k].lo, q.box.c[k].lo), std::max(x.box().c[k].hi, q.box.c[k].hi)};
+    span.c[k] = {std::min(x.box.c[k].lo, q.box.c[k].lo), std::max(x.box.c[k].hi, q.box.c[k].hi)};
   for (uint32_t f : faces) {
     const ArrangementFace& face = arr.faces[f];
     View v[3] = {{&arr.vertices[face.v[0]], nullptr}, {&arr.vertices[face.v[1]], nullptr},
@@ -82,16 +76,17 @@ Outcome cast(const Arrangement& arr, uint32_t origin, const std::vector<uint32_t
 
 }  // namespace
 
-WindingVector winding_at(const Arrangement& arr, uint32_t origin, const std::vector<uint32_t>& faces) {
+WindingVector winding_at(const Arrangement& arr, const LocatedPoint& origin, const std::vector<uint32_t>& faces) {
   // A length that takes the ray beyond every face.
   double extent = 1.0;
   for (uint32_t f : faces)
     for (uint32_t v : arr.faces[f].v)
       for (int k = 0; k < 3; ++k) {
         const Interval& c = arr.vertices[v].box().c[k];
-        const Interval& o = arr.vertices[origin].box().c[k];
+        const Interval& o = origin.box.c[k];
         extent = std::max({extent, std::fabs(c.hi - o.lo), std::fabs(o.hi - c.lo)});
       }
+  if (!std::isfinite(extent)) throw ArrangementError("point location with an unbounded box");
   double length = std::ldexp(1.0, std::ilogb(extent) + 3);
   for (int attempt = 0; attempt < 256; ++attempt) {
     WindingVector w;

@@ -9,7 +9,13 @@
 
 namespace csgeval::arrangement {
 
-// The winding numbers at vertex `origin` of the faces `faces` (none of which contains it).
-WindingVector winding_at(const Arrangement& arr, uint32_t origin, const std::vector<uint32_t>& faces);
+// A point to locate: a box around it and its exact coordinates.
+struct LocatedPoint {
+  kernel::IntervalPoint3 box;
+  kernel::ExactPoint3 exact;
+};
+
+// The winding numbers at `origin` of the faces `faces` (none of which contains it).
+WindingVector winding_at(const Arrangement& arr, const LocatedPoint& origin, const std::vector<uint32_t>& faces);
 
 }  // namespace csgeval::arrangement

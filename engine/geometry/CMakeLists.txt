@@ -35,3 +35,7 @@ target_sources(csgeval_engine PRIVATE
 )
 target_link_libraries(csgeval_engine PRIVATE CGAL::CGAL PkgConfig::PC_POLYCLIPPING
                                              PkgConfig::PC_GMPXX PkgConfig::PC_GMP Eigen3::Eigen)
+# lib3MF's pkg-config file asks for -lzip, whose development link is not installed (only
+# libzip.so.4); the shared library itself is all that is needed.
+target_include_directories(csgeval_engine PRIVATE ${PC_LIB3MF_INCLUDE_DIRS})
+target_link_libraries(csgeval_engine PRIVATE ${pkgcfg_lib_PC_LIB3MF_3MF})

@@ -102,15 +102,30 @@ std::string to_echo_string(const Value& v) {
     std::snprintf(buf, sizeof buf, "%g", d);
     return buf;
   }
-  if (v.is_string()) return "\"" + v.string() + "\"";
+  if (v.is_string()) {
+    std::string quoted(1, '"');
+    quoted += v.string();
+    quoted += '"';
+    return quoted;
+  }
   if (v.is_range()) {
     const auto& r = v.range();
-    return "[" + to_echo_string(Value(r.begin)) + " : " + to_echo_string(Value(r.step)) + " : " +
-           to_echo_string(Value(r.end)) + "]";
+    std::string out(1, '[');  // appended piecewise: GCC 12 warns -Wrestrict on "[" + s
+    out += to_echo_string(Value(r.begin));
+    out += " : ";
+    out += to_echo_string(Value(r.step));
+    out += " : ";
+    out += to_echo_string(Value(r.end));
+    out += ']';
+    return out;
   }
   std::string s = "[";
-  for (size_t i = 0; i < v.vector().size(); ++i) s += (i ? ", " : "") + to_echo_string(v.vector()[i]);
-  return s + "]";
+  for (size_t i = 0; i < v.vector().size(); ++i) {
+    if (i) s += ", ";
+    s += to_echo_string(v.vector()[i]);
+  }
+  s += ']';
+  return s;
 }
 
 bool get_vec2(const Value& v, double& x, double& y, bool finite_only) {

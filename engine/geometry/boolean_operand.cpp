@@ -107,6 +107,22 @@ BooleanOperand to_boolean_operand(const PolySet& ps, bool snap_to_grid) {
   if (!flagged) ps_tri = tessellate_faces(psq);
   if (flagged || is_convex(ps_tri)) {
     out.convex_hull = true;
+    // Fast path: the snapped mesh itself, made convex by diagonal flips (convexify_closed_mesh).
+    {
+      MeshBuilder b;
+      std::vector<std::array<uint32_t, 3>> tris;
+      for (size_t i = 0; i < psq.polygon_count(); ++i) {
+        auto f = psq.polygon(i);
+        tris.clear();
+        triangulate_polygon(f, tris);
+        for (const auto& t : tris) b.triangle(b.vertex(f[t[0]]), b.vertex(f[t[1]]), b.vertex(f[t[2]]));
+      }
+      TriangleMesh m = b.take();
+      if (convexify_closed_mesh(m)) {
+        out.mesh = std::move(m);
+        return out;
+      }
+    }
     PolySet hull;
     // The hull of the distinct points (duplicates change neither the hull nor its Nef).
     std::vector<Vec3> distinct;

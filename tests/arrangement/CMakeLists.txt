@@ -1,3 +1,11 @@
+add_library(csgeval_test_arrangement STATIC exact_result.cpp)
+target_link_libraries(csgeval_test_arrangement PUBLIC csgeval_engine csgeval_options)
+
 csgeval_add_gtest(arrangement_tests
-  SOURCES named_cases_test.cpp exact_result.cpp
-  LIBS csgeval_engine)
+  SOURCES named_cases_test.cpp cdt_test.cpp
+  LIBS csgeval_test_arrangement)
+
+# The CGAL Nef oracle: heavy headers, one translation unit.
+csgeval_add_gtest(oracle_tests
+  SOURCES oracle_test.cpp nef_oracle.cpp
+  LIBS csgeval_test_arrangement CGAL::CGAL)

@@ -1,0 +1,97 @@
+#include "nef_oracle.hpp"
+
+#include <CGAL/Cartesian.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Nef_polyhedron_3.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Polyhedron_incremental_builder_3.h>
+
+#include <stdexcept>
+
+namespace csgeval::testing {
+
+namespace {
+
+using Kernel = CGAL::Cartesian<CGAL::Gmpq>;
+using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+using Nef = CGAL::Nef_polyhedron_3<Kernel>;
+
+class Builder : public CGAL::Modifier_base<Polyhedron::HalfedgeDS> {
+ public:
+  explicit Builder(const TriangleMesh& m) : m_(m) {}
+  void operator()(Polyhedron::HalfedgeDS& hds) override {
+    CGAL::Polyhedron_incremental_builder_3<Polyhedron::HalfedgeDS> b(hds, true);
+    b.begin_surface(m_.vertices.size(), m_.triangles.size());
+    for (Vec3 p : m_.vertices) b.add_vertex(Kernel::Point_3(CGAL::Gmpq(p.x), CGAL::Gmpq(p.y), CGAL::Gmpq(p.z)));
+    for (const Triangle& t : m_.triangles) {
+      b.begin_facet();
+      for (uint32_t v : t) b.add_vertex_to_facet(v);
+      b.end_facet();
+    }
+    b.end_surface();
+    if (b.error()) throw std::runtime_error("oracle: mesh is not a polyhedral surface");
+  }
+
+ private:
+  const TriangleMesh& m_;
+};
+
+Nef nef_of(const TriangleMesh& m) {
+  Polyhedron p;
+  Builder b(m);
+  p.delegate(b);
+  if (!p.is_closed()) throw std::runtime_error("oracle: mesh is not closed");
+  return Nef(p);
+}
+
+mpq_class to_mpq(const CGAL::Gmpq& q) { return mpq_class(q.mpq()); }
+
+// Sum over boundary halffacets (a marked volume on one side only) of the cone volumes of their
+// facet cycles, each fan-triangulated (exact for polygons with holes).
+mpq_class volume_of(const Nef& nef) {
+  mpq_class six_v = 0;
+  for (auto f = nef.halffacets_begin(); f != nef.halffacets_end(); ++f) {
+    if (!f->incident_volume()->mark() || f->twin()->incident_volume()->mark()) continue;
+    for (auto c = f->facet_cycles_begin(); c != f->facet_cycles_end(); ++c) {
+      if (!c.is_shalfedge()) continue;
+      Nef::SHalfedge_const_handle start(c), e(c);
+      std::vector<Kernel::Point_3> pts;
+      do {
+        pts.push_back(e->source()->source()->point());
+        e = e->next();
+      } while (e != start);
+      for (size_t i = 1; i + 1 < pts.size(); ++i) {
+        const Kernel::Point_3 &a = pts[0], &b = pts[i], &d = pts[i + 1];
+        mpq_class ax = to_mpq(a.x()), ay = to_mpq(a.y()), az = to_mpq(a.z());
+        mpq_class bx = to_mpq(b.x()), by = to_mpq(b.y()), bz = to_mpq(b.z());
+        mpq_class dx = to_mpq(d.x()), dy = to_mpq(d.y()), dz = to_mpq(d.z());
+        six_v += ax * (by * dz - bz * dy) - ay * (bx * dz - bz * dx) + az * (bx * dy - by * dx);
+      }
+    }
+  }
+  return six_v / 6;
+}
+
+}  // namespace
+
+mpq_class nef_volume(const std::vector<TriangleMesh>& solids, NefOperation op) {
+  Nef result = nef_of(solids.at(0));
+  if (op == NefOperation::Difference) {
+    if (solids.size() > 1) {
+      Nef rest = nef_of(solids[1]);
+      for (size_t i = 2; i < solids.size(); ++i) rest += nef_of(solids[i]);
+      result -= rest;
+    }
+  } else {
+    for (size_t i = 1; i < solids.size(); ++i) {
+      if (op == NefOperation::Union)
+        result += nef_of(solids[i]);
+      else
+        result *= nef_of(solids[i]);
+    }
+  }
+  mpq_class v = volume_of(result);
+  return v < 0 ? mpq_class(-v) : v;  // the facet-cycle orientation convention does not matter
+}
+
+}  // namespace csgeval::testing
