@@ -1,6 +1,16 @@
-# Geometry tests: every node against the real openscad (on PATH), bad input, corpus meshing.
+# Geometry tests: every node against the real openscad (on PATH), bad input, imports.
 csgeval_add_gtest(geometry_tests
   SOURCES
     reference.cpp
     primitives_vs_openscad_test.cpp
+    extrusions_2d_vs_openscad_test.cpp
+    imports_vs_openscad_test.cpp
+    bad_input_test.cpp
   LIBS csgeval_engine CGAL::CGAL PkgConfig::PC_GMPXX PkgConfig::PC_GMP)
+
+# Benchmark, not a test: meshing time of every corpus leaf, against the Manifold peer.
+add_executable(bench_meshing bench_meshing.cpp)
+target_link_libraries(bench_meshing PRIVATE csgeval_options csgeval_engine)
+target_compile_definitions(bench_meshing PRIVATE
+  CSGEVAL_CORPUS_DIR="${CSGEVAL_CORPUS_DIR}"
+  CSGEVAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
