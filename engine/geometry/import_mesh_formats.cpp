@@ -4,6 +4,8 @@
 // solid when the objects do not overlap) and the caller is told how many there were.
 #include <Model/COM/NMR_DLLInterfaces.h>
 
+#include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -32,11 +34,10 @@ bool element_text(const std::string& xml, const std::string& tag, size_t pos, si
 }
 
 double to_double(const std::string& s, const char* what) {
-  std::istringstream in(s);
-  in.imbue(std::locale::classic());
-  double d;
-  in >> d >> std::ws;
-  if (in.fail() || !in.eof()) throw ImportFailure(std::string("AMF: can't parse ") + what + " '" + s + "'");
+  char* end = nullptr;
+  const double d = std::strtod(s.c_str(), &end);
+  while (end && std::isspace(static_cast<unsigned char>(*end))) ++end;
+  if (end == s.c_str() || !end || *end) throw ImportFailure(std::string("AMF: can't parse ") + what + " '" + s + "'");
   return d;
 }
 

@@ -129,3 +129,49 @@ TEST(MeshFilesVsOpenscad, AsciiBinaryStlAndOff) {
 
 }  // namespace
 }  // namespace csgeval::geometry::test
+
+namespace csgeval::geometry::test {
+namespace {
+
+void write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+TEST(SvgVsOpenscad, ShapesPathsTransformsAndPage) {
+  Harness h;
+  const auto dir = h.folder;
+  const std::string head = R"svg(<?xml version="1.0"?><svg xmlns="http://www.w3.org/2000/svg" )svg";
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"rect.svg", head + R"svg(width="100" height="50"><rect x="10" y="5" width="30" height="20"/></svg>)svg"},
+      {"rounded.svg", head + R"svg(width="100mm" height="50mm" viewBox="0 0 100 50"><rect x="10" y="5" width="30" height="20" rx="4"/></svg>)svg"},
+      {"circle.svg", head + R"svg(width="40" height="40"><circle cx="20" cy="20" r="15"/><ellipse cx="10" cy="5" rx="6" ry="3"/></svg>)svg"},
+      {"path.svg", head + R"svg(width="60px" height="60px"><path d="M 10 10 L 50 10 Q 55 30 50 50 C 40 55 20 55 10 50 A 20 20 0 0 1 10 10 z"/></svg>)svg"},
+      {"relative.svg", head + R"svg(width="60" height="60"><path d="m5,5 h20 v10 s-5,10 -10,10 t-10,-10 z M30 30 l10 0 0 10 -10 0 z"/></svg>)svg"},
+      {"group.svg", head + R"svg(width="80" height="80" viewBox="0 0 160 160"><g transform="translate(20,10) rotate(30)"><polygon points="0,0 40,0 40,20 0,20"/><g transform="scale(2)"><rect x="5" y="15" width="5" height="5"/></g></g></svg>)svg"},
+      {"stroke.svg", head + R"svg(width="50" height="50"><polyline points="5,5 20,30 40,10" stroke-width="3"/><line x1="0" y1="45" x2="45" y2="45"/></svg>)svg"},
+  };
+  for (const auto& [name, text] : files) {
+    SCOPED_TRACE(name);
+    write(dir / name, text);
+    const Node n = call("linear_extrude", {arg("height", num(1))}, {call("import", {arg("file", str((dir / name).string()))})});
+    EXPECT_SAME_VERTICES(h, n);
+    const Node centered = call("linear_extrude", {arg("height", num(1))},
+                               {call("import", {arg("file", str((dir / name).string())), arg("center", boolean(true)), arg("dpi", num(96))})});
+    EXPECT_SAME_VERTICES(h, centered);
+  }
+}
+
+TEST(MeshFilesVsOpenscad, AmfAnd3mf) {
+  Harness h;
+  // OpenSCAD's own exports of a non-convex solid, read back by both.
+  const std::string scad = "difference(){cube([3,2,1]);translate([1,0.5,-1])cube([1,1,3]);}";
+  for (const char* ext : {"amf", "3mf"}) {
+    SCOPED_TRACE(ext);
+    const OpenscadRun r = run_openscad(scad, ext, h.folder.string());
+    ASSERT_FALSE(r.file.empty()) << r.output;
+    const auto file = h.folder / (std::string("solid.") + ext);
+    std::ofstream(file, std::ios::binary) << r.file;
+    EXPECT_SAME_VERTICES(h, call("import", {arg("file", str(file.string()))}));
+  }
+}
+
+}  // namespace
+}  // namespace csgeval::geometry::test
