@@ -107,36 +107,8 @@ Polygon2d offset_node(const Node& node, const Context& ctx) {
   return offset(*child, delta, join, res);
 }
 
-// A list of the children's 2D geometry, nullptr for empty (and ignored 3D) children.
-struct Children2d {
-  std::vector<Polygon2d> storage;
-  std::vector<const Polygon2d*> ptrs;
-};
-Children2d collect_2d(const Node& node, const Context& ctx) {
-  Children2d c;
-  std::vector<int> which;
-  for (const Node& k : node.children) {
-    if (!participates(k)) continue;
-    const Dimension d = dimension_of(k);
-    if (d == Dimension::k3) ctx.warn(k, "Ignoring 3D child object for 2D operation");
-    if (d != Dimension::k2) {
-      which.push_back(-1);
-      continue;
-    }
-    Polygon2d p = evaluate_2d(k, ctx);
-    if (p.empty()) {
-      which.push_back(-1);
-    } else {
-      which.push_back(int(c.storage.size()));
-      c.storage.push_back(std::move(p));
-    }
-  }
-  for (int w : which) c.ptrs.push_back(w < 0 ? nullptr : &c.storage[w]);
-  return c;
-}
-
 Polygon2d set_operation_2d(const Node& node, const Context& ctx) {
-  const Children2d c = collect_2d(node, ctx);
+  const Children2d c = children_2d(node, ctx);
   Polygon2d result;
   if (c.ptrs.size() == 1) {
     if (c.ptrs[0]) result = *c.ptrs[0];
@@ -184,9 +156,9 @@ Polygon2d evaluate_2d(const Node& node, const Context& ctx) {
   if (n == "text") return evaluate_text(node, ctx);
   if (n == "offset") return offset_node(node, ctx);
   if (n == "projection") return projection_node(node, ctx);
-  if (n == "hull") return hull_2d(collect_2d(node, ctx).ptrs);
+  if (n == "hull") return hull_2d(children_2d(node, ctx).ptrs);
   if (n == "minkowski") {
-    const Children2d c = collect_2d(node, ctx);
+    const Children2d c = children_2d(node, ctx);
     if (c.ptrs.empty()) return {};
     return minkowski_2d(c.ptrs);
   }

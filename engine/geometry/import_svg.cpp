@@ -227,19 +227,16 @@ std::vector<Path> parse_path(const std::string& d, const StrokeStyle& style) {
         out.back().push_back({x, y});
         last_cubic = last_quad = false;
         break;
-      case 'c': {
-        cx1 = rel ? x + a[0] : a[0], cy1 = rel ? y + a[1] : a[1];
-        cx2 = rel ? x + a[2] : a[2], cy2 = rel ? y + a[3] : a[3];
-        const double xx = rel ? x + a[4] : a[4], yy = rel ? y + a[5] : a[5];
-        cubic_to(out.back(), x, y, cx1, cy1, cx2, cy2, xx, yy);
-        x = xx, y = yy, last_cubic = true, last_quad = false;
-        break;
-      }
+      case 'c':
       case 's': {
-        if (last_cubic) cx1 = 2 * x - cx2, cy1 = 2 * y - cy2;
+        // S: the first control point mirrors the previous cubic's second one.
+        const bool smooth = std::tolower(cmd) == 's';
+        if (!smooth) cx1 = rel ? x + a[0] : a[0], cy1 = rel ? y + a[1] : a[1];
+        else if (last_cubic) cx1 = 2 * x - cx2, cy1 = 2 * y - cy2;
         else cx1 = x, cy1 = y;
-        cx2 = rel ? x + a[0] : a[0], cy2 = rel ? y + a[1] : a[1];
-        const double xx = rel ? x + a[2] : a[2], yy = rel ? y + a[3] : a[3];
+        const double* b = smooth ? a : a + 2;
+        cx2 = rel ? x + b[0] : b[0], cy2 = rel ? y + b[1] : b[1];
+        const double xx = rel ? x + b[2] : b[2], yy = rel ? y + b[3] : b[3];
         cubic_to(out.back(), x, y, cx1, cy1, cx2, cy2, xx, yy);
         x = xx, y = yy, last_cubic = true, last_quad = false;
         break;

@@ -53,28 +53,18 @@ void add_slice(PolySet& ps, const Polygon2d& poly, double rot1, double rot2, dou
       const int diff_sign = sgn_vdiff(prev1 - curr2, curr1 - prev2);
       const bool splitfirst = diff_sign == -1 || (diff_sign == 0 && !flip);
       const bool second = !any_zero || (any_non_zero && prev2 != curr2);
+      // insert_vertex order, as OpenSCAD (each triangle ends up reversed).
+      auto triangle = [&](Vec3 a, Vec3 b, Vec3 c) {
+        ps.begin_polygon();
+        ps.insert_vertex(a), ps.insert_vertex(b), ps.insert_vertex(c);
+      };
+      const Vec3 p1 = v3(prev1, h1), p2 = v3(prev2, h2), c1 = v3(curr1, h1), c2 = v3(curr2, h2);
       if (splitfirst != any_zero) {
-        ps.begin_polygon();
-        ps.insert_vertex(v3(prev1, h1));
-        ps.insert_vertex(v3(curr2, h2));
-        ps.insert_vertex(v3(curr1, h1));
-        if (second) {
-          ps.begin_polygon();
-          ps.insert_vertex(v3(curr2, h2));
-          ps.insert_vertex(v3(prev1, h1));
-          ps.insert_vertex(v3(prev2, h2));
-        }
+        triangle(p1, c2, c1);
+        if (second) triangle(c2, p1, p2);
       } else {
-        ps.begin_polygon();
-        ps.insert_vertex(v3(prev1, h1));
-        ps.insert_vertex(v3(prev2, h2));
-        ps.insert_vertex(v3(curr1, h1));
-        if (second) {
-          ps.begin_polygon();
-          ps.insert_vertex(v3(prev2, h2));
-          ps.insert_vertex(v3(curr2, h2));
-          ps.insert_vertex(v3(curr1, h1));
-        }
+        triangle(p1, p2, c1);
+        if (second) triangle(p2, c2, c1);
       }
       prev1 = curr1;
       prev2 = curr2;

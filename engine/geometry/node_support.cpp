@@ -19,23 +19,44 @@ bool participates(const Node& child) {
   return !(child.modifiers & (parser::kBackground | parser::kDisable));
 }
 
-std::vector<PolySet> children_3d(const Node& node, const Context& ctx) {
-  std::vector<PolySet> out;
+// Each participating child in order: `take` for those of dimension `want`, `skip` for the others
+// (those of the other dimension with OpenSCAD's warning: they count as empty).
+template <class Take, class Skip>
+void for_each_child(const Node& node, const Context& ctx, Dimension want, Take take, Skip skip) {
   for (const Node& c : node.children) {
     if (!participates(c)) continue;
     const Dimension d = dimension_of(c);
-    if (d == Dimension::k2) {
-      ctx.warn(c, "Ignoring 2D child object for 3D operation");
-      out.emplace_back();
+    if (d == want) {
+      take(c);
       continue;
     }
-    if (d == Dimension::kNone) {
-      out.emplace_back();
-      continue;
-    }
-    out.push_back(evaluate_polyset(c, ctx));
+    if (d != Dimension::kNone)
+      ctx.warn(c, want == Dimension::k3 ? "Ignoring 2D child object for 3D operation" : "Ignoring 3D child object for 2D operation");
+    skip();
   }
+}
+
+std::vector<PolySet> children_3d(const Node& node, const Context& ctx) {
+  std::vector<PolySet> out;
+  for_each_child(
+      node, ctx, Dimension::k3, [&](const Node& c) { out.push_back(evaluate_polyset(c, ctx)); },
+      [&] { out.emplace_back(); });
   return out;
+}
+
+Children2d children_2d(const Node& node, const Context& ctx) {
+  Children2d c;
+  std::vector<int> which;
+  for_each_child(
+      node, ctx, Dimension::k2,
+      [&](const Node& k) {
+        Polygon2d p = evaluate_2d(k, ctx);
+        which.push_back(p.empty() ? -1 : int(c.storage.size()));
+        if (!p.empty()) c.storage.push_back(std::move(p));
+      },
+      [&] { which.push_back(-1); });
+  for (int w : which) c.ptrs.push_back(w < 0 ? nullptr : &c.storage[w]);
+  return c;
 }
 
 namespace {
@@ -90,28 +111,10 @@ PolySet set_operation_3d(const Node& node, const Context& ctx) {
 }
 
 std::optional<Polygon2d> union_2d_children(const Node& node, const Context& ctx) {
-  std::vector<std::optional<Polygon2d>> kids;
-  for (const Node& c : node.children) {
-    if (!participates(c)) continue;
-    const Dimension d = dimension_of(c);
-    if (d == Dimension::k3) {
-      ctx.warn(c, "Ignoring 3D child object for 2D operation");
-      kids.emplace_back();
-      continue;
-    }
-    if (d == Dimension::kNone) {
-      kids.emplace_back();
-      continue;
-    }
-    Polygon2d p = evaluate_2d(c, ctx);
-    if (p.empty()) kids.emplace_back();
-    else kids.emplace_back(std::move(p));
-  }
-  if (kids.empty()) return std::nullopt;
-  if (kids.size() == 1) return kids[0];
-  std::vector<const Polygon2d*> ptrs;
-  for (const auto& k : kids) ptrs.push_back(k ? &*k : nullptr);
-  return clip(ptrs, ClipOp::kUnion);
+  const Children2d kids = children_2d(node, ctx);
+  if (kids.ptrs.empty()) return std::nullopt;
+  if (kids.ptrs.size() == 1) return kids.ptrs[0] ? *kids.ptrs[0] : Polygon2d{};
+  return clip(kids.ptrs, ClipOp::kUnion);
 }
 
 std::optional<std::filesystem::path> import_path(const Arguments& a, const Context& ctx) {

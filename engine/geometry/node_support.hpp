@@ -25,6 +25,14 @@ PolySet union_3d(const parser::Node& node, const Context& ctx);
 PolySet set_operation_3d(const parser::Node& node, const Context& ctx);
 PolySet minkowski_3d_node(const parser::Node& node, const Context& ctx);
 
+// The 2D children's geometry in order, nullptr for empty (or ignored 3D) children, as OpenSCAD's
+// collectChildren2D.
+struct Children2d {
+  std::vector<Polygon2d> storage;
+  std::vector<const Polygon2d*> ptrs;
+};
+Children2d children_2d(const parser::Node& node, const Context& ctx);
+
 // The 2D children's union as applyToChildren2D(UNION): nullopt when there are none.
 std::optional<Polygon2d> union_2d_children(const parser::Node& node, const Context& ctx);
 
