@@ -1,0 +1,12 @@
+# Ast -> leaves + one boolean expression (compile.hpp), and the model's evaluation.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+target_sources(csgeval_engine PRIVATE
+  color.cpp
+  evaluate_model.cpp
+  expression.cpp
+  leaf_mesh.cpp
+  program.cpp
+  tree_walk.cpp
+)
+target_link_libraries(csgeval_engine PRIVATE Eigen3::Eigen)

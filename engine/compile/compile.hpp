@@ -1,0 +1,36 @@
+// Ast -> Compiled: the tree walk of DESIGN.md (compile), following OpenSCAD 2021.01's
+// GeometryEvaluator node by node so that every leaf is the mesh OpenSCAD's CGAL path sees:
+//  * group / union / color / render / multmatrix: the union of the 3D children that are not
+//    empty; one such child passes through unchanged (it is no boolean in OpenSCAD, so a mesh
+//    stays a PolySet: later transforms act on its vertices in doubles, and it is snapped only
+//    where it finally enters a boolean);
+//  * difference: the first child minus the others; intersection: all children; with two or more
+//    children (empty ones count, as in applyOperator3D) the node is a boolean;
+//  * multmatrix on a PolySet: geometry::transform (OpenSCAD's own arithmetic, innermost first);
+//    on a boolean result: composed into its leaves (OpenSCAD transforms the exact Nef
+//    polyhedron; here the composed matrix is applied once to the snapped leaf, in doubles);
+//  * `%` and `*` children drop out, `!` selects the root, `#` renders normally;
+//  * 2D subtrees in a 3D operation are ignored with OpenSCAD's warning;
+//  * every other 3D node (primitives, imports, extrusions, hull, minkowski, resize) is a barrier:
+//    geometry::evaluate_polyset makes its mesh, and the engine evaluates the 3D booleans below it
+//    through Context::evaluate_3d.
+// Unknown node names are errors ("unsupported node"), with their location.
+#pragma once
+
+#include "engine/compile/compiled.hpp"
+#include "engine/geometry/context.hpp"
+#include "parser/ast.hpp"
+
+namespace csgeval::compile {
+
+// The whole file: the first `!` node (pre-order, outside `*` subtrees) if there is one, else the
+// implicit union of the top-level statements. A 2D top level is evaluated to `polygon`.
+Compiled compile(const parser::Ast& ast, const geometry::Context& ctx);
+
+// One 3D subtree (the seam Context::evaluate_3d needs), in its parent's coordinates.
+Compiled compile_subtree(const parser::Node& node, const geometry::Context& ctx);
+
+// The node `!` selects, or nullptr.
+const parser::Node* find_root_modifier(const std::vector<parser::Node>& roots);
+
+}  // namespace csgeval::compile

@@ -1,0 +1,118 @@
+#include "engine/compile/evaluate_model.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "engine/compile/compile.hpp"
+
+namespace csgeval::compile {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool finite(const TriangleMesh& m) {
+  for (const Vec3& v : m.vertices)
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
+  return true;
+}
+
+void add(ModelStats& total, const EvaluateStats& s) {
+  total.seconds_arrangement += s.seconds_arrangement;
+  total.seconds_extract += s.seconds_extract;
+  total.seconds_merge += s.seconds_merge;
+  total.seconds_round += s.seconds_round;
+  ++total.boolean_calls;
+}
+
+double engine_seconds(const ModelStats& s) {
+  return s.seconds_arrangement + s.seconds_extract + s.seconds_merge + s.seconds_round;
+}
+
+}  // namespace
+
+TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context& ctx, const ModelOptions& options,
+                               ModelStats& stats, bool top_level) {
+  const size_t n = compiled.meshes.size();
+  std::vector<bool> absent(n, false);
+  for (size_t l = 0; l < n; ++l) {
+    if (compiled.meshes[l].empty()) absent[l] = true;
+    else if (!finite(compiled.meshes[l])) {
+      absent[l] = true;
+      const Provenance& p = compiled.provenance[l];
+      ctx.warnings.add(ctx.file, p.location, p.node + "(): non-finite coordinates after its transformations; removed");
+    }
+  }
+  for (;;) {
+    std::vector<uint32_t> operand_leaf;
+    const Program program = build_program(compiled.expression, absent, operand_leaf);
+    if (program.is_false()) return {};
+    std::vector<TriangleMesh> subset;
+    bool identity = operand_leaf.size() == n;
+    for (size_t i = 0; identity && i < n; ++i) identity = operand_leaf[i] == i;
+    if (!identity)
+      for (uint32_t l : operand_leaf) subset.push_back(compiled.meshes[l]);
+    const std::span<const TriangleMesh> operands = identity ? std::span<const TriangleMesh>(compiled.meshes) : subset;
+    size_t triangles = 0;
+    for (const TriangleMesh& m : operands) triangles += m.triangles.size();
+    if (top_level) {
+      stats.leaves = operands.size();
+      stats.input_triangles = triangles;
+    }
+    if (options.on_phase)
+      options.on_phase(std::string(top_level ? "boolean" : "nested boolean") + " of " + std::to_string(operands.size()) +
+                       " operands (" + std::to_string(triangles) + " triangles)");
+    EvaluateStats es;
+    try {
+      TriangleMesh mesh = evaluate_boolean(operands, program.inside_function(), options.engine, &es);
+      add(stats, es);
+      if (top_level) stats.top = es;
+      return mesh;
+    } catch (const arrangement::NotClosedError& e) {
+      // OpenSCAD drops operands CGAL cannot convert; drop these and evaluate again.
+      add(stats, es);
+      if (e.operands().empty()) throw Error(std::string("internal error in the arrangement: ") + e.what());
+      for (uint32_t op : e.operands()) {
+        const uint32_t l = operand_leaf.at(op);
+        const Provenance& p = compiled.provenance[l];
+        ctx.warnings.add(ctx.file, p.location,
+                         p.node + "(): the mesh is not closed (its edges do not cancel); dropped from the boolean, "
+                                  "as OpenSCAD 2021.01 does");
+        absent[l] = true;
+        ++stats.dropped_operands;
+      }
+    } catch (const arrangement::ArrangementError& e) {
+      throw Error(std::string("internal error in the arrangement: ") + e.what());
+    } catch (const round::RoundingError& e) {
+      throw Error(std::string("internal error in rounding to doubles: ") + e.what());
+    }
+  }
+}
+
+Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder, Warnings& warnings,
+                     const ModelOptions& options, ModelStats* stats_out) {
+  ModelStats local;
+  ModelStats& stats = stats_out ? *stats_out : local;
+  geometry::Context ctx{ast.file, folder, warnings, options.geometry};
+  // The geometry's seam for 3D booleans below barrier nodes: compiled and evaluated on their own.
+  ctx.evaluate_3d = [&](const parser::Node& node) {
+    const Compiled sub = compile_subtree(node, ctx);
+    TriangleMesh mesh = evaluate_compiled(sub, ctx, options, stats, false);
+    if (options.on_phase) options.on_phase("meshing");
+    return mesh;
+  };
+  if (options.on_phase) options.on_phase("meshing");
+  const auto t0 = std::chrono::steady_clock::now();
+  Model model;
+  model.compiled = compile(ast, ctx);
+  model.dimension = model.compiled.dimension;
+  stats.seconds_meshing = seconds_since(t0) - engine_seconds(stats);
+  if (model.dimension == geometry::Dimension::k2) model.polygon = std::move(model.compiled.polygon);
+  if (model.dimension == geometry::Dimension::k3)
+    model.mesh = evaluate_compiled(model.compiled, ctx, options, stats, true);
+  return model;
+}
+
+}  // namespace csgeval::compile

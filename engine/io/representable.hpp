@@ -1,0 +1,28 @@
+// The written mesh must be a valid solid in the precision the file holds (DESIGN.md: closed,
+// without self-intersections). Binary STL and 3MF store float32: rounding a valid double mesh to
+// floats can make triangles flat or make them cross. Here the mesh is rounded, checked exactly,
+// and where needed repaired by the engine (a self-union of the rounded mesh, whose new vertices
+// are rounded again) until it is valid.
+#pragma once
+
+#include "engine/io/format.hpp"
+#include "engine/mesh/triangle_mesh.hpp"
+
+namespace csgeval::io {
+
+enum class Precision : uint8_t { kDouble, kFloat };
+Precision precision_of(Format f);
+
+struct Validity {
+  bool closed = false;
+  size_t degenerate_triangles = 0;
+  size_t self_intersections = 0;  // pairs of triangles
+  bool valid() const { return closed && degenerate_triangles == 0 && self_intersections == 0; }
+};
+Validity check_validity(const TriangleMesh& mesh);
+
+// `mesh` (valid in doubles) with every coordinate representable in `p` and still valid. Throws
+// csgeval::Error when no valid rounding is found.
+TriangleMesh make_representable(const TriangleMesh& mesh, Precision p);
+
+}  // namespace csgeval::io
