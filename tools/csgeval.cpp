@@ -1,165 +1,186 @@
-// csgeval: the command line over the library. Reads a `.csg` file, evaluates it, writes the solid.
+// csgeval: the command line over the library (engine/compile/evaluate_model.hpp, engine/io).
+// Reads a .csg (or, through openscad, a .scad) file, evaluates it, writes the solid.
 // Exit status: 0 success, 1 error (message on stderr), 2 bad usage.
-#include <cstdio>
-#include <exception>
-#include <optional>
-#include <set>
-#include <string>
-#include <string_view>
-#include <vector>
+#include <pthread.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <tbb/global_control.h>
+
+#include "engine/compile/evaluate_model.hpp"
+#include "engine/io/output_file.hpp"
+#include "engine/io/representable.hpp"
+#include "engine/io/write_mesh.hpp"
+#include "engine/io/write_polygon.hpp"
 #include "engine/version.hpp"
 #include "parser/diagnostics.hpp"
 #include "parser/parse.hpp"
+#include "tools/cli/command_line.hpp"
+#include "tools/cli/progress.hpp"
+#include "tools/cli/scad_input.hpp"
+#include "tools/cli/stats_json.hpp"
 
 namespace {
 
-using csgeval::parser::Ast;
-using csgeval::parser::Node;
+using csgeval::Error;
+using csgeval::geometry::Dimension;
+using csgeval::tools::CommandLine;
+namespace io = csgeval::io;
 
 constexpr int kSuccess = 0, kFailure = 1, kBadUsage = 2;
 
-constexpr const char* kHelp =
-    "usage: csgeval [options] MODEL.csg -o OUTPUT\n"
-    "\n"
-    "Evaluates an OpenSCAD .csg file (what `openscad -o MODEL.csg MODEL.scad` writes) exactly and\n"
-    "writes the resulting solid.\n"
-    "\n"
-    "options:\n"
-    "  -o, --output FILE  write the result to FILE\n"
-    "  --dump-ast         print the parsed tree as canonical .csg text on stdout\n"
-    "  --help             print this help and exit\n"
-    "  --version          print the version and exit\n"
-    "\n"
-    "exit status: 0 success, 1 error (the message is on stderr), 2 bad usage\n";
+// The temporary output file, for the signal handler: a killed run leaves no partial file.
+char g_temporary[4096];
 
-struct CommandLine {
-  bool help = false;
-  bool version = false;
-  bool dump_ast = false;
-  std::string input;
-  std::optional<std::string> output;
-};
-
-struct UsageError {
-  std::string message;
-};
-
-// The value of an option that takes one: `--output FILE`, `--output=FILE` or `-o FILE`.
-std::string option_value(std::string_view option, const std::vector<std::string_view>& args,
-                         std::size_t& i) {
-  if (std::size_t eq = args[i].find('='); eq != std::string_view::npos && args[i].starts_with("--"))
-    return std::string(args[i].substr(eq + 1));
-  if (i + 1 == args.size()) throw UsageError{"option " + std::string(option) + " needs a file name"};
-  return std::string(args[++i]);
-}
-
-CommandLine parse_command_line(const std::vector<std::string_view>& args) {
-  CommandLine cl;
-  bool only_files = false;
-  std::vector<std::string> inputs;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string_view a = args[i];
-    if (only_files || a.empty() || a[0] != '-' || a == "-") {
-      inputs.emplace_back(a);
-    } else if (a == "--") {
-      only_files = true;
-    } else if (a == "--help" || a == "-h") {
-      cl.help = true;
-    } else if (a == "--version") {
-      cl.version = true;
-    } else if (a == "--dump-ast") {
-      cl.dump_ast = true;
-    } else if (a == "-o" || a == "--output" || a.starts_with("--output=")) {
-      if (cl.output) throw UsageError{"more than one output file"};
-      cl.output = option_value("-o", args, i);
-      if (cl.output->empty()) throw UsageError{"empty output file name"};
-    } else {
-      throw UsageError{"unknown option '" + std::string(a) + "'"};
-    }
-  }
-  if (cl.help || cl.version) return cl;
-  if (inputs.empty()) throw UsageError{"no input file"};
-  if (inputs.size() > 1) throw UsageError{"more than one input file ('" + inputs[1] + "')"};
-  cl.input = inputs[0];
-  if (!cl.output && !cl.dump_ast) throw UsageError{"no output file (-o FILE)"};
-  return cl;
+extern "C" void remove_temporary_and_die(int sig) {
+  if (g_temporary[0]) unlink(g_temporary);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
 }
 
 void print_to_stdout(const std::string& text) {
   if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
-    throw csgeval::Error("cannot write to stdout");
+    throw Error("cannot write to stdout");
 }
 
-// ---- Evaluation stand-in, until engine/ provides it -------------------------------------------
-
-bool is_primitive(const std::string& name) {
-  static const std::set<std::string, std::less<>> kPrimitives = {
-      "cube", "sphere", "cylinder", "polyhedron", "square", "circle", "polygon", "import", "surface", "text"};
-  return kPrimitives.count(name) > 0;
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Pre-order walk of `nodes` that skips disabled (`*`) and background (`%`) subtrees, as OpenSCAD
-// renders; returns the first node `wanted` accepts. An explicit stack: the tree may be deep.
-template <class Wanted>
-const Node* find_first(const std::vector<Node>& nodes, Wanted wanted) {
-  std::vector<const Node*> todo;
-  auto push = [&](const std::vector<Node>& v) {
-    for (auto it = v.rbegin(); it != v.rend(); ++it) todo.push_back(&*it);
-  };
-  push(nodes);
-  while (!todo.empty()) {
-    const Node* n = todo.back();
-    todo.pop_back();
-    if (n->modifiers & (csgeval::parser::kDisable | csgeval::parser::kBackground)) continue;
-    if (wanted(*n)) return n;
-    push(n->children);
-  }
-  return nullptr;
+// OpenSCAD's checkAndExport: the format's dimension must be the result's, and it must not be empty.
+void check_exportable(const csgeval::compile::Model& model, const CommandLine& cl) {
+  const bool empty = model.dimension == Dimension::kNone ||
+                     (model.dimension == Dimension::k3 && model.mesh.empty()) ||
+                     (model.dimension == Dimension::k2 && model.polygon.empty());
+  if (empty) throw Error(cl.input + ": the top level object is empty");
+  if (!cl.format) return;
+  if (io::is_2d(*cl.format) && model.dimension != Dimension::k2)
+    throw Error(cl.input + ": the top level object is not a 2D object; " + std::string(io::format_name(*cl.format)) +
+                " needs a 2D result");
+  if (!io::is_2d(*cl.format) && model.dimension != Dimension::k3)
+    throw Error(cl.input + ": the top level object is not a 3D object; write a 2D result as .svg or .dxf");
 }
 
-// The first primitive that would be rendered: inside the first `!` subtree if there is one.
-const Node* first_geometry_node(const Ast& ast) {
-  auto primitive = [](const Node& n) { return is_primitive(n.name); };
-  const Node* root = find_first(ast.roots, [](const Node& n) { return n.modifiers & csgeval::parser::kRoot; });
-  if (root && primitive(*root)) return root;
-  return find_first(root ? root->children : ast.roots, primitive);
-}
-
-void evaluate(const Ast& ast, const std::string& /*output*/) {
-  const Node* first = first_geometry_node(ast);
-  if (!first) throw csgeval::Error(ast.file + ": the top level object is empty");
-  throw csgeval::Error("not supported yet: " + first->name + " at " + ast.file + ":" +
-                       std::to_string(first->location.line) + ":" + std::to_string(first->location.column));
-}
-
-// -----------------------------------------------------------------------------------------------
-
-int run(const CommandLine& cl) {
+int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   if (cl.help) {
-    print_to_stdout(kHelp);
+    print_to_stdout(csgeval::tools::kHelp);
     return kSuccess;
   }
   if (cl.version) {
     print_to_stdout(std::string(csgeval::version_string()) + "\n");
     return kSuccess;
   }
-  Ast ast = csgeval::parser::parse_file(cl.input);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<tbb::global_control> threads;
+  if (cl.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(cl.threads));
+  csgeval::tools::Progress progress(!cl.quiet);
+  csgeval::tools::RunTimes times;
+  progress.phase("reading");
+  const csgeval::parser::Ast ast = csgeval::tools::is_scad_file(cl.input) ? csgeval::tools::parse_scad(cl.input)
+                                                                          : csgeval::parser::parse_file(cl.input);
+  times.parse = seconds_since(t0);
   if (cl.dump_ast) print_to_stdout(csgeval::parser::to_csg(ast));
-  if (cl.output) evaluate(ast, *cl.output);
+  if (!cl.output && !cl.stats) return kSuccess;
+
+  std::optional<io::OutputFile> out;
+  if (cl.output) {
+    out.emplace(*cl.output);  // an unwritable output fails now, before the work
+    std::strncpy(g_temporary, out->temporary().c_str(), sizeof g_temporary - 1);
+  }
+  csgeval::compile::ModelOptions options;
+  options.geometry.snap_to_grid = !cl.no_snap;
+  options.on_phase = [&progress](const std::string& what) { progress.phase(what); };
+  csgeval::compile::ModelStats stats;
+  std::filesystem::path folder = std::filesystem::path(cl.input).parent_path();
+  if (folder.empty()) folder = ".";
+  csgeval::compile::Model model = csgeval::compile::evaluate_model(ast, folder, warnings, options, &stats);
+  check_exportable(model, cl);
+
+  if (out) {
+    auto t = std::chrono::steady_clock::now();
+    progress.phase("rounding to the output's precision");
+    const csgeval::TriangleMesh mesh =
+        model.dimension == Dimension::k3 ? io::make_representable(model.mesh, io::precision_of(*cl.format))
+                                         : csgeval::TriangleMesh{};
+    times.representable = seconds_since(t);
+    t = std::chrono::steady_clock::now();
+    progress.phase("writing");
+    out->commit([&](std::ostream& o) {
+      if (model.dimension == Dimension::k2) io::write_polygon(model.polygon, *cl.format, o);
+      else io::write_mesh(mesh, *cl.format, o);
+    });
+    g_temporary[0] = 0;
+    times.write = seconds_since(t);
+  }
+  times.total = seconds_since(t0);
+  if (cl.stats) {
+    const std::string line =
+        csgeval::tools::stats_json(cl.input, model, stats, times, warnings.messages().size()) + "\n";
+    if (cl.output && *cl.output == "-") std::fputs(line.c_str(), stderr);
+    else print_to_stdout(line);
+  }
   return kSuccess;
+}
+
+struct Job {
+  std::function<int()> body;
+  int status = kFailure;
+};
+
+// The tree walks recurse once per nesting level (the parser allows 10 000): a large stack.
+int run_with_large_stack(std::function<int()> body) {
+  Job job{std::move(body)};
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstacksize(&attr, size_t(512) << 20);
+  pthread_t thread;
+  auto entry = [](void* p) -> void* {
+    Job* j = static_cast<Job*>(p);
+    j->status = j->body();
+    return nullptr;
+  };
+  if (pthread_create(&thread, &attr, entry, &job) != 0) {
+    pthread_attr_destroy(&attr);
+    return job.body();
+  }
+  pthread_attr_destroy(&attr);
+  pthread_join(thread, nullptr);
+  return job.status;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporary_and_die);
+  CommandLine cl;
   try {
-    return run(parse_command_line(std::vector<std::string_view>(argv + 1, argv + argc)));
-  } catch (const UsageError& e) {
+    cl = csgeval::tools::parse_command_line(std::vector<std::string_view>(argv + 1, argv + argc));
+  } catch (const csgeval::tools::UsageError& e) {
     std::fprintf(stderr, "csgeval: %s\nTry 'csgeval --help'.\n", e.message.c_str());
     return kBadUsage;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "csgeval: %s\n", e.what());
-    return kFailure;
   }
+  csgeval::Warnings warnings;
+  auto print_warnings = [&] {
+    if (!cl.quiet)
+      for (const std::string& w : warnings.messages()) std::fprintf(stderr, "%s\n", w.c_str());
+  };
+  return run_with_large_stack([&]() -> int {
+    try {
+      const int status = run(cl, warnings);
+      print_warnings();
+      return status;
+    } catch (const std::exception& e) {
+      print_warnings();
+      std::fprintf(stderr, "csgeval: %s\n", e.what());
+      return kFailure;
+    }
+  });
 }

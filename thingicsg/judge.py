@@ -1,0 +1,162 @@
+"""A model's status (DESIGN.md, "How a result is judged") and the regression check against
+thingicsg/expected.json.
+
+Statuses, best first: match (agrees with the reference within DESIGN.md's tolerances) or valid
+(no reference: the output is a valid solid); differs (with the metrics that differ);
+unsupported (csgeval says so); error; timeout; invalid (a written file is not closed, or
+self-intersects, or a failed run left a file) and crash (killed by a signal), which always fail.
+skipped: the corpus lacks an imported file.
+"""
+
+import json
+import math
+import re
+import subprocess
+
+TOLERANCE = {"volume": 1e-6, "area": 1e-6, "bbox": 1e-6, "hausdorff": 1e-5}
+# OpenSCAD's SVG keeps 6 significant digits: areas agree to about 1e-6 at best.
+TOLERANCE_2D = 1e-5
+RANK = {"match": 5, "valid": 5, "differs": 4, "unsupported": 3, "error": 2, "timeout": 1, "invalid": 0, "crash": 0}
+
+
+def meshdiff(tool, files, timeout):
+    proc = subprocess.run([tool, *map(str, files)], capture_output=True, text=True, timeout=timeout)
+    if proc.returncode not in (0, 1):
+        raise RuntimeError("meshdiff: " + proc.stderr.strip())
+    return json.loads(proc.stdout)
+
+
+def relative(a, b):
+    return 0.0 if a == b else abs(a - b) / max(abs(b), 1e-300)
+
+
+def diagonal(bbox):
+    return math.dist(bbox[0], bbox[1])
+
+
+def failed_run(row):
+    text = row.get("error", "")
+    if "not supported" in text or "unsupported" in text:
+        return "unsupported"
+    return "error"
+
+
+def compare_3d(row, model, corpus, out, tool, timeout):
+    ref = model["ref"]
+    d = meshdiff(tool, [out, corpus / ref["mesh"]], timeout)
+    ours, theirs = d["result"], d["reference"]
+    # The manifest's figures come from OpenSCAD's exact result; the mesh only gives the Hausdorff
+    # distance and the shells.
+    diag = diagonal(ref["bbox"])
+    corner = max(abs(ours["bbox"][k][i] - ref["bbox"][k][i]) for k in range(2) for i in range(3))
+    m = {
+        "volume_rel": relative(ours["volume"], ref["volume"]),
+        "area_rel": relative(ours["area"], ref["area"]),
+        "bbox_rel": corner / diag if diag > 0 else corner,
+        "hausdorff_rel": d["hausdorff"] / diag if diag > 0 else d["hausdorff"],
+        "components": [ours["components"], ref["components"]],
+        "euler": [ours["euler"], ref["euler"]],
+        "shells": [ours["shells"], theirs["shells"]],
+        "triangles": [ours["triangles"], ref["triangles"]],
+    }
+    row["metrics"] = m
+    row["valid_output"] = ours["valid"]
+    if not ours["valid"]:
+        row.update(status="invalid", note=invalid_note(ours))
+        return
+    diffs = [k for k in ("volume", "area", "bbox", "hausdorff") if not m[k + "_rel"] <= TOLERANCE[k]]
+    diffs += [k for k in ("components", "euler", "shells") if m[k][0] != m[k][1]]
+    if diffs:
+        row.update(status="differs", differs=diffs, note="differs: " + ", ".join(diffs))
+    else:
+        row["status"] = "match"
+
+
+def invalid_note(fig):
+    parts = []
+    if not fig["closed"]:
+        parts.append("not closed")
+    if fig["self_intersections"]:
+        parts.append(f"{fig['self_intersections']} self-intersecting pairs")
+    if fig["degenerate_triangles"]:
+        parts.append(f"{fig['degenerate_triangles']} degenerate triangles")
+    return "invalid output: " + ", ".join(parts)
+
+
+def svg_area(path):
+    """Signed area of OpenSCAD-style SVG paths ("M x,y L x,y ... z"); y is flipped, so negate."""
+    text = path.read_text()
+    total = 0.0
+    for d in re.findall(r'd="([^"]*)"', text):
+        for sub in re.findall(r"M([^z]*)z", d):
+            pts = [tuple(map(float, p.split(","))) for p in re.findall(r"-?[\d.eE+-]+,-?[\d.eE+-]+", sub)]
+            total += sum(pts[i][0] * pts[(i + 1) % len(pts)][1] - pts[(i + 1) % len(pts)][0] * pts[i][1]
+                         for i in range(len(pts))) / 2
+    return -total
+
+
+def judge(row, model, corpus, out, exit_code, tool, timeout):
+    """Sets row['status'] (and 'note', 'metrics') for a finished csgeval run."""
+    ref = model["ref"]
+    if exit_code != 0 and row.get("partial_output"):
+        row.update(status="invalid", note="a failed run left an output file behind")
+        return
+    empty = exit_code != 0 and "top level object is empty" in row.get("error", "")
+    try:
+        if ref["status"] == "empty":
+            if empty:
+                row.update(status="match", note="empty, as OpenSCAD's result")
+            elif exit_code == 0:
+                row.update(status="differs", note="OpenSCAD's result is empty, csgeval's is not")
+            else:
+                row.update(status=failed_run(row), note=row["error"])
+            return
+        if exit_code != 0:
+            if empty and ref["status"] == "ok":
+                row.update(status="differs", note="csgeval's result is empty")
+            else:
+                row.update(status=failed_run(row), note=row["error"])
+            return
+        if ref["status"] == "2d":
+            ours, theirs = svg_area(out), svg_area(corpus / ref["mesh"])
+            row["metrics"] = {"area_rel": relative(ours, theirs)}
+            ok = row["metrics"]["area_rel"] <= TOLERANCE_2D
+            row.update(status="match" if ok else "differs", note="" if ok else "differs: 2D area")
+            return
+        if ref["status"] == "ok":
+            compare_3d(row, model, corpus, out, tool, timeout)
+            return
+        # No reference (OpenSCAD timed out or crashed): the output must be a valid solid.
+        fig = meshdiff(tool, [out], timeout)
+        row["valid_output"] = fig["valid"]
+        row["metrics"] = {"volume": fig["volume"], "area": fig["area"], "components": fig["components"],
+                          "euler": fig["euler"], "triangles": fig["triangles"]}
+        if fig["valid"]:
+            row.update(status="valid", note=f"no reference (OpenSCAD: {ref['status']}); the output is a valid solid")
+        else:
+            row.update(status="invalid", note=invalid_note(fig))
+    except subprocess.TimeoutExpired:
+        row.update(status="error", note="meshdiff did not finish")
+    except (RuntimeError, OSError, ValueError, KeyError) as e:
+        row.update(status="error", note=f"comparison failed: {e}")
+
+
+def regressions(rows, expected):
+    """Rows that fall below their expected status (a missing entry expects match / valid), and
+    every invalid output or crash. Improvements are noted on the row, not failures."""
+    failures = []
+    for row in rows:
+        status = row["status"]
+        if status == "skipped":
+            continue
+        want = expected.get(row["model"], {}).get("status")
+        if want is None:
+            want = "match" if row["ref_status"] in ("ok", "empty", "2d") else "valid"
+        row["expected"] = want
+        if status in ("invalid", "crash"):
+            failures.append(f"{row['model']}: {status} ({row.get('note', '')})")
+        elif RANK.get(status, 0) < RANK.get(want, 0):
+            failures.append(f"{row['model']}: {status}, expected {want} ({row.get('note', '')})")
+        elif RANK.get(status, 0) > RANK.get(want, 0):
+            row["improved"] = f"{want} -> {status}"
+    return failures

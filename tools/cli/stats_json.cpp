@@ -1,0 +1,67 @@
+#include "tools/cli/stats_json.hpp"
+
+#include "engine/mesh/mesh_checks.hpp"
+#include "tools/cli/json.hpp"
+
+namespace csgeval::tools {
+
+namespace {
+
+double polygon_area(const geometry::Polygon2d& p) {
+  double twice = 0;
+  for (const geometry::Outline2d& o : p.outlines)
+    for (size_t i = 0; i < o.vertices.size(); ++i) {
+      const Vec2 &a = o.vertices[i], &b = o.vertices[(i + 1) % o.vertices.size()];
+      twice += a.x * b.y - a.y * b.x;
+    }
+  return twice / 2;
+}
+
+}  // namespace
+
+std::string stats_json(const std::string& input, const compile::Model& model, const compile::ModelStats& s,
+                       const RunTimes& times, size_t warnings) {
+  JsonObject seconds;
+  seconds.number("parse", times.parse)
+      .number("meshing", s.seconds_meshing)
+      .number("arrangement", s.seconds_arrangement)
+      .number("extract", s.seconds_extract)
+      .number("merge", s.seconds_merge)
+      .number("round", s.seconds_round)
+      .number("representable", times.representable)
+      .number("write", times.write)
+      .number("total", times.total);
+  const arrangement::ArrangementStats& a = s.top.arrangement;
+  JsonObject arr;
+  arr.integer("input_triangles", int64_t(a.input_triangles))
+      .integer("candidate_pairs", int64_t(a.candidate_pairs))
+      .integer("intersecting_pairs", int64_t(a.intersecting_pairs))
+      .integer("remeshed_triangles", int64_t(a.remeshed_triangles))
+      .integer("faces", int64_t(a.faces))
+      .integer("nonmanifold_edges", int64_t(a.nonmanifold_edges))
+      .integer("components", int64_t(a.components));
+  JsonObject rounding;
+  rounding.integer("merged_vertices", int64_t(s.top.rounding.merged_vertices))
+      .integer("flips", int64_t(s.top.rounding.flips))
+      .integer("repair_passes", int64_t(s.top.rounding.repair_passes));
+  JsonObject out;
+  out.string("input", input).integer("dimension", int(model.dimension)).object("seconds", seconds);
+  out.integer("leaves", int64_t(s.leaves))
+      .integer("input_triangles", int64_t(s.input_triangles))
+      .integer("boolean_calls", int64_t(s.boolean_calls))
+      .integer("dropped_operands", int64_t(s.dropped_operands))
+      .integer("warnings", int64_t(warnings))
+      .object("arrangement", arr)
+      .object("rounding", rounding);
+  if (model.dimension == geometry::Dimension::k2) {
+    out.integer("outlines", int64_t(model.polygon.outlines.size())).number("area", polygon_area(model.polygon));
+  } else {
+    out.integer("vertices", int64_t(model.mesh.vertices.size()))
+        .integer("triangles", int64_t(model.mesh.triangles.size()))
+        .number("volume", signed_volume(model.mesh))
+        .number("area", surface_area(model.mesh));
+  }
+  return out.text();
+}
+
+}  // namespace csgeval::tools
