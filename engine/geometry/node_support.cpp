@@ -98,8 +98,12 @@ PolySet set_operation_3d(const Node& node, const Context& ctx) {
       ctx.warn(node, "Transformation matrix contains Not-a-Number and/or Infinity - removing object.");
       return PolySet{};
     }
+    // With several non-empty children, union_of asks the engine for this node, matrix included;
+    // a single child (even a boolean result from deeper down) still needs the matrix.
+    size_t non_empty = 0;
+    for (const PolySet& c : children) non_empty += !c.empty();
     PolySet ps = union_of(std::move(children), node, ctx);
-    if (!ps.from_boolean) transform(ps, m);  // a boolean result comes back already transformed
+    if (non_empty <= 1) transform(ps, m);
     return ps;
   }
   PolySet ps = union_of(std::move(children), node, ctx);
