@@ -175,15 +175,22 @@ int main(int argc, char** argv) {
                 by_time[i].csg.c_str());
   if (!peer) return 0;
   const auto peer_times = run_peer(corpus);
-  double ours = 0, theirs = 0;
-  size_t common = 0;
+  double ours = 0, theirs = 0, ours_small = 0, theirs_small = 0;
+  size_t common = 0, small = 0;
+  std::vector<double> ratios;
   for (const auto& r : results) {
     auto it = peer_times.find(r.csg);
     if (r.failed || it == peer_times.end()) continue;
     ours += r.seconds, theirs += it->second, ++common;
+    if (r.seconds < 10 && it->second < 10) ours_small += r.seconds, theirs_small += it->second, ++small;
+    if (r.seconds > 0) ratios.push_back(it->second / r.seconds);
   }
+  std::sort(ratios.begin(), ratios.end());
   std::printf("peer (Manifold peer's leaf meshing, same leaves): %zu models where both meshed every leaf\n", common);
-  std::printf("  csgeval %.3f s, peer %.3f s, ratio peer/csgeval = %.1fx\n", ours, theirs, ours > 0 ? theirs / ours : 0.0);
+  std::printf("  csgeval %.3f s, peer %.3f s, ratio peer/csgeval = %.2fx\n", ours, theirs, ours > 0 ? theirs / ours : 0.0);
+  std::printf("  without the models over 10 s (%zu left): csgeval %.3f s, peer %.3f s, ratio %.2fx\n", small, ours_small,
+              theirs_small, ours_small > 0 ? theirs_small / ours_small : 0.0);
+  if (!ratios.empty()) std::printf("  median per-model ratio peer/csgeval = %.2fx\n", ratios[ratios.size() / 2]);
   for (size_t i = 0; i < std::min<size_t>(5, by_time.size()); ++i) {
     auto it = peer_times.find(by_time[i].csg);
     if (it != peer_times.end())
