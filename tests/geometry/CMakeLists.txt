@@ -6,6 +6,7 @@ csgeval_add_gtest(geometry_tests
     extrusions_2d_vs_openscad_test.cpp
     imports_vs_openscad_test.cpp
     bad_input_test.cpp
+    operations_test.cpp
   LIBS csgeval_engine CGAL::CGAL PkgConfig::PC_GMPXX PkgConfig::PC_GMP)
 
 # Benchmark, not a test: meshing time of every corpus leaf, against the Manifold peer.
