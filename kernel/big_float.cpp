@@ -55,13 +55,15 @@ BigFloat operator*(const BigFloat& a, const BigFloat& b) {
 
 BigFloat BigFloat::operator-() const { return BigFloat(-m_, e_); }
 
-Interval BigFloat::to_interval() const {
-  if (is_zero()) return Interval(0.0);
+Interval BigFloat::to_interval() const { return dyadic_interval(m_, e_); }
+
+Interval dyadic_interval(const mpz_class& m, int64_t e) {
+  if (mpz_sgn(m.get_mpz_t()) == 0) return Interval(0.0);
   long exp2;
   // |d| in [0.5, 1), truncated toward zero: |value| in [|d|, |d| + 2^-53] * 2^(exp2 + e).
-  double d = mpz_get_d_2exp(&exp2, m_.get_mpz_t());
+  double d = mpz_get_d_2exp(&exp2, m.get_mpz_t());
   double mag = std::fabs(d);
-  int64_t total = int64_t(exp2) + e_;
+  int64_t total = int64_t(exp2) + e;
   constexpr int64_t kLimit = 1 << 20;  // far outside double's range; keeps ldexp's int safe
   total = std::max(-kLimit, std::min(kLimit, total));
   double lo = std::ldexp(mag, int(total));

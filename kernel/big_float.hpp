@@ -12,6 +12,11 @@
 
 namespace csgeval::kernel {
 
+// The tightest double interval around m * 2^exponent (bounds may be 0 or the largest double
+// when out of range, never wrong).
+Interval dyadic_interval(const mpz_class& m, int64_t exponent);
+inline Interval to_interval(const mpz_class& m) { return dyadic_interval(m, 0); }
+
 class BigFloat {
  public:
   BigFloat() = default;  // zero

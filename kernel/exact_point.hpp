@@ -1,7 +1,11 @@
 // Points of the kernel. Input points are plain doubles (Vec3). Constructed points are exact
-// homogeneous (x, y, z, w) with w > 0, together with a Cartesian interval enclosure that
-// predicates try first.
+// homogeneous coordinates (x, y, z, w), all integers, w > 0: a point scales freely by a
+// positive factor, so a construction's dyadic results are shifted to integers once, and every
+// predicate after that is integer arithmetic without allocation. A Cartesian interval
+// enclosure of each point is what predicates try first.
 #pragma once
+
+#include <gmpxx.h>
 
 #include <array>
 
@@ -16,20 +20,31 @@ struct IntervalPoint3 {
   std::array<Interval, 3> c;
 };
 
-// Homogeneous exact coordinates: the point is (x[0]/w, x[1]/w, x[2]/w), w > 0.
+// The point (x[0]/w, x[1]/w, x[2]/w); integers, w > 0.
 struct ExactPoint3 {
-  std::array<BigFloat, 3> x;
-  BigFloat w;
+  std::array<mpz_class, 3> x;
+  mpz_class w;
 };
 
 inline IntervalPoint3 interval_point(Vec3 p) { return {{Interval(p.x), Interval(p.y), Interval(p.z)}}; }
 ExactPoint3 exact_point(Vec3 p);
+// The point of dyadic homogeneous coordinates h (h[3] != 0).
+ExactPoint3 from_homogeneous(const std::array<BigFloat, 4>& h);
+// The point of integer homogeneous coordinates h (h[3] != 0): common powers of two removed,
+// w made positive.
+ExactPoint3 from_integers(std::array<mpz_class, 4> h);
+// A vector of dyadic numbers scaled by a positive power of two to integers (same direction).
+std::array<mpz_class, 3> integer_vector(const std::array<BigFloat, 3>& v);
+// p + d, exactly.
+ExactPoint3 translated(const ExactPoint3& p, Vec3 d);
+// (a + b + c) / 3, exactly.
+ExactPoint3 centroid(const ExactPoint3& a, const ExactPoint3& b, const ExactPoint3& c);
+// Cartesian coordinate k as a rational.
+mpq_class coordinate(const ExactPoint3& p, int k);
 // The tightest enclosure of an exact point.
 IntervalPoint3 interval_point(const ExactPoint3& p);
 // Each coordinate rounded to the nearest double (ties to even), exactly.
 Vec3 nearest_double(const ExactPoint3& p);
-// Make w > 0 by negating all four coordinates when needed; precondition w != 0.
-void normalize_sign(ExactPoint3& p);
 
 // Two boxes that may hold the same point.
 inline bool may_coincide(const IntervalPoint3& a, const IntervalPoint3& b) {

@@ -25,14 +25,6 @@ BigFloat det3(const BigFloat* r0, const BigFloat* r1, const BigFloat* r2) {
          r0[2] * det2(r1[0], r1[1], r2[0], r2[1]);
 }
 
-// det of rows (a, b, c, d), each a 4-vector, by Laplace expansion on the first two rows.
-BigFloat det4(const BigFloat* a, const BigFloat* b, const BigFloat* c, const BigFloat* d) {
-  auto top = [&](int j, int k) { return a[j] * b[k] - a[k] * b[j]; };
-  auto bottom = [&](int j, int k) { return c[j] * d[k] - c[k] * d[j]; };
-  return top(0, 1) * bottom(2, 3) - top(0, 2) * bottom(1, 3) + top(0, 3) * bottom(1, 2) +
-         top(1, 2) * bottom(0, 3) - top(1, 3) * bottom(0, 2) + top(2, 3) * bottom(0, 1);
-}
-
 Sign orient2d_bigfloat(Vec2 a, Vec2 b, Vec2 c) {
   BigFloat acx = BigFloat(a.x) - BigFloat(c.x), acy = BigFloat(a.y) - BigFloat(c.y);
   BigFloat bcx = BigFloat(b.x) - BigFloat(c.x), bcy = BigFloat(b.y) - BigFloat(c.y);
@@ -173,45 +165,117 @@ std::optional<Sign> compare_coordinate(const IntervalPoint3& a, const IntervalPo
   return std::nullopt;
 }
 
-// --- exact homogeneous points (w > 0 everywhere, so no sign corrections) ---
+// --- exact homogeneous points: integers, w > 0 everywhere (no sign corrections) ---
+// In-place GMP arithmetic on per-thread scratch integers: after warm-up, no allocation.
+
+namespace {
+
+struct Scratch {
+  static constexpr int kCount = 40;
+  mpz_t t[kCount];
+  Scratch() {
+    for (mpz_t& v : t) mpz_init2(v, 512);
+  }
+  ~Scratch() {
+    for (mpz_t& v : t) mpz_clear(v);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+Sign sign_z(const mpz_t v) { return Sign(mpz_sgn(v)); }
+
+// out = det of rows (r0, r1, r2) of 3 entries each.
+void det3_z(mpz_t out, mpz_srcptr const* r0, mpz_srcptr const* r1, mpz_srcptr const* r2, mpz_t tmp) {
+  mpz_mul(tmp, r1[1], r2[2]);
+  mpz_submul(tmp, r1[2], r2[1]);
+  mpz_mul(out, r0[0], tmp);
+  mpz_mul(tmp, r1[0], r2[2]);
+  mpz_submul(tmp, r1[2], r2[0]);
+  mpz_submul(out, r0[1], tmp);
+  mpz_mul(tmp, r1[0], r2[1]);
+  mpz_submul(tmp, r1[1], r2[0]);
+  mpz_addmul(out, r0[2], tmp);
+}
+
+// out = det of rows a, b, c, d of 4 entries each (Laplace on the first two rows); uses
+// scratch slots [first, first + 13).
+void det4_z(mpz_t out, mpz_srcptr const* a, mpz_srcptr const* b, mpz_srcptr const* c, mpz_srcptr const* d,
+            Scratch& s, int first) {
+  static constexpr int J[6] = {0, 0, 0, 1, 1, 2}, K[6] = {1, 2, 3, 2, 3, 3};
+  mpz_t* top = s.t + first;       // 6 minors of rows a, b
+  mpz_t* bottom = s.t + first + 6;  // 6 minors of rows c, d
+  for (int i = 0; i < 6; ++i) {
+    mpz_mul(top[i], a[J[i]], b[K[i]]);
+    mpz_submul(top[i], a[K[i]], b[J[i]]);
+    mpz_mul(bottom[i], c[J[i]], d[K[i]]);
+    mpz_submul(bottom[i], c[K[i]], d[J[i]]);
+  }
+  // det = t01 b23 - t02 b13 + t03 b12 + t12 b03 - t13 b02 + t23 b01
+  mpz_mul(out, top[0], bottom[5]);
+  mpz_submul(out, top[1], bottom[4]);
+  mpz_addmul(out, top[2], bottom[3]);
+  mpz_addmul(out, top[3], bottom[2]);
+  mpz_submul(out, top[4], bottom[1]);
+  mpz_addmul(out, top[5], bottom[0]);
+}
+
+}  // namespace
 
 Sign orient2d(const ExactPoint3& a, const ExactPoint3& b, const ExactPoint3& c, int axis) {
   int u = (axis + 1) % 3, v = (axis + 2) % 3;
-  BigFloat r0[3] = {a.x[u], a.x[v], a.w};
-  BigFloat r1[3] = {b.x[u], b.x[v], b.w};
-  BigFloat r2[3] = {c.x[u], c.x[v], c.w};
-  return det3(r0, r1, r2).sign();
+  Scratch& s = scratch();
+  mpz_srcptr r0[3] = {a.x[u].get_mpz_t(), a.x[v].get_mpz_t(), a.w.get_mpz_t()};
+  mpz_srcptr r1[3] = {b.x[u].get_mpz_t(), b.x[v].get_mpz_t(), b.w.get_mpz_t()};
+  mpz_srcptr r2[3] = {c.x[u].get_mpz_t(), c.x[v].get_mpz_t(), c.w.get_mpz_t()};
+  det3_z(s.t[0], r0, r1, r2, s.t[1]);
+  return sign_z(s.t[0]);
 }
 
 Sign orient3d(const ExactPoint3& a, const ExactPoint3& b, const ExactPoint3& c, const ExactPoint3& d) {
-  BigFloat r[4][4];
+  Scratch& s = scratch();
   const ExactPoint3* p[4] = {&a, &b, &c, &d};
+  mpz_srcptr rows[4][4];
   for (int i = 0; i < 4; ++i) {
-    for (int k = 0; k < 3; ++k) r[i][k] = p[i]->x[k];
-    r[i][3] = p[i]->w;
+    for (int k = 0; k < 3; ++k) rows[i][k] = p[i]->x[k].get_mpz_t();
+    rows[i][3] = p[i]->w.get_mpz_t();
   }
   // det[[p, 1]] over rows a, b, c, d equals det[a-d; b-d; c-d]: the opposite of orient3d.
-  return -det4(r[0], r[1], r[2], r[3]).sign();
+  det4_z(s.t[0], rows[0], rows[1], rows[2], rows[3], s, 1);
+  return -sign_z(s.t[0]);
 }
 
 Sign incircle(const ExactPoint3& a, const ExactPoint3& b, const ExactPoint3& c, const ExactPoint3& d,
               int axis) {
   int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  Scratch& s = scratch();
   // Rows (x w, y w, x^2 + y^2, w^2): each Cartesian row (x, y, x^2+y^2, 1) scaled by w^2 > 0.
-  BigFloat r[4][4];
   const ExactPoint3* p[4] = {&a, &b, &c, &d};
+  mpz_srcptr rows[4][4];
   for (int i = 0; i < 4; ++i) {
-    const BigFloat &x = p[i]->x[u], &y = p[i]->x[v], &w = p[i]->w;
-    r[i][0] = x * w;
-    r[i][1] = y * w;
-    r[i][2] = x * x + y * y;
-    r[i][3] = w * w;
+    mpz_t* e = s.t + 20 + 4 * i;
+    const mpz_class &x = p[i]->x[u], &y = p[i]->x[v], &w = p[i]->w;
+    mpz_mul(e[0], x.get_mpz_t(), w.get_mpz_t());
+    mpz_mul(e[1], y.get_mpz_t(), w.get_mpz_t());
+    mpz_mul(e[2], x.get_mpz_t(), x.get_mpz_t());
+    mpz_addmul(e[2], y.get_mpz_t(), y.get_mpz_t());
+    mpz_mul(e[3], w.get_mpz_t(), w.get_mpz_t());
+    for (int k = 0; k < 4; ++k) rows[i][k] = e[k];
   }
-  return det4(r[0], r[1], r[2], r[3]).sign();
+  det4_z(s.t[0], rows[0], rows[1], rows[2], rows[3], s, 1);
+  return sign_z(s.t[0]);
 }
 
 Sign compare_coordinate(const ExactPoint3& a, const ExactPoint3& b, int k) {
-  return compare(a.x[k] * b.w, b.x[k] * a.w);
+  Scratch& s = scratch();
+  mpz_mul(s.t[0], a.x[k].get_mpz_t(), b.w.get_mpz_t());
+  mpz_submul(s.t[0], b.x[k].get_mpz_t(), a.w.get_mpz_t());
+  return sign_z(s.t[0]);
 }
 
 Sign lexicographic_compare(const ExactPoint3& a, const ExactPoint3& b) {

@@ -17,7 +17,7 @@ Arrangement build_arrangement(std::span<const TriangleMesh> operands) {
   arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
   arr.stats.remeshed_triangles = co.stats.remeshed_triangles;
   arr.vertices = std::move(co.vertices);
-  arr.faces = merge_faces(*arr.soup, co.faces);
+  arr.faces = merge_faces(co.faces);
   arr.stats.faces = arr.faces.size();
   EdgeFans fans = build_edge_fans(arr.faces);
   check_closed(fans, arr.faces);

@@ -58,19 +58,27 @@ class ConstrainedDelaunay {
 
   // Makes the segment a b (both already vertices) a union of edges carrying constraint `cid`.
   void insert_constraint(int a, int b, int cid) {
+    // Goals along the segment: b, then each crossing point created on the way (innermost last),
+    // so the walk continues from the crossing instead of starting over.
+    std::vector<int> goals{b};
     int guard = 0;
-    while (a != b) {
-      if (++guard > 1 << 20) throw CdtError("constraint insertion does not terminate");
-      // The wedge at a that holds direction b.
-      auto [t, k] = wedge_towards(a, b);
+    while (!goals.empty()) {
+      int goal = goals.back();
+      if (a == goal) {
+        goals.pop_back();
+        continue;
+      }
+      if (++guard > 1 << 22) throw CdtError("constraint insertion does not terminate");
+      // The wedge at a that holds direction goal.
+      auto [t, k] = wedge_towards(a, goal);
       const Tri& T = tris_[t];
       int x = T.v[(k + 1) % 3], y = T.v[(k + 2) % 3];
-      if (g_.orient2d(a, x, b) == Sign::Zero) {  // x lies on the segment
+      if (g_.orient2d(a, x, goal) == Sign::Zero) {  // x lies on the segment
         set_constraint(t, (k + 2) % 3, cid);
         a = x;
         continue;
       }
-      if (g_.orient2d(a, b, y) == Sign::Zero) {
+      if (g_.orient2d(a, goal, y) == Sign::Zero) {
         set_constraint(t, (k + 1) % 3, cid);
         a = y;
         continue;
@@ -79,14 +87,13 @@ class ConstrainedDelaunay {
       std::vector<std::pair<int, int>> crossed;  // edges as (right, left) vertices
       int target = kNone;
       int cur = t, edge = k;
-      bool restarted = false;
       for (;;) {
         const Tri& C = tris_[cur];
         int r = C.v[(edge + 1) % 3], l = C.v[(edge + 2) % 3];
         if (C.c[edge] != kNone) {  // crosses an earlier constraint: create the crossing point
           int p = g_.crossing(C.c[edge], cid);
           split_edge(cur, edge, p);
-          restarted = true;
+          goals.push_back(p);
           break;
         }
         crossed.push_back({r, l});
@@ -94,20 +101,20 @@ class ConstrainedDelaunay {
         if (u == kNone) throw CdtError("constraint leaves the triangle");
         int j = index_of_neighbor(u, cur);
         int s = tris_[u].v[j];
-        if (s == b) {
-          target = b;
+        if (s == goal) {
+          target = goal;
           break;
         }
-        Sign o = g_.orient2d(a, b, s);
+        Sign o = g_.orient2d(a, goal, s);
         if (o == Sign::Zero) {
           target = s;
           break;
         }
-        // U = (s, l, r) counter-clockwise; leave through (r, s) when s is left of a->b.
+        // U = (s, l, r) counter-clockwise; leave through (r, s) when s is left of a->goal.
         cur = u;
         edge = o == Sign::Positive ? index_of(u, l) : index_of(u, r);
       }
-      if (restarted) continue;
+      if (target == kNone) continue;  // a crossing point became the next goal
       force_edge(a, target, crossed, cid);
       a = target;
     }
@@ -314,47 +321,52 @@ class ConstrainedDelaunay {
     }
   }
 
-  // The triangles around vertex a, starting at the most clockwise one.
-  std::vector<std::pair<int, int>> fan(int a) const {
+  // Calls f(triangle, index of a in it) for the triangles around vertex a, counter-clockwise
+  // from the most clockwise one, until f returns true; returns whether it did.
+  template <class F>
+  bool around(int a, F f) const {
     int t = vertex_tri_[a];
-    int start = t;
-    // Rotate clockwise to the boundary, or all the way round.
-    for (;;) {
-      int k = index_of(t, a);
-      int prev = tris_[t].n[(k + 2) % 3];
+    const int start = t;
+    for (;;) {  // rotate clockwise to the boundary, or all the way round
+      int prev = tris_[t].n[(index_of(t, a) + 2) % 3];
       if (prev == kNone || prev == start) break;
       t = prev;
     }
-    std::vector<std::pair<int, int>> out;
-    int first = t;
-    for (;;) {
+    const int first = t;
+    for (size_t steps = 0;; ++steps) {
       int k = index_of(t, a);
-      out.push_back({t, k});
+      if (f(t, k)) return true;
       int next = tris_[t].n[(k + 1) % 3];
-      if (next == kNone || next == first) break;
+      if (next == kNone || next == first) return false;
       t = next;
-      if (out.size() > tris_.size()) throw CdtError("broken vertex fan");
+      if (steps > tris_.size()) throw CdtError("broken vertex fan");
     }
-    return out;
   }
 
   std::pair<int, int> wedge_towards(int a, int b) const {
-    for (auto [t, k] : fan(a)) {
+    std::pair<int, int> found{kNone, kNone};
+    around(a, [&](int t, int k) {
       const Tri& T = tris_[t];
       int x = T.v[(k + 1) % 3], y = T.v[(k + 2) % 3];
-      if (g_.orient2d(a, x, b) != Sign::Negative && g_.orient2d(a, b, y) != Sign::Negative) return {t, k};
-    }
-    throw CdtError("no triangle around a vertex faces the constraint");
+      if (g_.orient2d(a, x, b) == Sign::Negative || g_.orient2d(a, b, y) == Sign::Negative) return false;
+      found = {t, k};
+      return true;
+    });
+    if (found.first == kNone) throw CdtError("no triangle around a vertex faces the constraint");
+    return found;
   }
 
   // (triangle, edge index) of edge u v.
   std::pair<int, int> find_edge(int u, int v) const {
-    for (auto [t, k] : fan(u)) {
+    std::pair<int, int> found{kNone, kNone};
+    around(u, [&](int t, int k) {
       const Tri& T = tris_[t];
-      if (T.v[(k + 1) % 3] == v) return {t, (k + 2) % 3};
-      if (T.v[(k + 2) % 3] == v) return {t, (k + 1) % 3};
-    }
-    throw CdtError("edge not found");
+      if (T.v[(k + 1) % 3] == v) found = {t, (k + 2) % 3};
+      if (T.v[(k + 2) % 3] == v) found = {t, (k + 1) % 3};
+      return found.first != kNone;
+    });
+    if (found.first == kNone) throw CdtError("edge not found");
+    return found;
   }
 
   bool crosses(int a, int c, int p, int q) const {

@@ -53,8 +53,7 @@ mpq_class exact_patch_volume(const Arrangement& arr, const Patch& p) {
     mpq_class c[3][3];
     for (int i = 0; i < 3; ++i) {
       const kernel::ExactPoint3& e = arr.vertices[face.v[i]].exact();
-      mpq_class w = e.w.to_mpq();
-      for (int k = 0; k < 3; ++k) c[i][k] = e.x[k].to_mpq() / w;
+      for (int k = 0; k < 3; ++k) c[i][k] = kernel::coordinate(e, k);
     }
     mpq_class det = c[0][0] * (c[1][1] * c[2][2] - c[1][2] * c[2][1]) - c[0][1] * (c[1][0] * c[2][2] - c[1][2] * c[2][0]) +
                     c[0][2] * (c[1][0] * c[2][1] - c[1][1] * c[2][0]);
@@ -116,12 +115,8 @@ LocatedPoint probe_point(const Arrangement& arr, const std::vector<uint32_t>& fa
     }
   if (best) return {arr.vertices[*best].box(), arr.vertices[*best].exact()};
   const ArrangementFace& face = arr.faces[faces.front()];
-  const kernel::ExactPoint3 &a = arr.vertices[face.v[0]].exact(), &b = arr.vertices[face.v[1]].exact(),
-                            &c = arr.vertices[face.v[2]].exact();
-  // (a/wa + b/wb + c/wc) / 3 = (a wb wc + b wa wc + c wa wb) / (3 wa wb wc)
-  kernel::ExactPoint3 m;
-  for (int k = 0; k < 3; ++k) m.x[k] = a.x[k] * b.w * c.w + b.x[k] * a.w * c.w + c.x[k] * a.w * b.w;
-  m.w = kernel::BigFloat(3.0) * a.w * b.w * c.w;
+  kernel::ExactPoint3 m = kernel::centroid(arr.vertices[face.v[0]].exact(), arr.vertices[face.v[1]].exact(),
+                                           arr.vertices[face.v[2]].exact());
   return {kernel::interval_point(m), m};
 }
 
@@ -131,10 +126,11 @@ void build_cells(Arrangement& arr, const EdgeFans& fans) {
   const uint32_t patch_count = uint32_t(arr.patches.size());
   UnionFind sides(2 * patch_count), components(patch_count);
   size_t nonmanifold = 0;
+  PlaneNormals normals(*arr.soup);
   for (const EdgeFan& fan : fans.fans) {
     if (fan.end - fan.begin <= 2) continue;
     ++nonmanifold;
-    std::vector<FanEntry> sorted = radial_sort(*arr.soup, arr.faces, fans, fan);
+    std::vector<FanEntry> sorted = radial_sort(normals, arr.faces, fans, fan);
     for (size_t i = 0; i < sorted.size(); ++i) {
       const FanEntry &cur = sorted[i], &next = sorted[(i + 1) % sorted.size()];
       // The wedge from cur (counter-clockwise) to next: cur's +n side, next's -n side.

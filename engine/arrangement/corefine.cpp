@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <numeric>
+#include <set>
 #include <unordered_map>
 
 #include "engine/arrangement/box_intersection.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 #include "engine/arrangement/triangle_remesh.hpp"
+#include "engine/arrangement/union_find.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval::arrangement {
@@ -94,6 +96,22 @@ void add_to(const Soup& soup, uint32_t other, const TriangleIntersection& r, con
   }
 }
 
+// A non-coplanar partner `other` meets group member `self` along one of its own edges that
+// lies in the group's plane and is an edge of the group: the group's triangulation has that
+// whole edge as a constraint already, with every crossing on it.
+bool along_group_edge(const Soup& soup, uint32_t self, uint32_t other, const TriangleIntersection& r,
+                      const std::vector<std::set<std::pair<uint32_t, uint32_t>>>& group_edges, const std::vector<int>& slot) {
+  // Groups were numbered first: a larger slot is a single triangle.
+  if (r.coplanar || slot[self] < 0 || size_t(slot[self]) >= group_edges.size()) return false;
+  const SoupTriangle& o = soup.triangles[other];
+  for (uint8_t e = kE0; e <= kE2; ++e) {
+    if (!edge_in_plane(soup, o, e, self)) continue;
+    auto [a, b] = edge_vertices(o, e);
+    return group_edges[slot[self]].count({std::min(a, b), std::max(a, b)}) > 0;
+  }
+  return false;
+}
+
 }  // namespace
 
 Corefinement corefine(const Soup& soup) {
@@ -107,41 +125,84 @@ Corefinement corefine(const Soup& soup) {
     hits[i] = intersect_triangles(soup, pairs[i].first, pairs[i].second);
   });
 
-  // What each intersected triangle must contain.
-  std::vector<int> slot(soup.triangles.size(), -1);
+  // Coplanar triangles that overlap (more than shared corners) are remeshed as one group.
+  UnionFind groups(soup.triangles.size());
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const TriangleIntersection& r = hits[i];
+    if (!r.coplanar) continue;
+    auto [t, u] = pairs[i];
+    for (const IntersectionPoint& ip : r.points) {
+      bool shared = is_vertex(ip.in_first) && is_vertex(ip.in_second) &&
+                    soup.triangles[t].v[ip.in_first] == soup.triangles[u].v[ip.in_second];
+      if (!shared) {
+        groups.unite(t, u);
+        break;
+      }
+    }
+  }
+  // What each triangle (or group) must contain.
+  std::vector<int> slot(soup.triangles.size(), -1);       // the input that remeshes a triangle
+  std::vector<int> group_slot(soup.triangles.size(), -1);  // by group root
   std::vector<RemeshInput> inputs;
   auto input_for = [&](uint32_t t) -> RemeshInput& {
     if (slot[t] < 0) {
-      slot[t] = int(inputs.size());
-      inputs.push_back(RemeshInput{t, {}, {}});
+      uint32_t root = groups.find(t);
+      if (group_slot[root] < 0) {
+        group_slot[root] = int(inputs.size());
+        inputs.push_back(RemeshInput{});
+      }
+      slot[t] = group_slot[root];
+      inputs[slot[t]].triangles.push_back(t);
     }
     return inputs[slot[t]];
   };
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t)
+    if (groups.find(t) != t) {
+      input_for(groups.find(t));  // the root first: it is the group's plane
+      input_for(t);
+    }
+  // The edges of each group's triangles (vertex pairs, by slot).
+  std::vector<std::set<std::pair<uint32_t, uint32_t>>> group_edges(inputs.size());
+  for (size_t g = 0; g < inputs.size(); ++g)
+    for (uint32_t t : inputs[g].triangles)
+      for (int k = 0; k < 3; ++k) {
+        uint32_t a = soup.triangles[t].v[k], b = soup.triangles[t].v[(k + 1) % 3];
+        group_edges[g].insert({std::min(a, b), std::max(a, b)});
+      }
   for (size_t i = 0; i < pairs.size(); ++i) {
     const TriangleIntersection& r = hits[i];
     if (r.points.empty()) continue;
     auto [t, u] = pairs[i];
+    // Within a group, every triangle's edges are constraints and their crossings are created
+    // by the triangulation: the pair's own points and segments would repeat them.
+    if (r.coplanar && slot[t] >= 0 && slot[t] == slot[u]) {
+      result.stats.intersecting_pairs += 1;
+      continue;
+    }
     std::vector<PointKey> keys;
     for (const IntersectionPoint& ip : r.points) keys.push_back(key_of(soup, t, u, ip, r.coplanar));
     auto first = [](const IntersectionPoint& ip) { return ip.in_first; };
     auto second = [](const IntersectionPoint& ip) { return ip.in_second; };
-    RemeshInput scratch_t{t, {}, {}}, scratch_u{u, {}, {}};
-    add_to(soup, u, r, keys, first, second, scratch_t);
-    add_to(soup, t, r, keys, second, first, scratch_u);
+    RemeshInput scratch_t{{t}, {}, {}}, scratch_u{{u}, {}, {}};
+    if (!along_group_edge(soup, t, u, r, group_edges, slot)) add_to(soup, u, r, keys, first, second, scratch_t);
+    if (!along_group_edge(soup, u, t, r, group_edges, slot)) add_to(soup, t, r, keys, second, first, scratch_u);
     bool any = false;
     for (auto* s : {&scratch_t, &scratch_u}) {
       if (s->points.empty() && s->segments.empty()) continue;
       any = true;
-      RemeshInput& in = input_for(s->triangle);
+      RemeshInput& in = input_for(s->triangles.front());
       in.points.insert(in.points.end(), s->points.begin(), s->points.end());
       in.segments.insert(in.segments.end(), s->segments.begin(), s->segments.end());
     }
     result.stats.intersecting_pairs += any;
   }
-  result.stats.remeshed_triangles = inputs.size();
+  for (const RemeshInput& in : inputs) {
+    result.stats.remeshed_triangles += in.triangles.size();
+    result.stats.coplanar_groups += in.triangles.size() > 1;
+  }
 
   std::vector<RemeshOutput> outputs(inputs.size());
-  tbb::parallel_for(size_t(0), inputs.size(), [&](size_t i) { outputs[i] = remesh_triangle(soup, inputs[i]); });
+  tbb::parallel_for(size_t(0), inputs.size(), [&](size_t i) { outputs[i] = remesh(soup, inputs[i]); });
 
   // One global table of distinct points: first by recipe, then by exact coordinates.
   std::vector<PointKey> keys;
@@ -176,14 +237,16 @@ Corefinement corefine(const Soup& soup) {
   for (uint32_t t = 0; t < soup.triangles.size(); ++t) {
     if (slot[t] >= 0) continue;
     const SoupTriangle& st = soup.triangles[t];
-    result.faces.push_back({{global_of(vertex_key(st.v[0])), global_of(vertex_key(st.v[1])), global_of(vertex_key(st.v[2]))}, t});
+    result.faces.push_back({{global_of(vertex_key(st.v[0])), global_of(vertex_key(st.v[1])), global_of(vertex_key(st.v[2]))},
+                            t,
+                            WindingVector::unit(st.operand, 1)});
   }
   for (size_t i = 0; i < inputs.size(); ++i) {
     const RemeshOutput& o = outputs[i];
-    for (const auto& tri : o.triangles) {
-      CorefinedFace f{{global_of(o.vertices[tri[0]]), global_of(o.vertices[tri[1]]), global_of(o.vertices[tri[2]])},
-                      inputs[i].triangle};
-      result.faces.push_back(f);
+    for (size_t k = 0; k < o.triangles.size(); ++k) {
+      const auto& tri = o.triangles[k];
+      result.faces.push_back(
+          {{global_of(o.vertices[tri[0]]), global_of(o.vertices[tri[1]]), global_of(o.vertices[tri[2]])}, o.parent, o.jumps[k]});
     }
   }
   return result;

@@ -9,18 +9,21 @@
 
 #include "engine/arrangement/lazy_point.hpp"
 #include "engine/arrangement/soup.hpp"
+#include "engine/arrangement/winding_vector.hpp"
 
 namespace csgeval::arrangement {
 
 struct CorefinedFace {
   std::array<uint32_t, 3> v;  // global vertices, oriented like the parent
-  uint32_t parent;            // soup triangle it lies in
+  uint32_t parent;            // a soup triangle whose plane it lies in
+  WindingVector jump;         // w(back) - w(front): the operands whose boundary it is part of
 };
 
 struct CorefineStats {
   size_t candidate_pairs = 0;
   size_t intersecting_pairs = 0;
   size_t remeshed_triangles = 0;
+  size_t coplanar_groups = 0;  // groups of overlapping coplanar triangles, each remeshed once
 };
 
 struct Corefinement {

@@ -22,7 +22,7 @@ std::array<uint32_t, 3> sorted_key(const std::array<uint32_t, 3>& v, bool& even)
 
 }  // namespace
 
-std::vector<ArrangementFace> merge_faces(const Soup& soup, const std::vector<CorefinedFace>& faces) {
+std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces) {
   struct Item {
     std::array<uint32_t, 3> key;
     bool even;
@@ -45,7 +45,7 @@ std::vector<ArrangementFace> merge_faces(const Soup& soup, const std::vector<Cor
     ArrangementFace merged{first.v, first.parent, {}, 0, false};
     for (; j < items.size() && items[j].key == items[i].key; ++j) {
       int sign = items[j].even == items[i].even ? 1 : -1;
-      merged.jump.add(WindingVector::unit(soup.triangles[faces[items[j].face].parent].operand, sign));
+      merged.jump.add(faces[items[j].face].jump, sign);
     }
     if (!merged.jump.is_zero()) out.push_back(std::move(merged));
     i = j;

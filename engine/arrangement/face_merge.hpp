@@ -10,6 +10,6 @@
 
 namespace csgeval::arrangement {
 
-std::vector<ArrangementFace> merge_faces(const Soup& soup, const std::vector<CorefinedFace>& faces);
+std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces);
 
 }  // namespace csgeval::arrangement

@@ -41,8 +41,7 @@ Outcome cast(const Arrangement& arr, const Probe& x, const std::vector<uint32_t>
              WindingVector& result) {
   Probe q;
   for (int k = 0; k < 3; ++k) q.box.c[k] = x.box.c[k] + Interval(length) * Interval(r[k]);
-  q.exact = x.exact;
-  for (int k = 0; k < 3; ++k) q.exact.x[k] = x.exact.x[k] + kernel::BigFloat(length * r[k]) * x.exact.w;
+  q.exact = kernel::translated(x.exact, Vec3{length * r.x, length * r.y, length * r.z});
   View vx{nullptr, &x}, vq{nullptr, &q};
   IntervalPoint3 span;
   for (int k = 0; k < 3; ++k)

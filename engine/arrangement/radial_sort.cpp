@@ -1,11 +1,9 @@
 #include "engine/arrangement/radial_sort.hpp"
 
 #include <algorithm>
-#include <array>
-#include <optional>
 
 #include "kernel/big_float.hpp"
-#include "kernel/interval.hpp"
+#include "kernel/exact_point.hpp"
 
 namespace csgeval::arrangement {
 
@@ -20,88 +18,98 @@ using V3 = std::array<T, 3>;
 
 template <class T>
 V3<T> cross(const V3<T>& a, const V3<T>& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  return {T(a[1] * b[2] - a[2] * b[1]), T(a[2] * b[0] - a[0] * b[2]), T(a[0] * b[1] - a[1] * b[0])};
 }
 template <class T>
 T dot(const V3<T>& a, const V3<T>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  return T(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
 }
-template <class T>
-V3<T> scaled(const V3<T>& a, int s) {
-  return s > 0 ? a : V3<T>{T() - a[0], T() - a[1], T() - a[2]};
-}
+Sign sign_z(const mpz_class& z) { return Sign(sgn(z)); }
 
-template <class T>
-V3<T> normal_of(const Soup& soup, uint32_t t) {
-  V3<T> p[3];
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) p[i][k] = T(soup.corner(t, i)[k]);
-  V3<T> u{p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
-  V3<T> v{p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
-  return cross(u, v);
-}
-
-
-// A face of the fan: its normal n of (a, b, c) in both number types.
+// A face of the fan: its normal n of (a, b, c) is s times its parent's normal.
 struct Spoke {
   FanEntry entry;
-  V3<Interval> ni;
-  V3<BigFloat> ne;
+  uint32_t parent;
+  int s;
 };
 
 class Comparator {
  public:
-  Comparator(V3<Interval> di, V3<BigFloat> de) : di_(di), de_(std::move(de)) {}
+  Comparator(PlaneNormals& normals, V3<mpz_class> d) : normals_(normals), de_(std::move(d)) {
+    for (int k = 0; k < 3; ++k) di_[k] = kernel::to_interval(de_[k]);
+  }
 
   // sign(det(n1, n2, d)): > 0 when spoke 2 is counter-clockwise after spoke 1 (within pi).
   Sign turn(const Spoke& s1, const Spoke& s2) const {
-    Sign s = dot(cross(s1.ni, s2.ni), di_).certain_sign();
-    if (s != Sign::Zero) return s;
-    return dot(cross(s1.ne, s2.ne), de_).sign();
+    const V3<Interval>& a = normals_.interval(s1.parent);
+    const V3<Interval>& b = normals_.interval(s2.parent);
+    Sign s = dot(cross(a, b), di_).certain_sign();
+    if (s == Sign::Zero) s = sign_z(dot(cross(normals_.exact(s1.parent), normals_.exact(s2.parent)), de_));
+    return s1.s * s2.s > 0 ? s : -s;
   }
   Sign alignment(const Spoke& s1, const Spoke& s2) const {
-    Sign s = dot(s1.ni, s2.ni).certain_sign();
-    if (s != Sign::Zero) return s;
-    return dot(s1.ne, s2.ne).sign();
+    Sign s = dot(normals_.interval(s1.parent), normals_.interval(s2.parent)).certain_sign();
+    if (s == Sign::Zero) s = sign_z(dot(normals_.exact(s1.parent), normals_.exact(s2.parent)));
+    return s1.s * s2.s > 0 ? s : -s;
   }
 
  private:
+  PlaneNormals& normals_;
+  V3<mpz_class> de_;
   V3<Interval> di_;
-  V3<BigFloat> de_;
 };
+
+bool nonzero(const V3<mpz_class>& v) { return sgn(v[0]) != 0 || sgn(v[1]) != 0 || sgn(v[2]) != 0; }
 
 }  // namespace
 
-std::vector<FanEntry> radial_sort(const Soup& soup, const std::vector<ArrangementFace>& faces,
+const std::array<Interval, 3>& PlaneNormals::interval(uint32_t t) {
+  if (!interval_[t]) {
+    V3<Interval> p[3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) p[i][k] = Interval(soup_.corner(t, i)[k]);
+    V3<Interval> u{p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+    V3<Interval> v{p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    interval_[t] = cross(u, v);
+  }
+  return *interval_[t];
+}
+
+const std::array<mpz_class, 3>& PlaneNormals::exact(uint32_t t) {
+  if (!exact_[t]) {
+    V3<BigFloat> p[3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) p[i][k] = BigFloat(soup_.corner(t, i)[k]);
+    V3<BigFloat> u{p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+    V3<BigFloat> v{p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    exact_[t] = kernel::integer_vector(cross(u, v));
+  }
+  return *exact_[t];
+}
+
+std::vector<FanEntry> radial_sort(PlaneNormals& normals, const std::vector<ArrangementFace>& faces,
                                   const EdgeFans& fans, const EdgeFan& fan) {
   std::vector<Spoke> spokes;
   for (uint32_t i = fan.begin; i < fan.end; ++i) {
     const FanEntry& e = fans.entries[i];
-    uint32_t parent = faces[e.face].parent;
-    int s = e.forward ? 1 : -1;
-    spokes.push_back({e, scaled(normal_of<Interval>(soup, parent), s), scaled(normal_of<BigFloat>(soup, parent), s)});
+    spokes.push_back({e, faces[e.face].parent, e.forward ? 1 : -1});
   }
   // The edge direction from two non-parallel normals.
-  std::optional<V3<BigFloat>> d;
-  for (size_t i = 1; i < spokes.size() && !d; ++i) {
-    V3<BigFloat> c = cross(spokes[0].ne, spokes[i].ne);
-    if (!c[0].is_zero() || !c[1].is_zero() || !c[2].is_zero()) d = c;
-  }
-  for (size_t i = 1; i < spokes.size() && !d; ++i)
+  std::optional<V3<mpz_class>> d;
+  for (size_t i = 0; i < spokes.size() && !d; ++i)
     for (size_t j = i + 1; j < spokes.size() && !d; ++j) {
-      V3<BigFloat> c = cross(spokes[i].ne, spokes[j].ne);
-      if (!c[0].is_zero() || !c[1].is_zero() || !c[2].is_zero()) d = c;
+      V3<mpz_class> c = cross(normals.exact(spokes[i].parent), normals.exact(spokes[j].parent));
+      if (nonzero(c)) d = std::move(c);
     }
   if (!d) throw ArrangementError("radial sort around an edge whose faces are all coplanar");
   // Point from the lexicographically smaller end a to b: first nonzero component positive.
   for (int k = 0; k < 3; ++k) {
-    if ((*d)[k].is_zero()) continue;
-    if ((*d)[k].sign() == Sign::Negative) *d = scaled(*d, -1);
+    if (sgn((*d)[k]) == 0) continue;
+    if (sgn((*d)[k]) < 0)
+      for (mpz_class& c : *d) c = -c;
     break;
   }
-  V3<Interval> di;
-  for (int k = 0; k < 3; ++k) di[k] = (*d)[k].to_interval();
-  Comparator cmp(di, *d);
+  Comparator cmp(normals, std::move(*d));
 
   // Angle classes relative to spoke 0: 0 itself, 1 in (0, pi), 2 at pi, 3 in (pi, 2 pi).
   const Spoke& ref = spokes[0];

@@ -5,15 +5,34 @@
 // lexicographically smaller vertex to the larger) come from input points only: cheap, exact.
 #pragma once
 
+#include <gmpxx.h>
+
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "engine/arrangement/arrangement.hpp"
 #include "engine/arrangement/edge_fans.hpp"
+#include "kernel/interval.hpp"
 
 namespace csgeval::arrangement {
 
+// Soup triangles' normals (b - a) x (c - a), as intervals and as exact integer vectors of the
+// same direction, computed once each and on demand. Not thread-safe.
+class PlaneNormals {
+ public:
+  explicit PlaneNormals(const Soup& soup) : soup_(soup), interval_(soup.triangles.size()), exact_(soup.triangles.size()) {}
+  const std::array<kernel::Interval, 3>& interval(uint32_t t);
+  const std::array<mpz_class, 3>& exact(uint32_t t);
+
+ private:
+  const Soup& soup_;
+  std::vector<std::optional<std::array<kernel::Interval, 3>>> interval_;
+  std::vector<std::optional<std::array<mpz_class, 3>>> exact_;
+};
+
 // The fan's entries in counter-clockwise order around a -> b (right-hand rule).
-std::vector<FanEntry> radial_sort(const Soup& soup, const std::vector<ArrangementFace>& faces,
+std::vector<FanEntry> radial_sort(PlaneNormals& normals, const std::vector<ArrangementFace>& faces,
                                   const EdgeFans& fans, const EdgeFan& fan);
 
 }  // namespace csgeval::arrangement

@@ -1,6 +1,8 @@
 #include "engine/arrangement/triangle_remesh.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <unordered_map>
 
 #include "engine/arrangement/cdt.hpp"
@@ -60,41 +62,211 @@ class TriangleGeometry : public PlanarOracle {
 
 }  // namespace
 
-RemeshOutput remesh_triangle(const Soup& soup, const RemeshInput& input) {
-  const SoupTriangle& tri = soup.triangles[input.triangle];
-  TriangleGeometry geometry(soup, input.triangle);
+namespace {
+
+using Cdt = ConstrainedDelaunay<TriangleGeometry>;
+
+// Compacts the CDT's vertices that the kept triangles use.
+void collect(const TriangleGeometry& geometry, const std::vector<Cdt::Tri>& tris, const std::vector<char>& keep,
+             std::vector<WindingVector> jumps, RemeshOutput& out) {
+  std::unordered_map<int, uint32_t> compact;
+  for (size_t i = 0; i < tris.size(); ++i) {
+    if (!keep[i]) continue;
+    std::array<uint32_t, 3> tri_out;
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = compact.emplace(tris[i].v[k], uint32_t(out.vertices.size()));
+      if (fresh) out.vertices.push_back(geometry.key(tris[i].v[k]));
+      tri_out[k] = it->second;
+    }
+    out.triangles.push_back(tri_out);
+    out.jumps.push_back(std::move(jumps[i]));
+  }
+}
+
+// Which input triangles of a group cover a CDT triangle: its centroid lies strictly inside
+// them (the group's edges are constraints, so a CDT triangle is inside or outside each).
+class Coverage {
+ public:
+  Coverage(const Soup& soup, const std::vector<uint32_t>& group, int axis) : soup_(soup), group_(group), axis_(axis) {
+    for (uint32_t g : group) {
+      Vec3 a = soup.corner(g, 0), b = soup.corner(g, 1), c = soup.corner(g, 2);
+      orientation_.push_back(projected_orientation(a, b, c, axis) > 0 ? Sign::Positive : Sign::Negative);
+      Box box;
+      for (int k = 0; k < 3; ++k) {
+        box.lo[k] = std::min({a[k], b[k], c[k]});
+        box.hi[k] = std::max({a[k], b[k], c[k]});
+      }
+      boxes_.push_back(box);
+    }
+  }
+
+  // Indices into the group of the triangles covering (p, q, r).
+  std::vector<size_t> covering(const LazyPoint& p, const LazyPoint& q, const LazyPoint& r) const {
+    kernel::IntervalPoint3 c;
+    for (int k = 0; k < 3; ++k)
+      c.c[k] = (p.box().c[k] + q.box().c[k] + r.box().c[k]) / kernel::Interval(3.0);
+    std::optional<kernel::ExactPoint3> exact;
+    std::vector<size_t> out;
+    for (size_t i = 0; i < group_.size(); ++i) {
+      bool outside = false;
+      for (int k = 0; k < 3 && !outside; ++k)
+        outside = c.c[k].lo > boxes_[i].hi[k] || c.c[k].hi < boxes_[i].lo[k];
+      if (outside) continue;
+      bool inside = true;
+      for (int e = 0; e < 3 && inside; ++e) {
+        Vec3 a = soup_.corner(group_[i], (e + 1) % 3), b = soup_.corner(group_[i], (e + 2) % 3);
+        Sign s = kernel::orient2d(kernel::interval_point(a), kernel::interval_point(b), c, axis_);
+        if (s == Sign::Zero) {
+          if (!exact) exact = kernel::centroid(p.exact(), q.exact(), r.exact());
+          s = kernel::orient2d(kernel::exact_point(a), kernel::exact_point(b), *exact, axis_);
+        }
+        inside = s == orientation_[i];
+      }
+      if (inside) out.push_back(i);
+    }
+    return out;
+  }
+  Sign orientation(size_t i) const { return orientation_[i]; }
+
+ private:
+  struct Box {
+    double lo[3], hi[3];
+  };
+  const Soup& soup_;
+  const std::vector<uint32_t>& group_;
+  int axis_;
+  std::vector<Sign> orientation_;
+  std::vector<Box> boxes_;
+};
+
+// Distinct keys in Morton order of their projected positions: each insertion's walk starts
+// near the previous one. (The triangulation does not depend on the order.)
+std::vector<PointKey> spatially_sorted(const Soup& soup, std::vector<PointKey> keys, int axis) {
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  if (keys.size() < 8) return keys;
+  int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  std::vector<std::pair<double, double>> at(keys.size());
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (size_t i = 0; i < keys.size(); ++i) {
+    kernel::IntervalPoint3 b = interval_of(keys[i], soup);
+    at[i] = {b.c[u].mid(), b.c[v].mid()};
+    if (!std::isfinite(at[i].first) || !std::isfinite(at[i].second)) at[i] = {0, 0};
+    lo[0] = std::min(lo[0], at[i].first), hi[0] = std::max(hi[0], at[i].first);
+    lo[1] = std::min(lo[1], at[i].second), hi[1] = std::max(hi[1], at[i].second);
+  }
+  auto spread = [](uint64_t x) {  // interleave zeros between the low 21 bits
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffull;
+    x = (x | x << 16) & 0x1f0000ff0000ffull;
+    x = (x | x << 8) & 0x100f00f00f00f00full;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+    x = (x | x << 2) & 0x1249249249249249ull;
+    return x;
+  };
+  std::vector<std::pair<uint64_t, size_t>> order(keys.size());
+  for (size_t i = 0; i < keys.size(); ++i) {
+    auto q = [&](double x, int k) {
+      double range = hi[k] - lo[k];
+      return range > 0 ? uint64_t((x - lo[k]) / range * 2097151.0) : 0;
+    };
+    order[i] = {spread(q(at[i].first, 0)) | spread(q(at[i].second, 1)) << 1, i};
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<PointKey> out;
+  out.reserve(keys.size());
+  for (auto [code, i] : order) out.push_back(keys[i]);
+  return out;
+}
+
+}  // namespace
+
+RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
+  const uint32_t plane = input.triangles.front();
+  const bool group = input.triangles.size() > 1;
+  TriangleGeometry geometry(soup, plane);
   std::unordered_map<PointKey, int, PointKeyHash> vertex_of;  // key -> CDT vertex
-  for (int k = 0; k < 3; ++k) vertex_of[vertex_key(tri.v[k])] = geometry.add_point(vertex_key(tri.v[k]));
-  for (int k = 0; k < 3; ++k)
-    geometry.add_constraint({Support::Kind::Line, tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]});
-  ConstrainedDelaunay<TriangleGeometry> cdt(geometry, 0, 1, 2, 0, 1, 2);
+  std::optional<Cdt> cdt;
+  if (!group) {
+    // One triangle: the CDT starts from it, its edges constrained.
+    const SoupTriangle& tri = soup.triangles[plane];
+    for (int k = 0; k < 3; ++k) vertex_of[vertex_key(tri.v[k])] = geometry.add_point(vertex_key(tri.v[k]));
+    for (int k = 0; k < 3; ++k) geometry.add_constraint({Support::Kind::Line, tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]});
+    cdt.emplace(geometry, 0, 1, 2, 0, 1, 2);
+  } else {
+    // A group: a bounding triangle around all of it; the triangles' edges become constraints.
+    int u = (geometry.axis() + 1) % 3, v = (geometry.axis() + 2) % 3;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (uint32_t t : input.triangles)
+      for (int k = 0; k < 3; ++k) {
+        Vec3 p = soup.corner(t, k);
+        lo[0] = std::min(lo[0], p[u]), hi[0] = std::max(hi[0], p[u]);
+        lo[1] = std::min(lo[1], p[v]), hi[1] = std::max(hi[1], p[v]);
+      }
+    double span = std::ldexp(1.0, std::ilogb(std::max({hi[0] - lo[0], hi[1] - lo[1], 1.0})) + 4);
+    double cu = std::floor(lo[0]), cv = std::floor(lo[1]);
+    auto corner = [&](double du, double dv) {
+      Vec3 p{};
+      p[u] = cu + du;
+      p[v] = cv + dv;
+      return LazyPoint(p);
+    };
+    int s0 = geometry.add(corner(-span, -span)), s1 = geometry.add(corner(4 * span, -span)),
+        s2 = geometry.add(corner(-span, 4 * span));
+    if (geometry.orient2d(s0, s1, s2) != Sign::Positive) std::swap(s1, s2);
+    cdt.emplace(geometry, s0, s1, s2, Cdt::kNone, Cdt::kNone, Cdt::kNone);
+  }
 
   auto vertex_for = [&](const PointKey& key) {
     auto it = vertex_of.find(key);
     if (it != vertex_of.end()) return it->second;
-    int v = cdt.insert_point(geometry.add_point(key));
+    int v = cdt->insert_point(geometry.add_point(key));
     vertex_of.emplace(key, v);
     return v;
   };
-  for (const PointKey& p : input.points) vertex_for(p);
+  if (group)
+    for (uint32_t t : input.triangles)
+      for (uint32_t v : soup.triangles[t].v) vertex_for(vertex_key(v));
+  for (const PointKey& p : spatially_sorted(soup, input.points, geometry.axis())) vertex_for(p);
+  if (group)
+    for (uint32_t t : input.triangles) {
+      const SoupTriangle& tri = soup.triangles[t];
+      for (int k = 0; k < 3; ++k) {
+        uint32_t a = tri.v[(k + 1) % 3], b = tri.v[(k + 2) % 3];
+        cdt->insert_constraint(vertex_for(vertex_key(a)), vertex_for(vertex_key(b)),
+                               geometry.add_constraint({Support::Kind::Line, a, b}));
+      }
+    }
   for (const ConstraintSegment& s : input.segments) {
     int a = vertex_for(s.from), b = vertex_for(s.to);
     if (a == b) continue;
-    cdt.insert_constraint(a, b, geometry.add_constraint(s.support));
+    cdt->insert_constraint(a, b, geometry.add_constraint(s.support));
   }
 
-  // Compact the vertices actually used (a point equal to an earlier one is not a vertex).
   RemeshOutput out;
-  std::unordered_map<int, uint32_t> compact;
-  for (const auto& t : cdt.triangles()) {
-    std::array<uint32_t, 3> tri_out;
-    for (int k = 0; k < 3; ++k) {
-      auto [it, fresh] = compact.emplace(t.v[k], uint32_t(out.vertices.size()));
-      if (fresh) out.vertices.push_back(geometry.key(t.v[k]));
-      tri_out[k] = it->second;
+  out.parent = plane;
+  const auto& tris = cdt->triangles();
+  std::vector<char> keep(tris.size(), 1);
+  std::vector<WindingVector> jumps(tris.size());
+  if (!group) {
+    WindingVector unit = WindingVector::unit(soup.triangles[plane].operand, 1);
+    for (auto& j : jumps) j = unit;
+  } else {
+    Coverage coverage(soup, input.triangles, geometry.axis());
+    Sign frame = coverage.orientation(0);  // output triangles are oriented like `plane`
+    for (size_t i = 0; i < tris.size(); ++i) {
+      const auto& t = tris[i];
+      if (t.v[0] < 3 || t.v[1] < 3 || t.v[2] < 3) {
+        keep[i] = 0;  // touches the bounding triangle
+        continue;
+      }
+      for (size_t g : coverage.covering(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2])))
+        jumps[i].add(WindingVector::unit(soup.triangles[input.triangles[g]].operand,
+                                         coverage.orientation(g) == frame ? 1 : -1));
+      keep[i] = !jumps[i].is_zero();
     }
-    out.triangles.push_back(tri_out);
   }
+  collect(geometry, tris, keep, std::move(jumps), out);
   return out;
 }
 

@@ -1,6 +1,9 @@
-// Re-triangulates one input triangle so that every intersection point and segment found in
-// it becomes vertices and edges (Lévy 2.1.3): a constrained Delaunay triangulation in the
-// triangle's dominant projection, with crossing constraints creating their crossing points.
+// Re-triangulates input triangles so that every intersection point and segment found in them
+// becomes vertices and edges (Lévy 2.1.3): a constrained Delaunay triangulation in the plane's
+// dominant projection, with crossing constraints creating their crossing points. A group of
+// coplanar triangles that overlap is triangulated once, as a whole: each resulting triangle
+// carries the winding jump of the input triangles that cover it (so k overlapping triangles
+// cost one triangulation, not k).
 #pragma once
 
 #include <array>
@@ -8,11 +11,12 @@
 
 #include "engine/arrangement/point_key.hpp"
 #include "engine/arrangement/soup.hpp"
+#include "engine/arrangement/winding_vector.hpp"
 
 namespace csgeval::arrangement {
 
-// The line a constraint lies on, within the triangle's plane: where it meets another
-// triangle's plane, or an edge line of the triangle or of a coplanar one.
+// The line a constraint lies on, within the plane: where it meets another triangle's plane,
+// or an edge line of a triangle of the plane.
 struct Support {
   enum class Kind : uint8_t { Plane, Line } kind;
   uint32_t a = 0, b = 0;  // Plane: a = triangle; Line: vertices a, b
@@ -24,16 +28,18 @@ struct ConstraintSegment {
 };
 
 struct RemeshInput {
-  uint32_t triangle = 0;
-  std::vector<PointKey> points;              // may repeat; may include the corners
+  std::vector<uint32_t> triangles;           // one triangle, or a group of overlapping coplanar ones
+  std::vector<PointKey> points;              // may repeat; may include corners
   std::vector<ConstraintSegment> segments;
 };
 
 struct RemeshOutput {
   std::vector<PointKey> vertices;                   // of the triangulation
-  std::vector<std::array<uint32_t, 3>> triangles;   // into vertices; same orientation as the input
+  std::vector<std::array<uint32_t, 3>> triangles;   // into vertices; oriented like `parent`
+  std::vector<WindingVector> jumps;                 // per triangle: w(back) - w(front)
+  uint32_t parent = 0;                              // the input triangle whose plane they lie in
 };
 
-RemeshOutput remesh_triangle(const Soup& soup, const RemeshInput& input);
+RemeshOutput remesh(const Soup& soup, const RemeshInput& input);
 
 }  // namespace csgeval::arrangement

@@ -22,8 +22,7 @@ mpq_class exact_volume(const arrangement::Arrangement& arr, const std::vector<st
     mpq_class c[3][3];
     for (int i = 0; i < 3; ++i) {
       const kernel::ExactPoint3& e = arr.vertices[t[i]].exact();
-      mpq_class w = e.w.to_mpq();
-      for (int k = 0; k < 3; ++k) c[i][k] = e.x[k].to_mpq() / w;
+      for (int k = 0; k < 3; ++k) c[i][k] = kernel::coordinate(e, k);
     }
     sum += det3(c);
   }

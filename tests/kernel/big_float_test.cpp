@@ -57,9 +57,9 @@ TEST(NearestDouble, RoundsCorrectly) {
   std::mt19937_64 rng(3);
   for (int i = 0; i < 100000; ++i) {
     testing::Flavor f = testing::kFlavors[i % 3];
-    ExactPoint3 p{{BigFloat(testing::random_double(rng, f)), BigFloat(testing::random_double(rng, f)),
-                   BigFloat(testing::random_double(rng, f))},
-                  BigFloat(std::fabs(testing::random_double(rng, f)) + 0.5)};
+    ExactPoint3 p = from_homogeneous({BigFloat(testing::random_double(rng, f)), BigFloat(testing::random_double(rng, f)),
+                                      BigFloat(testing::random_double(rng, f)),
+                                      BigFloat(std::fabs(testing::random_double(rng, f)) + 0.5)});
     Vec3 r = nearest_double(p);
     reference::Q3 exact = reference::q(p);
     for (int k = 0; k < 3; ++k) {

@@ -16,7 +16,7 @@ namespace {
 constexpr int kCases = 100000;
 
 void expect_same(const ExactPoint3& exact, const IntervalPoint3& box, const reference::Q3& want, uint64_t seed) {
-  ASSERT_GT(exact.w.sign(), Sign::Zero) << "seed " << seed;
+  ASSERT_GT(sgn(exact.w), 0) << "seed " << seed;
   reference::Q3 got = reference::q(exact);
   for (int k = 0; k < 3; ++k) {
     ASSERT_EQ(got[k], want[k]) << "seed " << seed << " coordinate " << k;

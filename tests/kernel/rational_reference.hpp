@@ -29,8 +29,7 @@ inline bool encloses(Interval iv, const mpq_class& v) {
 }
 inline Q3 q(Vec3 p) { return {q(p.x), q(p.y), q(p.z)}; }
 inline Q3 q(const ExactPoint3& p) {
-  mpq_class w = p.w.to_mpq();
-  return {p.x[0].to_mpq() / w, p.x[1].to_mpq() / w, p.x[2].to_mpq() / w};
+  return {coordinate(p, 0), coordinate(p, 1), coordinate(p, 2)};
 }
 inline Q3 sub(const Q3& a, const Q3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline Q3 cross(const Q3& a, const Q3& b) {
