@@ -65,7 +65,10 @@ def compare_3d(row, model, corpus, out, tool, timeout):
         row.update(status="invalid", note=invalid_note(ours))
         return
     diffs = [k for k in ("volume", "area", "bbox", "hausdorff") if not m[k + "_rel"] <= TOLERANCE[k]]
-    diffs += [k for k in ("components", "euler", "shells") if m[k][0] != m[k][1]]
+    # Shells are counted on the meshes; the reference STL is float32, whose rounding can join
+    # shells that touch, so they are reported, not judged (components and Euler come from the
+    # exact result, in the manifest).
+    diffs += [k for k in ("components", "euler") if m[k][0] != m[k][1]]
     if diffs:
         row.update(status="differs", differs=diffs, note="differs: " + ", ".join(diffs))
     else:
@@ -80,6 +83,8 @@ def invalid_note(fig):
         parts.append(f"{fig['self_intersections']} self-intersecting pairs")
     if fig["degenerate_triangles"]:
         parts.append(f"{fig['degenerate_triangles']} degenerate triangles")
+    if fig.get("misoriented_shells"):
+        parts.append(f"{fig['misoriented_shells']} shells nested with the wrong orientation")
     return "invalid output: " + ", ".join(parts)
 
 

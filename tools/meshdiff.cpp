@@ -34,6 +34,7 @@ JsonObject figures_json(const csgeval::tools::MeshFigures& f) {
       .boolean("closed", f.closed)
       .integer("degenerate_triangles", int64_t(f.degenerate_triangles))
       .integer("self_intersections", int64_t(f.self_intersections))
+      .integer("misoriented_shells", int64_t(f.misoriented_shells))
       .boolean("valid", f.valid());
   return o;
 }

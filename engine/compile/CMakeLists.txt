@@ -4,9 +4,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_sources(csgeval_engine PRIVATE
   color.cpp
   evaluate_model.cpp
+  exact_transform.cpp
   expression.cpp
   leaf_mesh.cpp
   program.cpp
+  shell_orientation.cpp
   tree_walk.cpp
 )
-target_link_libraries(csgeval_engine PRIVATE Eigen3::Eigen)
+target_link_libraries(csgeval_engine PRIVATE Eigen3::Eigen CGAL::CGAL)

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "engine/compile/compile.hpp"
+#include "engine/compile/shell_orientation.hpp"
+#include "engine/extract/boolean_functions.hpp"
 
 namespace csgeval::compile {
 
@@ -110,8 +112,23 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   model.dimension = model.compiled.dimension;
   stats.seconds_meshing = seconds_since(t0) - engine_seconds(stats);
   if (model.dimension == geometry::Dimension::k2) model.polygon = std::move(model.compiled.polygon);
-  if (model.dimension == geometry::Dimension::k3)
+  if (model.dimension == geometry::Dimension::k3) {
     model.mesh = evaluate_compiled(model.compiled, ctx, options, stats, true);
+    // Rounding may leave a sliver shell nested inside the solid with the solid's orientation;
+    // the self-union of the result (winding 2 there) removes it.
+    stats.misoriented_shells = misoriented_shells(model.mesh);
+    if (stats.misoriented_shells > 0) {
+      if (options.on_phase) options.on_phase("resolving nested shells");
+      const TriangleMesh result[1] = {std::move(model.mesh)};
+      EvaluateStats es;
+      try {
+        model.mesh = evaluate_boolean(result, extract::union_of(), options.engine, &es);
+      } catch (const std::exception& e) {
+        throw Error(std::string("internal error while resolving nested shells: ") + e.what());
+      }
+      add(stats, es);
+    }
+  }
   return model;
 }
 

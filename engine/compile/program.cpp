@@ -70,7 +70,7 @@ bool Program::evaluate(const arrangement::WindingVector& w) const {
   thread_local Scratch s;
   s.dirty.clear();
   for (const auto& [operand, value] : w.entries())
-    if (value > 0 && operand < leaf_of_operand_.size() && leaf_of_operand_[operand] != kNone)
+    if (value != 0 && operand < leaf_of_operand_.size() && leaf_of_operand_[operand] != kNone)
       s.dirty.push_back(leaf_of_operand_[operand]);
   if (s.dirty.empty()) return nodes_.back().value_outside;
   // Close the set under parents; postfix order makes ascending indices a valid evaluation order.
@@ -103,7 +103,7 @@ bool Program::evaluate(const arrangement::WindingVector& w) const {
   return s.value[d - 1];
 }
 
-bool Program::evaluate_dense(std::span<const bool> inside) const {
+bool Program::evaluate_dense(const std::vector<bool>& inside) const {
   if (nodes_.empty()) return false;
   std::vector<char> value(nodes_.size());
   // Operands of a node precede it; gather each node's operand values by scanning its children.

@@ -16,7 +16,10 @@
 namespace csgeval::compile {
 
 enum class Op : uint8_t {
-  kLeaf,          // operand i: inside where its winding number is > 0 (Zhou 3.2)
+  // Operand i: inside where its winding number is not 0. OpenSCAD's CGAL path builds a Nef
+  // polyhedron from a closed mesh whatever its orientation (an inside-out polyhedron() is still a
+  // solid there), so the nonzero rule, not w > 0; for outward-oriented meshes they agree.
+  kLeaf,
   kUnion,         // any operand
   kIntersection,  // every operand
   kDifference,    // the first operand and none of the others
@@ -51,11 +54,11 @@ class Program {
   uint32_t operand_count() const { return uint32_t(leaf_of_operand_.size()); }
   const std::vector<Node>& nodes() const { return nodes_; }
 
-  // E(w), sparse: only operands with w[i] > 0 are visited.
+  // E(w), sparse: only operands with w[i] != 0 are visited.
   bool evaluate(const arrangement::WindingVector& w) const;
   // E for a dense inside flag per operand (the reference evaluation: a stack machine over the
   // postfix nodes), for tests and checks.
-  bool evaluate_dense(std::span<const bool> inside) const;
+  bool evaluate_dense(const std::vector<bool>& inside) const;
 
   // Binds evaluate() (the Program must outlive the function).
   extract::InsideFunction inside_function() const;

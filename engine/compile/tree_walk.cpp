@@ -1,9 +1,11 @@
 // The walk of compile.hpp, node by node as GeometryEvaluator (OpenSCAD 2021.01) visits them.
 #include <Eigen/Dense>
-#include <Eigen/Geometry>
+
+#include <map>
 
 #include "engine/compile/color.hpp"
 #include "engine/compile/compile.hpp"
+#include "engine/compile/exact_transform.hpp"
 #include "engine/compile/leaf_mesh.hpp"
 #include "engine/geometry/node_support.hpp"
 
@@ -36,32 +38,11 @@ struct PendingTransform {
   Matrix4 m;
 };
 
-Matrix4 multiply(const Matrix4& a, const Matrix4& b) {
-  Matrix4 r{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k) r[i][j] += a[i][k] * b[k][j];
-  return r;
-}
-
 Eigen::Matrix4d eigen(const Matrix4& m) {
   Eigen::Matrix4d e;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) e(r, c) = m[r][c];
   return e;
-}
-
-// The transformation of a leaf mesh, as PolySet::transform (Eigen's Affine3d arithmetic); a
-// mirroring matrix reverses the triangles.
-void transform_mesh(TriangleMesh& mesh, const Matrix4& m) {
-  Eigen::Affine3d t;
-  t.matrix() = eigen(m);
-  for (Vec3& p : mesh.vertices) {
-    const Eigen::Vector3d v = t * Eigen::Vector3d(p.x, p.y, p.z);
-    p = {v[0], v[1], v[2]};
-  }
-  if (t.matrix().determinant() < 0)
-    for (Triangle& tri : mesh.triangles) std::swap(tri[1], tri[2]);
 }
 
 class Walker {
@@ -141,17 +122,24 @@ class Walker {
                    first);
   }
 
-  // The pending transforms composed per leaf (innermost first) and applied once.
+  // The pending transforms composed exactly per leaf (innermost first) and applied once
+  // (exact_transform.hpp). Leaves under the same chain of transforms share its product.
   void finish() {
-    std::vector<Matrix4> matrix(leaf_count(), geometry::kIdentity);
-    std::vector<char> moved(leaf_count(), 0);
-    for (const PendingTransform& t : pending_)
-      for (uint32_t l = t.first_leaf; l < t.end_leaf && l < leaf_count(); ++l) {
-        matrix[l] = multiply(t.m, matrix[l]);
-        moved[l] = 1;
+    std::map<std::vector<uint32_t>, ExactAffine> products;
+    std::vector<uint32_t> chain;
+    for (uint32_t l = 0; l < leaf_count(); ++l) {
+      chain.clear();
+      for (uint32_t t = 0; t < pending_.size(); ++t)
+        if (pending_[t].first_leaf <= l && l < pending_[t].end_leaf) chain.push_back(t);
+      if (chain.empty()) continue;
+      auto it = products.find(chain);
+      if (it == products.end()) {
+        ExactAffine product;
+        for (uint32_t t : chain) product = product.then(ExactAffine(pending_[t].m));
+        it = products.emplace(chain, std::move(product)).first;
       }
-    for (size_t l = 0; l < leaf_count(); ++l)
-      if (moved[l]) transform_mesh(out_.meshes[l], matrix[l]);
+      apply(it->second, out_.meshes[l]);
+    }
     pending_.clear();
   }
 

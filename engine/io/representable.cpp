@@ -1,5 +1,6 @@
 #include "engine/io/representable.hpp"
 
+#include "engine/compile/shell_orientation.hpp"
 #include "engine/evaluate.hpp"
 #include "engine/extract/boolean_functions.hpp"
 #include "engine/io/mesh_builder.hpp"
@@ -35,6 +36,7 @@ Validity check_validity(const TriangleMesh& mesh) {
   v.closed = is_closed(mesh);
   v.degenerate_triangles = count_degenerate_triangles(mesh);
   v.self_intersections = round::find_self_intersections(mesh).size();
+  if (v.closed && v.self_intersections == 0) v.misoriented_shells = compile::misoriented_shells(mesh);
   return v;
 }
 

@@ -17,7 +17,8 @@ struct Validity {
   bool closed = false;
   size_t degenerate_triangles = 0;
   size_t self_intersections = 0;  // pairs of triangles
-  bool valid() const { return closed && degenerate_triangles == 0 && self_intersections == 0; }
+  size_t misoriented_shells = 0;  // compile/shell_orientation.hpp
+  bool valid() const { return closed && degenerate_triangles == 0 && self_intersections == 0 && misoriented_shells == 0; }
 };
 Validity check_validity(const TriangleMesh& mesh);
 

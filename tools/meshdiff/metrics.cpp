@@ -5,6 +5,7 @@
 #include <map>
 #include <numeric>
 
+#include "engine/compile/shell_orientation.hpp"
 #include "engine/io/mesh_builder.hpp"
 #include "engine/mesh/mesh_checks.hpp"
 #include "engine/round/self_intersections.hpp"
@@ -68,7 +69,10 @@ MeshFigures mesh_figures(const TriangleMesh& mesh, bool test_self_intersections)
   f.euler = euler_characteristic(mesh);
   f.closed = is_closed(mesh);
   f.degenerate_triangles = count_degenerate_triangles(mesh);
-  if (test_self_intersections) f.self_intersections = round::find_self_intersections(mesh).size();
+  if (test_self_intersections) {
+    f.self_intersections = round::find_self_intersections(mesh).size();
+    if (f.closed && f.self_intersections == 0) f.misoriented_shells = compile::misoriented_shells(mesh);
+  }
   return f;
 }
 
@@ -92,6 +96,7 @@ Comparison compare_meshes(const TriangleMesh& result, const TriangleMesh& refere
   fail(!c.reference.closed, "reference not closed");
   fail(c.result.self_intersections > 0, "result self-intersects");
   fail(c.result.degenerate_triangles > 0, "result has degenerate triangles");
+  fail(c.result.misoriented_shells > 0, "result has misoriented shells");
   fail(c.result.components != c.reference.components, "components");
   fail(c.result.shells != c.reference.shells, "shells");
   fail(c.result.euler != c.reference.euler, "euler");

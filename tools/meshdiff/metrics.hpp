@@ -21,7 +21,10 @@ struct MeshFigures {
   bool closed = false;         // every edge cancels
   size_t degenerate_triangles = 0;
   size_t self_intersections = 0;  // pairs of triangles (exact test; 0 when not tested)
-  bool valid() const { return closed && degenerate_triangles == 0 && self_intersections == 0; }
+  size_t misoriented_shells = 0;  // shells whose outside is not at winding number 0 (when tested)
+  bool valid() const {
+    return closed && degenerate_triangles == 0 && self_intersections == 0 && misoriented_shells == 0;
+  }
 };
 
 MeshFigures mesh_figures(const TriangleMesh& mesh, bool test_self_intersections = true);

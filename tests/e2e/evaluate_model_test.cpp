@@ -1,0 +1,139 @@
+// evaluate_model: exact results of small models, operands OpenSCAD would drop, barriers over
+// booleans, and agreement with OpenSCAD 2021.01 itself (when openscad is on PATH).
+#include <gtest/gtest.h>
+
+#include "engine/mesh/mesh_checks.hpp"
+#include "engine/round/self_intersections.hpp"
+#include "tests/e2e/support.hpp"
+#include "tools/meshdiff/metrics.hpp"
+
+namespace csgeval::e2e {
+namespace {
+
+const std::string kTwoTetrahedraSharingAVertex =
+    // One polyhedron, two tetrahedra meeting at the origin: a closed PWN mesh with a non-manifold
+    // vertex, which CGAL 2021's polyhedron builder refuses.
+    "polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0], [0, -1, 0], [0, 0, -1]], "
+    "faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2], [0, 5, 4], [0, 4, 6], [0, 6, 5], [4, 5, 6]]);";
+
+void expect_valid(const TriangleMesh& m) {
+  EXPECT_TRUE(is_closed(m));
+  EXPECT_EQ(count_degenerate_triangles(m), 0u);
+  EXPECT_TRUE(round::find_self_intersections(m).empty());
+}
+
+TEST(EvaluateModel, UnionDifferenceIntersectionOfCubesAreExact) {
+  const std::string shifted = "multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(size = [1, 1, 1]);";
+  Evaluated u = evaluate_text("union() { cube(size = [1, 1, 1]); " + shifted + " }");
+  EXPECT_EQ(signed_volume(u.model.mesh), 1.5);
+  EXPECT_EQ(surface_area(u.model.mesh), 8);
+  EXPECT_EQ(euler_characteristic(u.model.mesh), 2);
+  expect_valid(u.model.mesh);
+  Evaluated i = evaluate_text("intersection() { cube(size = [1, 1, 1]); " + shifted + " }");
+  EXPECT_EQ(signed_volume(i.model.mesh), 0.5);
+  Evaluated d = evaluate_text("difference() { cube(size = [1, 1, 1]); " + shifted + " }");
+  EXPECT_EQ(signed_volume(d.model.mesh), 0.5);
+  // A cavity: two shells, one solid.
+  Evaluated v = evaluate_text("difference() { cube(size = 2, center = true); cube(size = 1, center = true); }");
+  EXPECT_EQ(signed_volume(v.model.mesh), 7);
+  EXPECT_EQ(count_components(v.model.mesh), 2u);
+  EXPECT_EQ(euler_characteristic(v.model.mesh), 4);
+  expect_valid(v.model.mesh);
+}
+
+TEST(EvaluateModel, KeepsAClosedOperandThatOpenSCADDrops) {
+  Evaluated e = evaluate_text("union() { " + kTwoTetrahedraSharingAVertex +
+                              " multmatrix([[1, 0, 0, 5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(); }");
+  EXPECT_TRUE(e.warned("OpenSCAD 2021.01 would drop this operand")) << e.warnings.messages().size();
+  EXPECT_NEAR(signed_volume(e.model.mesh), 1 + 2.0 / 6, 1e-15);
+  expect_valid(e.model.mesh);
+  // The evidence that OpenSCAD's result misses it: only the cube is left there.
+  if (!have_openscad()) return;
+  TempDir dir;
+  std::string log;
+  const TriangleMesh ref = openscad_result(
+      "union() { " + kTwoTetrahedraSharingAVertex + " multmatrix([[1, 0, 0, 5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(); }",
+      dir.path(), &log);
+  EXPECT_EQ(signed_volume(ref), 1) << log;
+}
+
+TEST(EvaluateModel, AnInsideOutPolyhedronIsSolidAsInOpenSCAD) {
+  // Faces counter-clockwise seen from outside: inside-out for OpenSCAD, whose CGAL path still
+  // makes a solid of it (1 + 1/6, measured with openscad 2021.01).
+  Evaluated e = evaluate_text(
+      "union() { polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 2, 1], [0, 1, 3], "
+      "[0, 3, 2], [1, 2, 3]]); multmatrix([[1, 0, 0, 5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(); }");
+  EXPECT_NEAR(signed_volume(e.model.mesh), 1 + 1.0 / 6, 1e-15);
+  expect_valid(e.model.mesh);
+}
+
+TEST(EvaluateModel, DropsAnOpenOperandWithAWarning) {
+  // A tetrahedron without its base: no inside. OpenSCAD drops it ("The given mesh is not closed!").
+  Evaluated e = evaluate_text(
+      "union() { polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 3, 1], [0, 2, 3], "
+      "[1, 3, 2]]); multmatrix([[1, 0, 0, 5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(); }");
+  EXPECT_TRUE(e.warned("not closed")) << (e.warnings.messages().empty() ? "" : e.warnings.messages()[0]);
+  EXPECT_TRUE(e.warned("dropped"));
+  EXPECT_EQ(signed_volume(e.model.mesh), 1);
+}
+
+TEST(EvaluateModel, BarriersSeeTheirBooleanChildrenTransformed) {
+  // hull() of a union under a translation: the nested boolean comes back in the hull's frame.
+  Evaluated e = evaluate_text(
+      "hull() { multmatrix([[1, 0, 0, 10], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) union() { cube(); "
+      "multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(); } }");
+  const tools::MeshFigures f = tools::mesh_figures(e.model.mesh);
+  EXPECT_EQ(f.bbox[0].x, 10);
+  EXPECT_EQ(f.bbox[1].x, 11.5);
+  EXPECT_EQ(f.volume, 1.5);
+  EXPECT_EQ(e.stats.boolean_calls, 2u);  // the nested union, then the hull's self-union
+}
+
+TEST(EvaluateModel, ATwoDimensionalModel) {
+  Evaluated e = evaluate_text("difference() { square(size = [2, 2]); square(size = [1, 1]); }");
+  EXPECT_EQ(e.model.dimension, geometry::Dimension::k2);
+  EXPECT_FALSE(e.model.polygon.empty());
+  EXPECT_TRUE(e.model.mesh.empty());
+}
+
+// Small models in the corpus's style against OpenSCAD's own CGAL result.
+class AgainstOpenSCAD : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(AgainstOpenSCAD, Matches) {
+  if (!have_openscad()) GTEST_SKIP() << "openscad is not on PATH";
+  TempDir dir;
+  std::string log;
+  const TriangleMesh ref = openscad_result(GetParam(), dir.path(), &log);
+  ASSERT_FALSE(ref.empty()) << log;
+  const Evaluated e = evaluate_text(GetParam());
+  const tools::Comparison c = tools::compare_meshes(e.model.mesh, ref);
+  std::string diffs;
+  for (const std::string& d : c.differences) diffs += d + " ";
+  EXPECT_TRUE(c.match()) << diffs << " volume_rel " << c.volume_rel << " hausdorff_rel " << c.hausdorff_rel;
+  EXPECT_LT(c.volume_rel, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SmallModels, AgainstOpenSCAD,
+    ::testing::Values(
+        // a rotated boolean (an exact transform of a Nef in OpenSCAD) unioned with a sphere
+        "union() { multmatrix([[0.866025, -0.5, 0, 1], [0.5, 0.866025, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) "
+        "difference() { cube(size = [4, 4, 4], center = true); cylinder($fn = 24, h = 6, r = 1.5, center = true); } "
+        "sphere($fn = 20, r = 2); }",
+        // intersections with an empty-making operand and nested differences
+        "difference() { intersection() { sphere($fn = 30, r = 3); cube(size = 4.5, center = true); } "
+        "group() { multmatrix([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]]) cylinder($fn = 16, h = 8, r = 1, "
+        "center = true); cylinder($fn = 16, h = 8, r = 1, center = true); } }",
+        // touching along faces and edges: components and Euler characteristic
+        "union() { cube(size = [1, 1, 1]); multmatrix([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 0], [0, 0, 0, 1]]) "
+        "cube(size = [1, 1, 1]); multmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 1], [0, 0, 0, 1]]) cube(size = [1, 1, 1]); }",
+        // an extrusion and a hull over a union
+        "difference() { linear_extrude(height = 3, twist = 45, slices = 4) square(size = [4, 2], center = true); "
+        "hull() { union() { sphere($fn = 12, r = 1); multmatrix([[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 3], [0, 0, 0, 1]]) "
+        "sphere($fn = 12, r = 0.5); } } }",
+        // a mirrored, scaled boolean
+        "multmatrix([[-1, 0, 0, 0], [0, 2, 0, 0], [0, 0, 0.5, 0], [0, 0, 0, 1]]) union() { cube(size = [1, 2, 3]); "
+        "multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0.5], [0, 0, 1, 0.5], [0, 0, 0, 1]]) sphere($fn = 16, r = 1); }"));
+
+}  // namespace
+}  // namespace csgeval::e2e
