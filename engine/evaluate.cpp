@@ -17,7 +17,7 @@ TriangleMesh evaluate_boolean(std::span<const TriangleMesh> operands, const extr
   EvaluateStats local;
   EvaluateStats& stats = stats_out ? *stats_out : local;
   auto t0 = std::chrono::steady_clock::now();
-  arrangement::Arrangement arr = arrangement::build_arrangement(operands);
+  arrangement::Arrangement arr = arrangement::build_arrangement(operands, {options.clean_operands});
   stats.arrangement = arr.stats;
   stats.seconds_arrangement = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();

@@ -13,6 +13,8 @@ namespace csgeval {
 
 struct EvaluateOptions {
   bool merge_coplanar = true;  // Lévy 2.2.4
+  // Operands known free of self-intersections and T-junctions (see ArrangementOptions).
+  std::vector<bool> clean_operands;
 };
 
 struct EvaluateStats {

@@ -8,10 +8,6 @@ namespace csgeval::kernel {
 
 namespace {
 
-constexpr double kEpsilon = 0x1p-53;  // half an ulp of 1
-// Static error bounds of the double evaluations below (Shewchuk 1997, "error bound A").
-constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
-constexpr double kOrient3dBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
 
 // --- exact evaluation with BigFloat: always valid, slower ---
 
@@ -87,41 +83,62 @@ bool all_safe(std::initializer_list<double> values) {
   return true;
 }
 
-Vec2 project(Vec3 p, int axis) { return {p[(axis + 1) % 3], p[(axis + 2) % 3]}; }
+
+
+// --- exact evaluation in 128-bit integers: OpenSCAD's 2^-20 grid within +-2^20 ---
+
+// v * 2^20 as an integer, when it is one of magnitude below 2^40.
+bool grid_integer(double v, int64_t& out) {
+  double s = v * 0x1p20;  // exact: a power of two
+  if (!(std::fabs(s) < 0x1p40) || s != std::trunc(s)) return false;
+  out = int64_t(s);
+  return true;
+}
+
+// Differences below 2^41, products of two below 2^82, determinants below 2^126: no overflow.
+Sign orient2d_grid(const int64_t (&p)[6]) {
+  __int128 acx = p[0] - p[4], acy = p[1] - p[5], bcx = p[2] - p[4], bcy = p[3] - p[5];
+  __int128 det = acx * bcy - acy * bcx;
+  return det > 0 ? Sign::Positive : det < 0 ? Sign::Negative : Sign::Zero;
+}
+
+Sign orient3d_grid(const int64_t (&p)[12]) {
+  __int128 ad[3], bd[3], cd[3];
+  for (int k = 0; k < 3; ++k) {
+    ad[k] = p[k] - p[9 + k];
+    bd[k] = p[3 + k] - p[9 + k];
+    cd[k] = p[6 + k] - p[9 + k];
+  }
+  __int128 det = ad[0] * (bd[1] * cd[2] - bd[2] * cd[1]) + bd[0] * (cd[1] * ad[2] - cd[2] * ad[1]) +
+                 cd[0] * (ad[1] * bd[2] - ad[2] * bd[1]);
+  return det > 0 ? Sign::Negative : det < 0 ? Sign::Positive : Sign::Zero;  // det[a-d; b-d; c-d]
+}
 
 }  // namespace
 
-Sign orient2d(Vec2 a, Vec2 b, Vec2 c) {
-  if (!all_safe({a.x, a.y, b.x, b.y, c.x, c.y})) return orient2d_bigfloat(a, b, c);
-  double l = (a.x - c.x) * (b.y - c.y);
-  double r = (a.y - c.y) * (b.x - c.x);
-  double det = l - r;
-  double bound = kOrient2dBound * (std::fabs(l) + std::fabs(r));
-  if (det > bound) return Sign::Positive;
-  if (-det > bound) return Sign::Negative;
-  return orient2d_expansion(a, b, c);
+namespace detail {
+
+Sign orient2d_exact(Vec2 a, Vec2 b, Vec2 c) {
+  int64_t g[6];
+  const double v[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
+  bool grid = true;
+  for (int i = 0; i < 6 && grid; ++i) grid = grid_integer(v[i], g[i]);
+  if (grid) return orient2d_grid(g);
+  if (all_safe({a.x, a.y, b.x, b.y, c.x, c.y})) return orient2d_expansion(a, b, c);
+  return orient2d_bigfloat(a, b, c);
 }
 
-Sign orient2d(Vec3 a, Vec3 b, Vec3 c, int axis) {
-  return orient2d(project(a, axis), project(b, axis), project(c, axis));
+Sign orient3d_exact(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  int64_t g[12];
+  const Vec3* p[4] = {&a, &b, &c, &d};
+  bool grid = true;
+  for (int i = 0; i < 12 && grid; ++i) grid = grid_integer((*p[i / 3])[i % 3], g[i]);
+  if (grid) return orient3d_grid(g);
+  if (all_safe({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z})) return orient3d_expansion(a, b, c, d);
+  return orient3d_bigfloat(a, b, c, d);
 }
 
-Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
-  if (!all_safe({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z}))
-    return orient3d_bigfloat(a, b, c, d);
-  double adx = a.x - d.x, ady = a.y - d.y, adz = a.z - d.z;
-  double bdx = b.x - d.x, bdy = b.y - d.y, bdz = b.z - d.z;
-  double cdx = c.x - d.x, cdy = c.y - d.y, cdz = c.z - d.z;
-  double bc = bdy * cdz, cb = bdz * cdy, ca = cdy * adz, ac = cdz * ady, ab = ady * bdz, ba = adz * bdy;
-  double det = adx * (bc - cb) + bdx * (ca - ac) + cdx * (ab - ba);
-  double permanent = (std::fabs(bc) + std::fabs(cb)) * std::fabs(adx) +
-                     (std::fabs(ca) + std::fabs(ac)) * std::fabs(bdx) +
-                     (std::fabs(ab) + std::fabs(ba)) * std::fabs(cdx);
-  double bound = kOrient3dBound * permanent;
-  if (det > bound) return Sign::Negative;
-  if (-det > bound) return Sign::Positive;
-  return orient3d_expansion(a, b, c, d);
-}
+}  // namespace detail
 
 // --- interval filters ---
 

@@ -11,6 +11,7 @@
 // the interval versions first, which answer Zero when they cannot decide.
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include "kernel/exact_point.hpp"
@@ -20,9 +21,49 @@
 namespace csgeval::kernel {
 
 // --- input points (double coordinates), exact ---
-Sign orient2d(Vec2 a, Vec2 b, Vec2 c);
-Sign orient2d(Vec3 a, Vec3 b, Vec3 c, int axis);
-Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d);
+namespace detail {
+// The exact paths (expansions, or GMP outside the expansions' safe range).
+Sign orient2d_exact(Vec2 a, Vec2 b, Vec2 c);
+Sign orient3d_exact(Vec3 a, Vec3 b, Vec3 c, Vec3 d);
+constexpr double kEpsilon = 0x1p-53;  // half an ulp of 1
+// Static error bounds of the double evaluations (Shewchuk 1997, "error bound A"), plus an
+// absolute term for products that underflow (differences and sums that land in the subnormal
+// range are exact; a product's underflow error is at most 2^-1075, then scaled once).
+constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
+constexpr double kOrient3dBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
+}  // namespace detail
+
+// Inline filters; non-finite intermediate results (overflow) fall through to the exact path.
+inline Sign orient2d(Vec2 a, Vec2 b, Vec2 c) {
+  double l = (a.x - c.x) * (b.y - c.y);
+  double r = (a.y - c.y) * (b.x - c.x);
+  double det = l - r;
+  double bound = detail::kOrient2dBound * (std::fabs(l) + std::fabs(r)) + 0x1p-1073;
+  if (std::fabs(det) > bound) [[likely]]
+    return det > 0 ? Sign::Positive : Sign::Negative;
+  return detail::orient2d_exact(a, b, c);
+}
+
+inline Sign orient2d(Vec3 a, Vec3 b, Vec3 c, int axis) {
+  int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  return orient2d(Vec2{a[u], a[v]}, Vec2{b[u], b[v]}, Vec2{c[u], c[v]});
+}
+
+inline Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  double adx = a.x - d.x, ady = a.y - d.y, adz = a.z - d.z;
+  double bdx = b.x - d.x, bdy = b.y - d.y, bdz = b.z - d.z;
+  double cdx = c.x - d.x, cdy = c.y - d.y, cdz = c.z - d.z;
+  double bc = bdy * cdz, cb = bdz * cdy, ca = cdy * adz, ac = cdz * ady, ab = ady * bdz, ba = adz * bdy;
+  double det = adx * (bc - cb) + bdx * (ca - ac) + cdx * (ab - ba);
+  double fx = std::fabs(adx), fy = std::fabs(bdx), fz = std::fabs(cdx);
+  double permanent = (std::fabs(bc) + std::fabs(cb)) * fx + (std::fabs(ca) + std::fabs(ac)) * fy +
+                     (std::fabs(ab) + std::fabs(ba)) * fz;
+  double bound = detail::kOrient3dBound * permanent + (fx + fy + fz + 2.0) * 0x1p-1072;
+  // det is Shewchuk's det[a-d; b-d; c-d], the opposite of our orient3d.
+  if (std::fabs(det) > bound) [[likely]]
+    return det > 0 ? Sign::Negative : Sign::Positive;
+  return detail::orient3d_exact(a, b, c, d);
+}
 
 // --- interval filters: Zero means undecided ---
 Sign orient2d(const IntervalPoint3& a, const IntervalPoint3& b, const IntervalPoint3& c, int axis);

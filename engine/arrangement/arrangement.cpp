@@ -8,11 +8,13 @@
 
 namespace csgeval::arrangement {
 
-Arrangement build_arrangement(std::span<const TriangleMesh> operands) {
+namespace {
+
+Arrangement build(std::span<const TriangleMesh> operands, const std::vector<bool>& clean_operands) {
   Arrangement arr;
   arr.soup = std::make_unique<Soup>(make_soup(operands));
   arr.stats.input_triangles = arr.soup->triangles.size();
-  Corefinement co = corefine(*arr.soup);
+  Corefinement co = corefine(*arr.soup, clean_operands);
   arr.stats.candidate_pairs = co.stats.candidate_pairs;
   arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
   arr.stats.remeshed_triangles = co.stats.remeshed_triangles;
@@ -24,6 +26,21 @@ Arrangement build_arrangement(std::span<const TriangleMesh> operands) {
   arr.patches = build_patches(arr.faces, fans);
   build_cells(arr, fans);
   return arr;
+}
+
+}  // namespace
+
+Arrangement build_arrangement(std::span<const TriangleMesh> operands, const ArrangementOptions& options) {
+  bool trusting = false;
+  for (bool c : options.clean_operands) trusting |= c;
+  if (!trusting) return build(operands, {});
+  try {
+    return build(operands, options.clean_operands);
+  } catch (const NotClosedError&) {
+  } catch (const ArrangementError&) {
+  }
+  // An operand flagged clean was not (it had self-intersections or T-junctions).
+  return build(operands, {});
 }
 
 }  // namespace csgeval::arrangement

@@ -42,6 +42,7 @@ struct ArrangementFace {
   WindingVector jump;         // w(back) - w(front): the operands' boundaries it carries
   uint32_t patch = 0;
   bool flipped = false;       // orientation opposite to its patch's
+  bool remeshed = false;      // made by a re-triangulation (not an input triangle kept whole)
 };
 
 struct Patch {
@@ -79,7 +80,14 @@ struct Arrangement {
   size_t region_count() const { return component_count == 0 ? 1 : cells.size() - component_count + 1; }
 };
 
+struct ArrangementOptions {
+  // Operands known to be free of self-intersections and T-junctions (OpenSCAD's primitives
+  // are): pairs of their own triangles are not tested, which is most of the work. When the
+  // result shows the claim was wrong, the arrangement is built again testing every pair.
+  std::vector<bool> clean_operands;
+};
+
 // Builds the arrangement of the operands (each a PWN triangle mesh). Throws NotClosedError.
-Arrangement build_arrangement(std::span<const TriangleMesh> operands);
+Arrangement build_arrangement(std::span<const TriangleMesh> operands, const ArrangementOptions& options = {});
 
 }  // namespace csgeval::arrangement

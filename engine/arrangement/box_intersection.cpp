@@ -12,120 +12,129 @@ namespace csgeval::arrangement {
 
 namespace {
 
-struct Tree {
-  std::span<const Box3> boxes;
-  std::vector<uint32_t> order;  // leaf slots -> box index
-  std::vector<Box3> nodes;      // node n covers slots [b, e); children 2n, 2n+1
-
-  static Box3 merge(const Box3& a, const Box3& b) {
-    Box3 r;
-    for (int k = 0; k < 3; ++k) {
-      r.lo[k] = std::min(a.lo[k], b.lo[k]);
-      r.hi[k] = std::max(a.hi[k], b.hi[k]);
-    }
-    return r;
+Box3 merge(const Box3& a, const Box3& b) {
+  Box3 r;
+  for (int k = 0; k < 3; ++k) {
+    r.lo[k] = std::min(a.lo[k], b.lo[k]);
+    r.hi[k] = std::max(a.hi[k], b.hi[k]);
   }
-
-  // Spatial median split on the longest axis of the slots' centres.
-  void sort(size_t b, size_t e) {
-    if (e - b <= 1) return;
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (size_t i = b; i < e; ++i)
-      for (int k = 0; k < 3; ++k) {
-        double c = boxes[order[i]].lo[k] + boxes[order[i]].hi[k];
-        lo[k] = std::min(lo[k], c);
-        hi[k] = std::max(hi[k], c);
-      }
-    int axis = 0;
-    for (int k = 1; k < 3; ++k)
-      if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
-    size_t m = b + (e - b) / 2;
-    std::nth_element(order.begin() + b, order.begin() + m, order.begin() + e, [&](uint32_t x, uint32_t y) {
-      double cx = boxes[x].lo[axis] + boxes[x].hi[axis], cy = boxes[y].lo[axis] + boxes[y].hi[axis];
-      return cx < cy || (cx == cy && x < y);
-    });
-    sort(b, m);
-    sort(m, e);
-  }
-
-  void build(size_t n, size_t b, size_t e) {
-    if (e - b == 1) {
-      nodes[n] = boxes[order[b]];
-      return;
-    }
-    size_t m = b + (e - b) / 2;
-    build(2 * n, b, m);
-    build(2 * n + 1, m, e);
-    nodes[n] = merge(nodes[2 * n], nodes[2 * n + 1]);
-  }
-};
-
-using PairList = std::vector<std::pair<uint32_t, uint32_t>>;
-
-// All intersecting leaf pairs between subtree (n1, [b1, e1)) and subtree (n2, [b2, e2)),
-// visiting each unordered pair once (Lévy's traversal).
-void traverse(const Tree& t, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2, PairList& out) {
-  if (e2 <= b1) return;
-  if (!boxes_intersect(t.nodes[n1], t.nodes[n2])) return;
-  size_t c1 = e1 - b1, c2 = e2 - b2;
-  if (c1 == 1 && c2 == 1) {
-    if (b1 != b2) {
-      uint32_t i = t.order[b1], j = t.order[b2];
-      out.push_back({std::min(i, j), std::max(i, j)});
-    }
-    return;
-  }
-  if (c2 > c1) {
-    size_t m2 = b2 + c2 / 2;
-    traverse(t, n1, b1, e1, 2 * n2, b2, m2, out);
-    traverse(t, n1, b1, e1, 2 * n2 + 1, m2, e2, out);
-  } else {
-    size_t m1 = b1 + c1 / 2;
-    traverse(t, 2 * n1, b1, m1, n2, b2, e2, out);
-    traverse(t, 2 * n1 + 1, m1, e1, n2, b2, e2, out);
-  }
+  return r;
 }
 
-// The same traversal, split into parallel tasks while the subtrees are large.
-void traverse_parallel(const Tree& t, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2,
-                       tbb::enumerable_thread_specific<PairList>& outs, tbb::task_group& tasks) {
-  if (e2 <= b1 || !boxes_intersect(t.nodes[n1], t.nodes[n2])) return;
-  size_t c1 = e1 - b1, c2 = e2 - b2;
-  if (c1 + c2 < 4096) {
-    tasks.run([&t, &outs, n1, b1, e1, n2, b2, e2] { traverse(t, n1, b1, e1, n2, b2, e2, outs.local()); });
-    return;
-  }
-  if (c2 > c1) {
-    size_t m2 = b2 + c2 / 2;
-    traverse_parallel(t, n1, b1, e1, 2 * n2, b2, m2, outs, tasks);
-    traverse_parallel(t, n1, b1, e1, 2 * n2 + 1, m2, e2, outs, tasks);
-  } else {
-    size_t m1 = b1 + c1 / 2;
-    traverse_parallel(t, 2 * n1, b1, m1, n2, b2, e2, outs, tasks);
-    traverse_parallel(t, 2 * n1 + 1, m1, e1, n2, b2, e2, outs, tasks);
-  }
-}
+void report(uint32_t i, uint32_t j, PairList& out) { out.push_back({std::min(i, j), std::max(i, j)}); }
 
 }  // namespace
 
-std::vector<std::pair<uint32_t, uint32_t>> intersecting_pairs(std::span<const Box3> boxes) {
-  if (boxes.size() < 2) return {};
-  Tree tree;
-  tree.boxes = boxes;
-  tree.order.resize(boxes.size());
-  std::iota(tree.order.begin(), tree.order.end(), 0u);
-  tree.sort(0, boxes.size());
+// Leaves in Morton (Z-curve) order of the box centres: sorting 64-bit keys, then an implicit
+// balanced tree over that order (Lévy 2.1.1 uses a median split; the curve is as coherent
+// and much cheaper to compute).
+BoxTree::BoxTree(std::span<const Box3> boxes, std::span<const uint32_t> ids) {
+  if (boxes.empty()) return;
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (const Box3& b : boxes)
+    for (int k = 0; k < 3; ++k) {
+      double c = 0.5 * (b.lo[k] + b.hi[k]);
+      lo[k] = std::min(lo[k], c);
+      hi[k] = std::max(hi[k], c);
+    }
+  auto spread = [](uint64_t x) {  // 21 bits -> every third bit
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffull;
+    x = (x | x << 16) & 0x1f0000ff0000ffull;
+    x = (x | x << 8) & 0x100f00f00f00f00full;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+    x = (x | x << 2) & 0x1249249249249249ull;
+    return x;
+  };
+  std::vector<std::pair<uint64_t, uint32_t>> keyed(boxes.size());
+  for (uint32_t i = 0; i < boxes.size(); ++i) {
+    uint64_t code = 0;
+    for (int k = 0; k < 3; ++k) {
+      double range = hi[k] - lo[k];
+      double c = 0.5 * (boxes[i].lo[k] + boxes[i].hi[k]);
+      uint64_t q = range > 0 && std::isfinite(range) ? uint64_t((c - lo[k]) / range * 2097151.0) : 0;
+      code |= spread(q) << k;
+    }
+    keyed[i] = {code, i};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  boxes_.resize(boxes.size());
+  order_.resize(boxes.size());
+  for (size_t i = 0; i < keyed.size(); ++i) {
+    boxes_[i] = boxes[keyed[i].second];
+    order_[i] = ids[keyed[i].second];
+  }
   size_t leaves = 1;
-  while (leaves < boxes.size()) leaves *= 2;
-  tree.nodes.resize(2 * leaves);
-  tree.build(1, 0, boxes.size());
+  while (leaves < boxes_.size()) leaves *= 2;
+  nodes_.resize(2 * leaves);
+  build(1, 0, boxes_.size());
+}
 
-  tbb::enumerable_thread_specific<PairList> outs;
-  tbb::task_group tasks;
-  traverse_parallel(tree, 1, 0, boxes.size(), 1, 0, boxes.size(), outs, tasks);
-  tasks.wait();
+void BoxTree::build(size_t n, size_t b, size_t e) {
+  if (e - b == 1) {
+    nodes_[n] = boxes_[b];
+    return;
+  }
+  size_t m = b + (e - b) / 2;
+  build(2 * n, b, m);
+  build(2 * n + 1, m, e);
+  nodes_[n] = merge(nodes_[2 * n], nodes_[2 * n + 1]);
+}
+
+// Lévy's traversal: visit each unordered pair of slots once.
+void BoxTree::traverse_self(size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2, PairList& out) const {
+  if (e2 <= b1) return;
+  if (!boxes_intersect(nodes_[n1], nodes_[n2])) return;
+  size_t c1 = e1 - b1, c2 = e2 - b2;
+  if (c1 == 1 && c2 == 1) {
+    if (b1 != b2) report(order_[b1], order_[b2], out);
+    return;
+  }
+  if (c2 > c1) {
+    size_t m2 = b2 + c2 / 2;
+    traverse_self(n1, b1, e1, 2 * n2, b2, m2, out);
+    traverse_self(n1, b1, e1, 2 * n2 + 1, m2, e2, out);
+  } else {
+    size_t m1 = b1 + c1 / 2;
+    traverse_self(2 * n1, b1, m1, n2, b2, e2, out);
+    traverse_self(2 * n1 + 1, m1, e1, n2, b2, e2, out);
+  }
+}
+
+void BoxTree::traverse_other(const BoxTree& o, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2,
+                             PairList& out) const {
+  if (!boxes_intersect(nodes_[n1], o.nodes_[n2])) return;
+  size_t c1 = e1 - b1, c2 = e2 - b2;
+  if (c1 == 1 && c2 == 1) {
+    report(order_[b1], o.order_[b2], out);
+    return;
+  }
+  if (c2 > c1) {
+    size_t m2 = b2 + c2 / 2;
+    traverse_other(o, n1, b1, e1, 2 * n2, b2, m2, out);
+    traverse_other(o, n1, b1, e1, 2 * n2 + 1, m2, e2, out);
+  } else {
+    size_t m1 = b1 + c1 / 2;
+    traverse_other(o, 2 * n1, b1, m1, n2, b2, e2, out);
+    traverse_other(o, 2 * n1 + 1, m1, e1, n2, b2, e2, out);
+  }
+}
+
+void BoxTree::self_pairs(PairList& out) const {
+  if (order_.size() > 1) traverse_self(1, 0, order_.size(), 1, 0, order_.size(), out);
+}
+
+void BoxTree::pairs_with(const BoxTree& other, PairList& out) const {
+  if (!empty() && !other.empty()) traverse_other(other, 1, 0, order_.size(), 1, 0, other.order_.size(), out);
+}
+
+PairList intersecting_pairs(std::span<const Box3> boxes) {
+  if (boxes.size() < 2) return {};
+  std::vector<uint32_t> ids(boxes.size());
+  std::iota(ids.begin(), ids.end(), 0u);
+  BoxTree tree(boxes, ids);
   PairList all;
-  for (PairList& p : outs) all.insert(all.end(), p.begin(), p.end());
+  tree.self_pairs(all);
   tbb::parallel_sort(all.begin(), all.end());
   return all;
 }

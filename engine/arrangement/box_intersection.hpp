@@ -1,5 +1,5 @@
-// The broad phase: every pair of closed axis-aligned boxes that intersect (touching counts),
-// through an implicit balanced bounding-box tree over a spatial median ordering (Lévy 2.1.1).
+// The broad phase: pairs of closed axis-aligned boxes that intersect (touching counts), through
+// implicit balanced bounding-box trees over a spatial median ordering (Lévy 2.1.1).
 #pragma once
 
 #include <cstdint>
@@ -19,7 +19,30 @@ inline bool boxes_intersect(const Box3& a, const Box3& b) {
   return true;
 }
 
-// Pairs (i, j), i < j, sorted.
-std::vector<std::pair<uint32_t, uint32_t>> intersecting_pairs(std::span<const Box3> boxes);
+using PairList = std::vector<std::pair<uint32_t, uint32_t>>;
+
+// A bounding-box tree over some boxes; pairs are reported with the ids given for the boxes.
+class BoxTree {
+ public:
+  BoxTree(std::span<const Box3> boxes, std::span<const uint32_t> ids);
+  bool empty() const { return order_.empty(); }
+  const Box3& bounds() const { return nodes_[1]; }
+  // Every intersecting pair of this tree's boxes, as (smaller id, larger id).
+  void self_pairs(PairList& out) const;
+  // Every intersecting pair (box of this tree, box of `other`), as (smaller id, larger id).
+  void pairs_with(const BoxTree& other, PairList& out) const;
+
+ private:
+  void build(size_t n, size_t b, size_t e);
+  void traverse_self(size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2, PairList& out) const;
+  void traverse_other(const BoxTree& o, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2,
+                      PairList& out) const;
+  std::vector<Box3> boxes_;     // by leaf slot
+  std::vector<uint32_t> order_;  // leaf slot -> id
+  std::vector<Box3> nodes_;     // node n covers slots [b, e); children 2n, 2n+1
+};
+
+// Pairs (i, j), i < j, sorted, of intersecting boxes.
+PairList intersecting_pairs(std::span<const Box3> boxes);
 
 }  // namespace csgeval::arrangement

@@ -1,6 +1,8 @@
 #include "engine/arrangement/corefine.hpp"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <numeric>
@@ -112,12 +114,49 @@ bool along_group_edge(const Soup& soup, uint32_t self, uint32_t other, const Tri
   return false;
 }
 
+// Candidate pairs: one box tree per operand; operands whose bounds meet are traversed against
+// each other, and each operand against itself unless it is known clean.
+PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operands) {
+  std::vector<Box3> boxes = triangle_boxes(soup);
+  std::vector<std::vector<uint32_t>> members(soup.operand_count);
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t) members[soup.triangles[t].operand].push_back(t);
+  std::vector<BoxTree> trees;
+  std::vector<uint32_t> operand_of_tree;
+  std::vector<Box3> bounds;
+  for (uint32_t op = 0; op < members.size(); ++op) {
+    if (members[op].empty()) continue;
+    std::vector<Box3> b;
+    b.reserve(members[op].size());
+    for (uint32_t t : members[op]) b.push_back(boxes[t]);
+    trees.emplace_back(b, members[op]);
+    operand_of_tree.push_back(op);
+    bounds.push_back(trees.back().bounds());
+  }
+  PairList tree_pairs = intersecting_pairs(bounds);
+  auto clean = [&](uint32_t op) { return op < clean_operands.size() && clean_operands[op]; };
+  std::vector<std::pair<uint32_t, uint32_t>> tasks;  // (i, i): self; (i, j): i against j
+  for (uint32_t i = 0; i < trees.size(); ++i)
+    if (!clean(operand_of_tree[i])) tasks.push_back({i, i});
+  tasks.insert(tasks.end(), tree_pairs.begin(), tree_pairs.end());
+  tbb::enumerable_thread_specific<PairList> lists;
+  tbb::parallel_for(size_t(0), tasks.size(), [&](size_t k) {
+    auto [i, j] = tasks[k];
+    if (i == j)
+      trees[i].self_pairs(lists.local());
+    else
+      trees[i].pairs_with(trees[j], lists.local());
+  });
+  PairList all;
+  for (PairList& l : lists) all.insert(all.end(), l.begin(), l.end());
+  tbb::parallel_sort(all.begin(), all.end());
+  return all;
+}
+
 }  // namespace
 
-Corefinement corefine(const Soup& soup) {
+Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands) {
   Corefinement result;
-  std::vector<Box3> boxes = triangle_boxes(soup);
-  std::vector<std::pair<uint32_t, uint32_t>> pairs = intersecting_pairs(boxes);
+  std::vector<std::pair<uint32_t, uint32_t>> pairs = candidate_pairs(soup, clean_operands);
   result.stats.candidate_pairs = pairs.size();
 
   std::vector<TriangleIntersection> hits(pairs.size());
@@ -239,14 +278,16 @@ Corefinement corefine(const Soup& soup) {
     const SoupTriangle& st = soup.triangles[t];
     result.faces.push_back({{global_of(vertex_key(st.v[0])), global_of(vertex_key(st.v[1])), global_of(vertex_key(st.v[2]))},
                             t,
-                            WindingVector::unit(st.operand, 1)});
+                            WindingVector::unit(st.operand, 1),
+                            false});
   }
   for (size_t i = 0; i < inputs.size(); ++i) {
     const RemeshOutput& o = outputs[i];
     for (size_t k = 0; k < o.triangles.size(); ++k) {
       const auto& tri = o.triangles[k];
       result.faces.push_back(
-          {{global_of(o.vertices[tri[0]]), global_of(o.vertices[tri[1]]), global_of(o.vertices[tri[2]])}, o.parent, o.jumps[k]});
+          {{global_of(o.vertices[tri[0]]), global_of(o.vertices[tri[1]]), global_of(o.vertices[tri[2]])}, o.parent, o.jumps[k],
+           true});
     }
   }
   return result;

@@ -17,6 +17,7 @@ struct CorefinedFace {
   std::array<uint32_t, 3> v;  // global vertices, oriented like the parent
   uint32_t parent;            // a soup triangle whose plane it lies in
   WindingVector jump;         // w(back) - w(front): the operands whose boundary it is part of
+  bool remeshed = false;      // made by a re-triangulation (not an input triangle kept whole)
 };
 
 struct CorefineStats {
@@ -32,6 +33,7 @@ struct Corefinement {
   CorefineStats stats;
 };
 
-Corefinement corefine(const Soup& soup);
+// Pairs of triangles of one operand flagged in `clean_operands` are not intersected.
+Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands = {});
 
 }  // namespace csgeval::arrangement

@@ -42,10 +42,11 @@ std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces
   for (size_t i = 0; i < items.size();) {
     size_t j = i;
     const CorefinedFace& first = faces[items[i].face];
-    ArrangementFace merged{first.v, first.parent, {}, 0, false};
+    ArrangementFace merged{first.v, first.parent, {}, 0, false, false};
     for (; j < items.size() && items[j].key == items[i].key; ++j) {
       int sign = items[j].even == items[i].even ? 1 : -1;
       merged.jump.add(faces[items[j].face].jump, sign);
+      merged.remeshed |= faces[items[j].face].remeshed;
     }
     if (!merged.jump.is_zero()) out.push_back(std::move(merged));
     i = j;

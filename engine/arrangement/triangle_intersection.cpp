@@ -61,6 +61,17 @@ struct Corners {
   uint32_t id[3];
 };
 
+// Predicates on soup vertices: a repeated vertex makes them zero without arithmetic (adjacent
+// triangles share vertices, and most candidate pairs are adjacent).
+Sign orient3d_ids(Vec3 a, uint32_t ia, Vec3 b, uint32_t ib, Vec3 c, uint32_t ic, Vec3 d, uint32_t id) {
+  if (ia == ib || ia == ic || ia == id || ib == ic || ib == id || ic == id) return Sign::Zero;
+  return kernel::orient3d(a, b, c, d);
+}
+Sign orient2d_ids(Vec3 a, uint32_t ia, Vec3 b, uint32_t ib, Vec3 c, uint32_t ic, int axis) {
+  if (ia == ib || ia == ic || ib == ic) return Sign::Zero;
+  return kernel::orient2d(a, b, c, axis);
+}
+
 // Collects distinct points; `swap` maps (simplex of A, simplex of B) to (first, second).
 struct PointList {
   std::vector<IntersectionPoint>* out;
@@ -77,11 +88,11 @@ struct PointList {
 };
 
 // Where point q lies in closed triangle B (projected), as a simplex of B, or -1 outside.
-int locate_2d(Vec3 q, const Corners& B, int axis, int orientation) {
+int locate_2d(Vec3 q, uint32_t qid, const Corners& B, int axis, int orientation) {
   Sign s[3];
   for (int k = 0; k < 3; ++k) {
     // Edge E_k = (V_{k+1}, V_{k+2}); oriented so that "inside" is positive.
-    Sign o = kernel::orient2d(B.p[(k + 1) % 3], B.p[(k + 2) % 3], q, axis);
+    Sign o = orient2d_ids(B.p[(k + 1) % 3], B.id[(k + 1) % 3], B.p[(k + 2) % 3], B.id[(k + 2) % 3], q, qid, axis);
     s[k] = orientation > 0 ? o : -o;
     if (s[k] == Sign::Negative) return -1;
   }
@@ -113,34 +124,56 @@ void edge_triangle_2d(const Corners& A, uint8_t e, const Corners& B, int axis, i
   uint8_t i = edge_start(e), j = edge_end(e);
   Vec3 q1 = A.p[i], q2 = A.p[j];
   for (uint8_t end : {i, j}) {
-    int where = locate_2d(A.p[end], B, axis, b_orientation);
+    int where = locate_2d(A.p[end], A.id[end], B, axis, b_orientation);
     if (where >= 0) pts.add_oriented(uint8_t(kV0 + end), uint8_t(where), a_is_first);
   }
   Sign side[3];
   for (int k = 0; k < 3; ++k) {
-    side[k] = kernel::orient2d(q1, q2, B.p[k], axis);
+    side[k] = orient2d_ids(q1, A.id[i], q2, A.id[j], B.p[k], B.id[k], axis);
     if (side[k] == Sign::Zero && strictly_between(q1, q2, B.p[k])) pts.add_oriented(e, uint8_t(kV0 + k), a_is_first);
   }
   for (int k = 0; k < 3; ++k) {
     int u = (k + 1) % 3, v = (k + 2) % 3;  // B's edge E_k
     if (side[u] == Sign::Zero || side[v] == Sign::Zero || side[u] == side[v]) continue;
-    Sign s1 = kernel::orient2d(B.p[u], B.p[v], q1, axis), s2 = kernel::orient2d(B.p[u], B.p[v], q2, axis);
+    Sign s1 = orient2d_ids(B.p[u], B.id[u], B.p[v], B.id[v], q1, A.id[i], axis);
+    Sign s2 = orient2d_ids(B.p[u], B.id[u], B.p[v], B.id[v], q2, A.id[j], axis);
     if (s1 != Sign::Zero && s2 != Sign::Zero && s1 != s2) pts.add_oriented(e, uint8_t(kE0 + k), a_is_first);
   }
 }
 
+// A triangle's dominant projection and its orientation there, computed when first needed
+// (only the 2D cases need them).
+class LazyProjection {
+ public:
+  explicit LazyProjection(const Corners& t) : t_(t) {}
+  int axis() {
+    if (axis_ < 0) axis_ = dominant_axis(t_.p[0], t_.p[1], t_.p[2]);
+    return axis_;
+  }
+  // +1 when counter-clockwise in `projection_axis`.
+  int orientation(int projection_axis) { return projected_orientation(t_.p[0], t_.p[1], t_.p[2], projection_axis); }
+
+ private:
+  const Corners& t_;
+  int axis_ = -1;
+};
+
 // Edge e of A against B in 3D (Lévy's edge_triangle); s1, s2: sides of e's ends w.r.t. B.
-void edge_triangle_3d(const Corners& A, uint8_t e, const Corners& B, Sign s1, Sign s2, int b_axis,
-                      int b_orientation, PointList& pts, bool a_is_first) {
+void edge_triangle_3d(const Corners& A, uint8_t e, const Corners& B, Sign s1, Sign s2, LazyProjection& b_projection,
+                      PointList& pts, bool a_is_first) {
   if (s1 != Sign::Zero && s1 == s2) return;
   uint8_t i = edge_start(e), j = edge_end(e);
   if (s1 == Sign::Zero && s2 == Sign::Zero) {
-    edge_triangle_2d(A, e, B, b_axis, b_orientation, pts, a_is_first);
+    int axis = b_projection.axis();
+    edge_triangle_2d(A, e, B, axis, b_projection.orientation(axis), pts, a_is_first);
     return;
   }
   Vec3 q1 = A.p[i], q2 = A.p[j];
   Sign o[3];  // o[k]: the line q1 q2 against B's edge E_k
-  for (int k = 0; k < 3; ++k) o[k] = kernel::orient3d(q1, q2, B.p[(k + 1) % 3], B.p[(k + 2) % 3]);
+  for (int k = 0; k < 3; ++k) {
+    int u = (k + 1) % 3, v = (k + 2) % 3;
+    o[k] = orient3d_ids(q1, A.id[i], q2, A.id[j], B.p[u], B.id[u], B.p[v], B.id[v]);
+  }
   for (int k = 0; k < 3; ++k)
     if (o[k] != Sign::Zero && o[(k + 1) % 3] != Sign::Zero && o[k] != o[(k + 1) % 3]) return;
   int zeros = (o[0] == Sign::Zero) + (o[1] == Sign::Zero) + (o[2] == Sign::Zero);
@@ -190,8 +223,16 @@ TriangleIntersection intersect_triangles(const Soup& soup, uint32_t t, uint32_t 
   // Sides of each triangle's corners with respect to the other's plane.
   Sign sa[3], sb[3];
   for (int k = 0; k < 3; ++k) {
-    sa[k] = kernel::orient3d(B.p[0], B.p[1], B.p[2], A.p[k]);
-    sb[k] = kernel::orient3d(A.p[0], A.p[1], A.p[2], B.p[k]);
+    sa[k] = orient3d_ids(B.p[0], B.id[0], B.p[1], B.id[1], B.p[2], B.id[2], A.p[k], A.id[k]);
+    sb[k] = orient3d_ids(A.p[0], A.id[0], A.p[1], A.id[1], A.p[2], A.id[2], B.p[k], B.id[k]);
+  }
+  // Sharing an edge without being coplanar: they meet exactly along it (nothing new).
+  int shared = 0;
+  for (uint32_t a : A.id)
+    for (uint32_t b : B.id) shared += a == b;
+  if (shared == 2) {
+    bool coplanar = sb[0] == Sign::Zero && sb[1] == Sign::Zero && sb[2] == Sign::Zero;
+    if (!coplanar) return result;
   }
   auto strictly_one_side = [](const Sign* s) {
     return s[0] != Sign::Zero && s[0] == s[1] && s[1] == s[2];
@@ -200,20 +241,17 @@ TriangleIntersection intersect_triangles(const Soup& soup, uint32_t t, uint32_t 
 
   PointList pts{&result.points};
   result.coplanar = sb[0] == Sign::Zero && sb[1] == Sign::Zero && sb[2] == Sign::Zero;
-  int a_axis = dominant_axis(A.p[0], A.p[1], A.p[2]);
-  int b_axis = dominant_axis(B.p[0], B.p[1], B.p[2]);
+  LazyProjection a_projection(A), b_projection(B);
   if (result.coplanar) {
-    int a_or = projected_orientation(A.p[0], A.p[1], A.p[2], a_axis);
-    int b_or = projected_orientation(B.p[0], B.p[1], B.p[2], a_axis);
-    for (uint8_t e = kE0; e <= kE2; ++e) edge_triangle_2d(A, e, B, a_axis, b_or, pts, true);
-    for (uint8_t e = kE0; e <= kE2; ++e) edge_triangle_2d(B, e, A, a_axis, a_or, pts, false);
+    int axis = a_projection.axis();
+    int a_or = a_projection.orientation(axis), b_or = b_projection.orientation(axis);
+    for (uint8_t e = kE0; e <= kE2; ++e) edge_triangle_2d(A, e, B, axis, b_or, pts, true);
+    for (uint8_t e = kE0; e <= kE2; ++e) edge_triangle_2d(B, e, A, axis, a_or, pts, false);
   } else {
-    int a_or = projected_orientation(A.p[0], A.p[1], A.p[2], a_axis);
-    int b_or = projected_orientation(B.p[0], B.p[1], B.p[2], b_axis);
     for (uint8_t e = kE0; e <= kE2; ++e)
-      edge_triangle_3d(A, e, B, sa[edge_start(e)], sa[edge_end(e)], b_axis, b_or, pts, true);
+      edge_triangle_3d(A, e, B, sa[edge_start(e)], sa[edge_end(e)], b_projection, pts, true);
     for (uint8_t e = kE0; e <= kE2; ++e)
-      edge_triangle_3d(B, e, A, sb[edge_start(e)], sb[edge_end(e)], a_axis, a_or, pts, false);
+      edge_triangle_3d(B, e, A, sb[edge_start(e)], sb[edge_end(e)], a_projection, pts, false);
   }
   connect(result);
   return result;

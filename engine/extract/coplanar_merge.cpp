@@ -30,15 +30,20 @@ struct RegionOracle : PlanarOracle {
 
 bool same_plane(const arrangement::Soup& soup, uint32_t p, uint32_t q) {
   if (p == q) return true;
-  for (int k = 0; k < 3; ++k)
+  const auto &P = soup.triangles[p].v, &Q = soup.triangles[q].v;
+  for (int k = 0; k < 3; ++k) {
+    if (Q[k] == P[0] || Q[k] == P[1] || Q[k] == P[2]) continue;  // a shared corner is in the plane
     if (kernel::orient3d(soup.corner(p, 0), soup.corner(p, 1), soup.corner(p, 2), soup.corner(q, k)) != Sign::Zero)
       return false;
+  }
   return true;
 }
 
 // Re-triangulates one region; returns false when it cannot (then it is kept as it is).
+// `uses[v]` counts the output triangles using vertex v: a vertex also used outside the region
+// (a solid touching the face at that point) must stay.
 bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& region, uint32_t parent,
-                   std::vector<Tri>& out) {
+                   const std::vector<uint32_t>& uses, std::vector<Tri>& out) {
   // Directed boundary edges: those whose reverse is not in the region.
   std::unordered_map<uint64_t, int> directed;
   for (const Tri& t : region)
@@ -52,9 +57,17 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
       boundary.push_back({a, b});
       on_boundary[a] = on_boundary[b] = 0;
     }
-  bool interior = false;
+  std::map<uint32_t, uint32_t> region_uses;
   for (const Tri& t : region)
-    for (uint32_t v : t) interior |= !on_boundary.count(v);
+    for (uint32_t v : t) ++region_uses[v];
+  bool interior = false;
+  for (auto [v, n] : region_uses) {
+    if (on_boundary.count(v)) continue;
+    if (n != uses[v])
+      on_boundary[v] = 0;  // kept: used outside the region too
+    else
+      interior = true;
+  }
   if (!interior) return false;
 
   const arrangement::Soup& soup = *arr.soup;
@@ -143,27 +156,51 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
 
 std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangement& arr, const std::vector<Tri>& triangles,
                                                     const std::vector<uint32_t>& faces) {
-  // Directed edge -> triangles, to find the neighbour across each edge.
-  std::unordered_map<uint64_t, std::vector<uint32_t>> by_edge;
+  // Directed edges of all output triangles, sorted, to find the neighbour across each edge.
+  struct HalfEdge {
+    uint64_t key;
+    uint32_t triangle;
+    bool operator<(const HalfEdge& o) const { return key < o.key || (key == o.key && triangle < o.triangle); }
+  };
+  std::vector<HalfEdge> half;
+  half.reserve(3 * triangles.size());
   for (uint32_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) by_edge[edge_key(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(t);
+    for (int k = 0; k < 3; ++k) half.push_back({edge_key(triangles[t][k], triangles[t][(k + 1) % 3]), t});
+  std::sort(half.begin(), half.end());
+  auto range = [&](uint64_t key) {
+    auto lo = std::lower_bound(half.begin(), half.end(), HalfEdge{key, 0});
+    auto hi = lo;
+    while (hi != half.end() && hi->key == key) ++hi;
+    return std::pair{lo, hi};
+  };
+  std::vector<uint32_t> uses(arr.vertices.size(), 0);
+  for (const Tri& t : triangles)
+    for (uint32_t v : t) ++uses[v];
   auto parent = [&](uint32_t t) { return arr.faces[faces[t]].parent; };
+  // Only re-triangulated faces carry scars; input triangles kept whole stay as they are.
+  auto remeshed = [&](uint32_t t) { return arr.faces[faces[t]].remeshed; };
   std::vector<char> seen(triangles.size(), 0);
   std::vector<Tri> out;
+  out.reserve(triangles.size());
   for (uint32_t seed = 0; seed < triangles.size(); ++seed) {
     if (seen[seed]) continue;
-    std::vector<uint32_t> region{seed}, stack{seed};
     seen[seed] = 1;
+    if (!remeshed(seed)) {
+      out.push_back(triangles[seed]);
+      continue;
+    }
+    std::vector<uint32_t> region{seed}, stack{seed};
     while (!stack.empty()) {
       uint32_t t = stack.back();
       stack.pop_back();
       for (int k = 0; k < 3; ++k) {
         uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-        auto it = by_edge.find(edge_key(b, a));
         // Only across manifold edges of the output.
-        if (it == by_edge.end() || it->second.size() != 1 || by_edge[edge_key(a, b)].size() != 1) continue;
-        uint32_t n = it->second[0];
-        if (seen[n] || !same_plane(*arr.soup, parent(seed), parent(n))) continue;
+        auto [blo, bhi] = range(edge_key(b, a));
+        auto [alo, ahi] = range(edge_key(a, b));
+        if (bhi - blo != 1 || ahi - alo != 1) continue;
+        uint32_t n = blo->triangle;
+        if (seen[n] || !remeshed(n) || !same_plane(*arr.soup, parent(seed), parent(n))) continue;
         seen[n] = 1;
         region.push_back(n);
         stack.push_back(n);
@@ -171,7 +208,7 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
     }
     std::vector<Tri> tris;
     for (uint32_t t : region) tris.push_back(triangles[t]);
-    bool merged = tris.size() > 1 && retriangulate(arr, tris, parent(seed), out);
+    bool merged = tris.size() > 1 && retriangulate(arr, tris, parent(seed), uses, out);
     if (!merged) out.insert(out.end(), tris.begin(), tris.end());
   }
   return out;

@@ -29,18 +29,43 @@ bool between(Vec3 a, Vec3 b, Vec3 c) {
   return false;
 }
 
-// Merges equal coordinates and drops triangles with a repeated vertex.
-void merge_equal_vertices(TriangleMesh& m, RoundStats& stats) {
-  std::map<Vec3, uint32_t> index;
-  std::vector<Vec3> vertices;
-  std::vector<uint32_t> remap(m.vertices.size());
-  for (uint32_t v = 0; v < m.vertices.size(); ++v) {
-    Vec3 p{m.vertices[v].x + 0.0, m.vertices[v].y + 0.0, m.vertices[v].z + 0.0};
-    auto [it, fresh] = index.emplace(p, uint32_t(vertices.size()));
-    if (fresh) vertices.push_back(p);
-    remap[v] = it->second;
+// Merges equal coordinates and drops triangles with a repeated vertex. A vertex that absorbed
+// a moved one counts as moved (its triangles changed).
+void merge_equal_vertices(TriangleMesh& m, std::vector<char>& moved, RoundStats& stats) {
+  std::vector<uint32_t> order(m.vertices.size());
+  for (uint32_t v = 0; v < order.size(); ++v) {
+    order[v] = v;
+    Vec3& p = m.vertices[v];
+    p = {p.x + 0.0, p.y + 0.0, p.z + 0.0};  // -0 is 0
   }
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return m.vertices[a] < m.vertices[b] || (m.vertices[a] == m.vertices[b] && a < b);
+  });
+  // Each run of equal coordinates becomes its first vertex (in index order: stable output).
+  std::vector<uint32_t> keep_as(m.vertices.size());
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j < order.size() && m.vertices[order[j]] == m.vertices[order[i]]) ++j;
+    char any_moved = 0;
+    for (size_t k = i; k < j; ++k) {
+      keep_as[order[k]] = order[i];
+      any_moved |= moved[order[k]];
+    }
+    if (j - i > 1) moved[order[i]] = any_moved;
+    i = j;
+  }
+  std::vector<uint32_t> remap(m.vertices.size(), ~0u);
+  std::vector<Vec3> vertices;
+  std::vector<char> moved_out;
+  for (uint32_t v = 0; v < m.vertices.size(); ++v) {
+    if (keep_as[v] != v) continue;
+    remap[v] = uint32_t(vertices.size());
+    vertices.push_back(m.vertices[v]);
+    moved_out.push_back(moved[v]);
+  }
+  for (uint32_t v = 0; v < m.vertices.size(); ++v) remap[v] = remap[keep_as[v]];
   stats.merged_vertices += m.vertices.size() - vertices.size();
+  moved = std::move(moved_out);
   std::vector<Triangle> tris;
   for (Triangle t : m.triangles) {
     for (uint32_t& v : t) v = remap[v];
@@ -52,7 +77,13 @@ void merge_equal_vertices(TriangleMesh& m, RoundStats& stats) {
 
 // Flat triangles (a, b, c) with c inside edge a b: split the neighbour across b a at c, which
 // is the flip of a b. Keeps the mesh closed.
-void flip_flat_triangles(TriangleMesh& m, RoundStats& stats) {
+void flip_flat_triangles(TriangleMesh& m, std::vector<char>& moved, RoundStats& stats) {
+  // Only triangles with a moved vertex can have become flat.
+  auto flat = [&](const Triangle& t) {
+    if (!moved[t[0]] && !moved[t[1]] && !moved[t[2]]) return false;
+    return collinear(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
+  };
+  if (std::none_of(m.triangles.begin(), m.triangles.end(), flat)) return;
   for (int round = 0; round < 64; ++round) {
     std::multimap<std::pair<uint32_t, uint32_t>, uint32_t> by_edge;
     for (uint32_t t = 0; t < m.triangles.size(); ++t)
@@ -82,6 +113,7 @@ void flip_flat_triangles(TriangleMesh& m, RoundStats& stats) {
       if (d == c) continue;  // two flat triangles back to back: both go
       added.push_back({b, c, d});
       added.push_back({c, a, d});
+      for (uint32_t v : {a, b, c, d}) moved[v] = 1;  // new triangles: check them
     }
     if (!changed) return;
     std::vector<Triangle> next;
@@ -92,16 +124,41 @@ void flip_flat_triangles(TriangleMesh& m, RoundStats& stats) {
   }
 }
 
-void clean(TriangleMesh& m, RoundStats& stats) {
-  merge_equal_vertices(m, stats);
-  flip_flat_triangles(m, stats);
+void clean(TriangleMesh& m, std::vector<char>& moved, RoundStats& stats) {
+  merge_equal_vertices(m, moved, stats);
+  flip_flat_triangles(m, moved, stats);
+}
+
+// Nearest doubles; `moved` flags the vertices that were not input vertices.
+TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std::array<uint32_t, 3>>& triangles,
+                     std::vector<char>& moved, RoundStats& stats) {
+  TriangleMesh m;
+  moved.clear();
+  std::vector<uint32_t> index(arr.vertices.size(), ~0u);
+  for (const auto& t : triangles) {
+    Triangle out;
+    for (int k = 0; k < 3; ++k) {
+      if (index[t[k]] == ~0u) {
+        index[t[k]] = uint32_t(m.vertices.size());
+        const arrangement::LazyPoint& p = arr.vertices[t[k]];
+        m.vertices.push_back(p.is_input() ? p.input() : kernel::nearest_double(p.exact()));
+        moved.push_back(!p.is_input());
+      }
+      out[k] = index[t[k]];
+    }
+    m.triangles.push_back(out);
+  }
+  clean(m, moved, stats);
+  return m;
 }
 
 // The exact self-union of a closed double mesh, rounded again.
-TriangleMesh self_union(const TriangleMesh& m, RoundStats& stats) {
+TriangleMesh self_union(const TriangleMesh& m, std::vector<char>& moved, RoundStats& stats) {
   arrangement::Arrangement arr = arrangement::build_arrangement(std::span<const TriangleMesh>(&m, 1));
   auto tris = extract::extract_boundary(arr, [](const arrangement::WindingVector& w) { return w[0] > 0; });
-  return round_vertices(arr, tris, &stats);
+  TriangleMesh out = rounded(arr, tris, moved, stats);
+  std::fill(moved.begin(), moved.end(), 1);  // the input of this arrangement was not valid: check all
+  return out;
 }
 
 }  // namespace
@@ -109,45 +166,31 @@ TriangleMesh self_union(const TriangleMesh& m, RoundStats& stats) {
 TriangleMesh round_vertices(const arrangement::Arrangement& arr, const std::vector<std::array<uint32_t, 3>>& triangles,
                             RoundStats* stats_out) {
   RoundStats local;
-  RoundStats& stats = stats_out ? *stats_out : local;
-  TriangleMesh m;
-  std::unordered_map<uint32_t, uint32_t> index;
-  for (const auto& t : triangles) {
-    Triangle out;
-    for (int k = 0; k < 3; ++k) {
-      auto [it, fresh] = index.emplace(t[k], uint32_t(m.vertices.size()));
-      if (fresh) {
-        const arrangement::LazyPoint& p = arr.vertices[t[k]];
-        m.vertices.push_back(p.is_input() ? p.input() : kernel::nearest_double(p.exact()));
-      }
-      out[k] = it->second;
-    }
-    m.triangles.push_back(out);
-  }
-  clean(m, stats);
-  return m;
+  std::vector<char> moved;
+  return rounded(arr, triangles, moved, stats_out ? *stats_out : local);
 }
 
 TriangleMesh round_solid(const arrangement::Arrangement& arr, const std::vector<std::array<uint32_t, 3>>& triangles,
                          RoundStats* stats_out) {
   RoundStats local;
   RoundStats& stats = stats_out ? *stats_out : local;
-  TriangleMesh m = round_vertices(arr, triangles, &stats);
+  std::vector<char> moved;
+  TriangleMesh m = rounded(arr, triangles, moved, stats);
   for (int pass = 0; pass < 8; ++pass) {
-    auto crossing = find_self_intersections(m);
+    auto crossing = find_self_intersections(m, &moved);
     if (crossing.empty() && count_degenerate_triangles(m) == 0) return m;
     ++stats.repair_passes;
     if (pass > 0) {
       // Coarser coordinates for the vertices of crossing triangles (Zhou 6.1).
-      std::set<uint32_t> moved;
+      std::set<uint32_t> coarse;
       for (auto [a, b] : crossing)
         for (uint32_t t : {a, b})
-          for (uint32_t v : m.triangles[t]) moved.insert(v);
-      for (uint32_t v : moved)
+          for (uint32_t v : m.triangles[t]) coarse.insert(v);
+      for (uint32_t v : coarse)
         for (int k = 0; k < 3; ++k) m.vertices[v][k] = double(float(m.vertices[v][k]));
-      clean(m, stats);
+      clean(m, moved, stats);
     }
-    m = self_union(m, stats);
+    m = self_union(m, moved, stats);
   }
   throw RoundingError("could not round the exact result to a valid double-precision mesh");
 }

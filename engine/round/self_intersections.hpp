@@ -10,7 +10,10 @@
 
 namespace csgeval::round {
 
-// Pairs (i, j), i < j, of triangle indices of `mesh`; degenerate triangles are ignored.
-std::vector<std::pair<uint32_t, uint32_t>> find_self_intersections(const TriangleMesh& mesh);
+// Pairs (i, j), i < j, of triangle indices of `mesh`; degenerate triangles are ignored. With
+// `moved` (one flag per vertex), only pairs where a triangle has a moved vertex are tested:
+// the others are as they were in a mesh known to be free of self-intersections.
+std::vector<std::pair<uint32_t, uint32_t>> find_self_intersections(const TriangleMesh& mesh,
+                                                                   const std::vector<char>* moved = nullptr);
 
 }  // namespace csgeval::round

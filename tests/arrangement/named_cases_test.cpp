@@ -63,6 +63,18 @@ TEST(NamedCases, CubesSharingAVertex) {
   expect_empty(evaluate_exact(arr, intersection_of(2)));
 }
 
+TEST(NamedCases, VertexTouchingAFaceOnItsDiagonal) {
+  // An octahedron's vertex touches a cube face exactly on the diagonal that splits the face:
+  // the face is re-triangulated through that vertex, and merging the face's coplanar
+  // triangles again must keep it (the octahedron uses it).
+  TriangleMesh c = cube(2, {-1, -1, -1});
+  TriangleMesh o = octahedron({0, 0, 1.5}, 0.5);  // bottom vertex (0, 0, 1) on the top face
+  std::vector<TriangleMesh> ops = {c, o};
+  mpq_class octa = exact_volume(o);
+  expect_solid(evaluate_exact(ops, union_of()), 8 + octa, 1, 3);
+  expect_empty(evaluate_exact(ops, intersection_of(2)));
+}
+
 TEST(NamedCases, TenNestedCubes) {
   std::vector<TriangleMesh> ops;
   for (int i = 10; i >= 1; --i) ops.push_back(cube(i, {-i / 2.0, -i / 2.0, -i / 2.0}));
