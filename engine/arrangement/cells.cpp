@@ -3,6 +3,7 @@
 #include <gmpxx.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 
@@ -31,19 +32,40 @@ uint32_t negative_side(const std::vector<ArrangementFace>& faces, const FanEntry
   return positive_side(faces, e) ^ 1u;
 }
 
-// 6 x the signed volume enclosed by each patch in its orientation, relative to `origin`.
-Interval patch_volume(const Arrangement& arr, const Patch& p, Vec3 origin) {
-  Interval sum(0.0);
+// 6 x the signed volume enclosed by each patch in its orientation, relative to `origin`, in
+// double precision from the vertices' box centres, with a bound on its error: each face's
+// determinant is off by at most 16 eps m^3 (m bounds |p - origin|) plus 7 m^2 w (w bounds the
+// boxes' half widths); a sum of n terms adds at most n eps times the sum of their magnitudes.
+struct ApproximateVolume {
+  double value = 0, error = 0, magnitude = 0;  // magnitude: sum of |terms|
+  size_t terms = 0;
+  void add(double term, double term_error) {
+    value += term;
+    error += term_error;
+    magnitude += std::fabs(term);
+    ++terms;
+  }
+  double bound() const { return error + double(terms + 1) * 0x1p-52 * magnitude + 0x1p-1070; }
+};
+
+ApproximateVolume patch_volume(const Arrangement& arr, const Patch& p, Vec3 origin) {
+  ApproximateVolume v;
+  double m = 0, w = 0;
   for (uint32_t f : p.faces) {
     const ArrangementFace& face = arr.faces[f];
-    Interval r[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) r[i][k] = arr.vertices[face.v[i]].box().c[k] - Interval(origin[k]);
-    Interval det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
-                   r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
-    sum += face.flipped ? -det : det;
+    Vec3 c[3];
+    for (int i = 0; i < 3; ++i) {
+      const auto& box = arr.vertices[face.v[i]].box();
+      for (int k = 0; k < 3; ++k) {
+        c[i][k] = box.c[k].mid() - origin[k];
+        m = std::max(m, std::fabs(c[i][k]) + 0.5 * (box.c[k].hi - box.c[k].lo));
+        w = std::max(w, 0.5 * (box.c[k].hi - box.c[k].lo));
+      }
+    }
+    double det = dot(c[0], cross(c[1], c[2]));
+    v.add(face.flipped ? -det : det, 16 * 0x1p-53 * m * m * m + 7 * m * m * w + 0x1p-1070);
   }
-  return sum;
+  return v;
 }
 
 mpq_class exact_patch_volume(const Arrangement& arr, const Patch& p) {
@@ -66,12 +88,11 @@ mpq_class exact_patch_volume(const Arrangement& arr, const Patch& p) {
 // encloses negative volume.
 std::vector<uint32_t> outer_cells(const Arrangement& arr, uint32_t components) {
   Vec3 origin = arr.soup->vertices.empty() ? Vec3{} : arr.soup->vertices.front();
-  std::vector<Interval> patch_vol(arr.patches.size());
-  for (size_t p = 0; p < arr.patches.size(); ++p) patch_vol[p] = patch_volume(arr, arr.patches[p], origin);
-  std::vector<Interval> cell_vol(arr.cells.size(), Interval(0.0));
-  for (size_t p = 0; p < arr.patches.size(); ++p) {
-    cell_vol[arr.patches[p].back_cell] += patch_vol[p];
-    cell_vol[arr.patches[p].front_cell] -= patch_vol[p];
+  std::vector<ApproximateVolume> cell_vol(arr.cells.size());
+  for (const Patch& patch : arr.patches) {
+    ApproximateVolume pv = patch_volume(arr, patch, origin);
+    cell_vol[patch.back_cell].add(pv.value, pv.bound());
+    cell_vol[patch.front_cell].add(-pv.value, pv.bound());
   }
   std::vector<std::vector<uint32_t>> cells_of(components);
   for (uint32_t c = 0; c < arr.cells.size(); ++c) cells_of[arr.cells[c].component].push_back(c);
@@ -79,9 +100,9 @@ std::vector<uint32_t> outer_cells(const Arrangement& arr, uint32_t components) {
   for (uint32_t comp = 0; comp < components; ++comp) {
     std::vector<uint32_t> negative, undecided;
     for (uint32_t c : cells_of[comp]) {
-      Sign s = cell_vol[c].certain_sign();
-      if (s == Sign::Negative) negative.push_back(c);
-      if (s == Sign::Zero) undecided.push_back(c);
+      double bound = cell_vol[c].bound();
+      if (cell_vol[c].value < -bound) negative.push_back(c);
+      if (std::fabs(cell_vol[c].value) <= bound) undecided.push_back(c);
     }
     if (!undecided.empty()) {
       // Exact volumes for the undecided cells of this component.

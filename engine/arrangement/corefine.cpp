@@ -243,40 +243,70 @@ Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands)
   std::vector<RemeshOutput> outputs(inputs.size());
   tbb::parallel_for(size_t(0), inputs.size(), [&](size_t i) { outputs[i] = remesh(soup, inputs[i]); });
 
-  // One global table of distinct points: first by recipe, then by exact coordinates.
-  std::vector<PointKey> keys;
-  for (const RemeshOutput& o : outputs) keys.insert(keys.end(), o.vertices.begin(), o.vertices.end());
+  // One global table of distinct points, lexicographically ordered: the input vertices used
+  // (already sorted in the soup), merged with the constructed points (unique by recipe, then
+  // sorted and merged by exact coordinates; one may equal an input vertex).
+  std::vector<char> used(soup.vertices.size(), 0);
+  std::vector<PointKey> constructed;
   for (uint32_t t = 0; t < soup.triangles.size(); ++t)
     if (slot[t] < 0)
-      for (uint32_t v : soup.triangles[t].v) keys.push_back(vertex_key(v));
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+      for (uint32_t v : soup.triangles[t].v) used[v] = 1;
+  for (const RemeshOutput& o : outputs)
+    for (const PointKey& k : o.vertices) {
+      if (k.kind == PointKind::Vertex)
+        used[k.id[0]] = 1;
+      else
+        constructed.push_back(k);
+    }
+  std::sort(constructed.begin(), constructed.end());
+  constructed.erase(std::unique(constructed.begin(), constructed.end()), constructed.end());
   std::vector<LazyPoint> points;
-  points.reserve(keys.size());
-  for (const PointKey& k : keys) points.emplace_back(k, soup);
+  points.reserve(constructed.size());
+  for (const PointKey& k : constructed) points.emplace_back(k, soup);
   std::vector<uint32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
     Sign s = lexicographic_compare(points[a], points[b]);
-    return s == Sign::Negative || (s == Sign::Zero && keys[a] < keys[b]);
+    return s == Sign::Negative || (s == Sign::Zero && a < b);
   });
-  std::vector<uint32_t> global(points.size());
-  std::vector<uint32_t> representative;
-  for (size_t i = 0; i < order.size(); ++i) {
-    if (i == 0 || lexicographic_compare(points[order[i]], points[order[i - 1]]) != Sign::Zero)
-      representative.push_back(order[i]);
-    global[order[i]] = uint32_t(representative.size() - 1);
-  }
-  auto global_of = [&](const PointKey& k) {
-    return global[size_t(std::lower_bound(keys.begin(), keys.end(), k) - keys.begin())];
+  std::vector<uint32_t> global_of_vertex(soup.vertices.size(), ~0u), global_of_constructed(points.size(), ~0u);
+  result.vertices.reserve(points.size() + soup.vertices.size());
+  size_t j = 0;  // next constructed point, in `order`
+  auto emit_constructed_before = [&](const LazyPoint* bound) {
+    // Emits constructed points smaller than `bound` (all when null); returns with j at the
+    // first one not smaller.
+    while (j < order.size()) {
+      LazyPoint& p = points[order[j]];
+      if (bound && lexicographic_compare(p, *bound) != Sign::Negative) return;
+      uint32_t id = uint32_t(result.vertices.size());
+      global_of_constructed[order[j]] = id;
+      // Equal constructed points share the id.
+      size_t k = j + 1;
+      while (k < order.size() && lexicographic_compare(points[order[k]], p) == Sign::Zero) global_of_constructed[order[k++]] = id;
+      result.vertices.push_back(std::move(p));
+      j = k;
+    }
   };
-  result.vertices.reserve(representative.size());
-  for (uint32_t r : representative) result.vertices.push_back(std::move(points[r]));
+  for (uint32_t v = 0; v < soup.vertices.size(); ++v) {
+    if (!used[v]) continue;
+    LazyPoint input(vertex_key(v), soup);
+    emit_constructed_before(&input);
+    uint32_t id = uint32_t(result.vertices.size());
+    global_of_vertex[v] = id;
+    while (j < order.size() && lexicographic_compare(points[order[j]], input) == Sign::Zero)
+      global_of_constructed[order[j++]] = id;  // a constructed point on an input vertex
+    result.vertices.push_back(std::move(input));
+  }
+  emit_constructed_before(nullptr);
+  auto global_of = [&](const PointKey& k) {
+    if (k.kind == PointKind::Vertex) return global_of_vertex[k.id[0]];
+    return global_of_constructed[size_t(std::lower_bound(constructed.begin(), constructed.end(), k) - constructed.begin())];
+  };
 
   for (uint32_t t = 0; t < soup.triangles.size(); ++t) {
     if (slot[t] >= 0) continue;
     const SoupTriangle& st = soup.triangles[t];
-    result.faces.push_back({{global_of(vertex_key(st.v[0])), global_of(vertex_key(st.v[1])), global_of(vertex_key(st.v[2]))},
+    result.faces.push_back({{global_of_vertex[st.v[0]], global_of_vertex[st.v[1]], global_of_vertex[st.v[2]]},
                             t,
                             WindingVector::unit(st.operand, 1),
                             false});

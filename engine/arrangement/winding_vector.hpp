@@ -3,6 +3,8 @@
 // operand, no zeros, so that equal vectors compare equal.
 #pragma once
 
+#include <algorithm>
+#include <climits>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -30,6 +32,11 @@ class WindingVector {
 
   // *this + scale * other
   void add(const WindingVector& other, int32_t scale = 1) {
+    if (other.entries_.empty()) return;
+    if (other.entries_.size() == 1) {  // the common case: one operand, in place
+      add_entry(other.entries_[0].first, scale * other.entries_[0].second);
+      return;
+    }
     std::vector<Entry> out;
     out.reserve(entries_.size() + other.entries_.size());
     size_t i = 0, j = 0;
@@ -47,6 +54,15 @@ class WindingVector {
       }
     }
     entries_ = std::move(out);
+  }
+  void add_entry(uint32_t operand, int32_t value) {
+    auto it = std::lower_bound(entries_.begin(), entries_.end(), Entry{operand, INT32_MIN});
+    if (it != entries_.end() && it->first == operand) {
+      it->second += value;
+      if (it->second == 0) entries_.erase(it);
+    } else if (value != 0) {
+      entries_.insert(it, {operand, value});
+    }
   }
   WindingVector negated() const {
     WindingVector w = *this;
