@@ -11,7 +11,9 @@ target_sources(csgeval_engine PRIVATE
   degree_trig.cpp
   evaluate_2d.cpp
   evaluate_3d.cpp
+  font_lookup.cpp
   fragments.cpp
+  glyph_outline.cpp
   hull.cpp
   import_dxf.cpp
   import_mesh_formats.cpp
@@ -30,11 +32,15 @@ target_sources(csgeval_engine PRIVATE
   sphere.cpp
   square_circle.cpp
   surface.cpp
+  text.cpp
+  text_layout.cpp
   transform.cpp
   triangulate.cpp
 )
 target_link_libraries(csgeval_engine PRIVATE CGAL::CGAL PkgConfig::PC_POLYCLIPPING
                                              PkgConfig::PC_GMPXX PkgConfig::PC_GMP Eigen3::Eigen)
+# text(): fontconfig for lookup, HarfBuzz for shaping, FreeType for outlines (as OpenSCAD 2021.01).
+target_link_libraries(csgeval_engine PRIVATE Freetype::Freetype PkgConfig::PC_HARFBUZZ Fontconfig::Fontconfig)
 # lib3MF's pkg-config file asks for -lzip, whose development link is not installed (only
 # libzip.so.4); the shared library itself is all that is needed.
 target_include_directories(csgeval_engine PRIVATE ${PC_LIB3MF_INCLUDE_DIRS})

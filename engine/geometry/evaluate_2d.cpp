@@ -6,6 +6,7 @@
 #include "engine/geometry/imports.hpp"
 #include "engine/geometry/node_support.hpp"
 #include "engine/geometry/projection.hpp"
+#include "engine/geometry/text.hpp"
 #include "engine/geometry/value_meshing.hpp"
 
 namespace csgeval::geometry {
@@ -141,11 +142,6 @@ Polygon2d resize_2d(const Node& node, const Context& ctx) {
 }
 
 }  // namespace
-
-// The seam for text(): FreeType + HarfBuzz + fontconfig layout comes in a later issue.
-Polygon2d evaluate_text(const Node& node, const Context& ctx) {
-  throw ctx.error(node, "text(): not supported yet: text");
-}
 
 Polygon2d evaluate_2d(const Node& node, const Context& ctx) {
   const std::string& n = node.name;

@@ -37,8 +37,8 @@ bool is_geometry_node(const parser::Node& node);
 PolySet evaluate_polyset(const parser::Node& node, const Context& ctx);
 
 // The Polygon2d of a 2D subtree (square, circle, polygon, import of DXF/SVG, offset, projection,
-// hull, minkowski, resize, group/union/difference/intersection/multmatrix/color/render).
-// text() is not supported yet: it throws "not supported yet: text" (the seam is evaluate_text).
+// hull, minkowski, resize, text, group/union/difference/intersection/multmatrix/color/render).
+// text() lays out glyphs with fontconfig, HarfBuzz and FreeType as OpenSCAD 2021.01 (text.hpp).
 Polygon2d evaluate_2d(const parser::Node& node, const Context& ctx);
 
 // The multmatrix() argument `m` as a 4x4 matrix (rows of 4 numbers; missing rows/columns from

@@ -15,3 +15,12 @@ target_link_libraries(bench_meshing PRIVATE csgeval_options csgeval_engine)
 target_compile_definitions(bench_meshing PRIVATE
   CSGEVAL_CORPUS_DIR="${CSGEVAL_CORPUS_DIR}"
   CSGEVAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# text(): fonts, layout and outlines against the real openscad, and the lookup/parameter rules.
+csgeval_add_gtest(text_tests
+  SOURCES
+    reference.cpp
+    text_vs_openscad_test.cpp
+    text_corpus_test.cpp
+    text_test.cpp
+  LIBS csgeval_engine CGAL::CGAL PkgConfig::PC_GMPXX PkgConfig::PC_GMP)

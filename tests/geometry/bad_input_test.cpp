@@ -161,16 +161,5 @@ TEST(BadInput, NonFiniteMatrixRemovesTheObject) {
   EXPECT_TRUE(h.warned("Transformation matrix contains Not-a-Number and/or Infinity - removing object."));
 }
 
-TEST(BadInput, TextIsNotSupportedYet) {
-  Harness h;
-  const Node n = call("linear_extrude", {arg("height", num(1))}, {call("text", {arg("text", str("hi"))})});
-  try {
-    evaluate_polyset(n, h.ctx);
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("text(): not supported yet: text"), std::string::npos) << e.what();
-  }
-}
-
 }  // namespace
 }  // namespace csgeval::geometry::test
