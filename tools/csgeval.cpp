@@ -16,6 +16,7 @@
 #include <tbb/global_control.h>
 
 #include "engine/compile/evaluate_model.hpp"
+#include "engine/compile/provenance.hpp"
 #include "engine/io/output_file.hpp"
 #include "engine/io/representable.hpp"
 #include "engine/io/write_mesh.hpp"
@@ -112,10 +113,15 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
                                          : csgeval::TriangleMesh{};
     times.representable = seconds_since(t);
     t = std::chrono::steady_clock::now();
+    io::FaceColors colors;
+    if (cl.colors && model.dimension == Dimension::k3) {
+      progress.phase("face colors");
+      for (const auto& c : csgeval::compile::face_colors(mesh, model.compiled)) colors.push_back(c);
+    }
     progress.phase("writing");
     out->commit([&](std::ostream& o) {
       if (model.dimension == Dimension::k2) io::write_polygon(model.polygon, *cl.format, o);
-      else io::write_mesh(mesh, *cl.format, o);
+      else io::write_mesh(mesh, *cl.format, o, cl.colors ? &colors : nullptr);
     });
     g_temporary[0] = 0;
     times.write = seconds_since(t);

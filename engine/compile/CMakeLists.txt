@@ -8,6 +8,7 @@ target_sources(csgeval_engine PRIVATE
   expression.cpp
   leaf_mesh.cpp
   program.cpp
+  provenance.cpp
   shell_orientation.cpp
   tree_walk.cpp
 )

@@ -7,8 +7,10 @@
 //  * difference: the first child minus the others; intersection: all children; with two or more
 //    children (empty ones count, as in applyOperator3D) the node is a boolean;
 //  * multmatrix on a PolySet: geometry::transform (OpenSCAD's own arithmetic, innermost first);
-//    on a boolean result: composed into its leaves (OpenSCAD transforms the exact Nef
-//    polyhedron; here the composed matrix is applied once to the snapped leaf, in doubles);
+//    on a boolean result: OpenSCAD transforms its exact Nef polyhedron. Translations and signed
+//    axis permutations are composed into the leaves exactly (exact_transform.hpp); under any
+//    other matrix the boolean is first evaluated on its own (BooleanEvaluator), in its frame
+//    where its operands' faces meet exactly, and its result becomes one leaf;
 //  * `%` and `*` children drop out, `!` selects the root, `#` renders normally;
 //  * 2D subtrees in a 3D operation are ignored with OpenSCAD's warning;
 //  * every other 3D node (primitives, imports, extrusions, hull, minkowski, resize) is a barrier:
@@ -17,18 +19,24 @@
 // Unknown node names are errors ("unsupported node"), with their location.
 #pragma once
 
+#include <functional>
+
 #include "engine/compile/compiled.hpp"
 #include "engine/geometry/context.hpp"
 #include "parser/ast.hpp"
 
 namespace csgeval::compile {
 
+// The boolean engine for a nested boolean (evaluate_model's). Without one, every boolean is
+// composed into the single expression (transforms composed exactly into its leaves).
+using BooleanEvaluator = std::function<TriangleMesh(const Compiled&)>;
+
 // The whole file: the first `!` node (pre-order, outside `*` subtrees) if there is one, else the
 // implicit union of the top-level statements. A 2D top level is evaluated to `polygon`.
-Compiled compile(const parser::Ast& ast, const geometry::Context& ctx);
+Compiled compile(const parser::Ast& ast, const geometry::Context& ctx, const BooleanEvaluator& nest = {});
 
 // One 3D subtree (the seam Context::evaluate_3d needs), in its parent's coordinates.
-Compiled compile_subtree(const parser::Node& node, const geometry::Context& ctx);
+Compiled compile_subtree(const parser::Node& node, const geometry::Context& ctx, const BooleanEvaluator& nest = {});
 
 // The node `!` selects, or nullptr.
 const parser::Node* find_root_modifier(const std::vector<parser::Node>& roots);

@@ -29,6 +29,9 @@ struct Compiled {
   // comes from (parallel arrays, so that the meshes go to the engine as one span).
   std::vector<TriangleMesh> meshes;
   std::vector<Provenance> provenance;
+  // For a leaf that is a nested boolean's result: the provenance of each of its triangles (empty
+  // for the other leaves).
+  std::vector<std::vector<Provenance>> triangle_provenance;
   Expression expression;  // over leaf indices
   // False when the result is one mesh that no boolean touches: OpenSCAD exports it as it is
   // (not snapped, not through CGAL). csgeval still evaluates it (a self-union of the unsnapped

@@ -99,8 +99,14 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   ModelStats& stats = stats_out ? *stats_out : local;
   geometry::Context ctx{ast.file, folder, warnings, options.geometry};
   // The geometry's seam for 3D booleans below barrier nodes: compiled and evaluated on their own.
+  // Booleans under rotations are evaluated on their own, in their own frame (compile.hpp).
+  const BooleanEvaluator nest = [&](const Compiled& sub) {
+    TriangleMesh mesh = evaluate_compiled(sub, ctx, options, stats, false);
+    if (options.on_phase) options.on_phase("meshing");
+    return mesh;
+  };
   ctx.evaluate_3d = [&](const parser::Node& node) {
-    const Compiled sub = compile_subtree(node, ctx);
+    const Compiled sub = compile_subtree(node, ctx, nest);
     TriangleMesh mesh = evaluate_compiled(sub, ctx, options, stats, false);
     if (options.on_phase) options.on_phase("meshing");
     return mesh;
@@ -108,7 +114,7 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   if (options.on_phase) options.on_phase("meshing");
   const auto t0 = std::chrono::steady_clock::now();
   Model model;
-  model.compiled = compile(ast, ctx);
+  model.compiled = compile(ast, ctx, nest);
   model.dimension = model.compiled.dimension;
   stats.seconds_meshing = seconds_since(t0) - engine_seconds(stats);
   if (model.dimension == geometry::Dimension::k2) model.polygon = std::move(model.compiled.polygon);

@@ -1,12 +1,16 @@
 // The walk of compile.hpp, node by node as GeometryEvaluator (OpenSCAD 2021.01) visits them.
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <string_view>
 
 #include "engine/compile/color.hpp"
 #include "engine/compile/compile.hpp"
 #include "engine/compile/exact_transform.hpp"
 #include "engine/compile/leaf_mesh.hpp"
+#include "engine/compile/provenance.hpp"
 #include "engine/geometry/node_support.hpp"
 
 namespace csgeval::compile {
@@ -45,9 +49,39 @@ Eigen::Matrix4d eigen(const Matrix4& m) {
   return e;
 }
 
+// Transformations under which doubles stay exact and faces that meet keep meeting: translations
+// (they move equal coordinates equally, so shared vertices and axis-aligned contacts stay), and
+// axis permutations with signs and power-of-two scales.
+bool keeps_contacts(const Matrix4& m) {
+  if (m[3][0] != 0 || m[3][1] != 0 || m[3][2] != 0 || m[3][3] != 1) return false;
+  int column_used[3] = {0, 0, 0};
+  for (int i = 0; i < 3; ++i) {
+    int nonzero = 0;
+    for (int j = 0; j < 3; ++j) {
+      if (m[i][j] == 0) continue;
+      int e;
+      if (std::fabs(std::frexp(m[i][j], &e)) != 0.5) return false;
+      ++nonzero;
+      ++column_used[j];
+    }
+    if (nonzero != 1) return false;
+  }
+  return column_used[0] == 1 && column_used[1] == 1 && column_used[2] == 1;
+}
+
+// The node names of OpenSCAD 2021.01's .csg output that csgeval evaluates.
+bool is_known(const Node& node) {
+  static constexpr std::string_view kOthers[] = {"group", "union", "difference", "intersection", "multmatrix",
+                                                 "color", "render", "square", "circle", "polygon", "text",
+                                                 "projection", "offset"};
+  return geometry::is_geometry_node(node) ||
+         std::find(std::begin(kOthers), std::end(kOthers), node.name) != std::end(kOthers);
+}
+
 class Walker {
  public:
-  Walker(const geometry::Context& ctx, Compiled& out) : ctx_(ctx), out_(out) {}
+  Walker(const geometry::Context& ctx, Compiled& out, const BooleanEvaluator& nest)
+      : ctx_(ctx), out_(out), nest_(nest) {}
 
   Result visit(const Node& node) {
     const std::string& n = node.name;
@@ -87,9 +121,7 @@ class Walker {
     if (r.kind == Result::Kind::kEmpty) return Expression::empty();
     std::optional<TriangleMesh> mesh = operand_mesh(r.ps, r.from, ctx_);
     if (!mesh) return Expression::empty();
-    out_.meshes.push_back(std::move(*mesh));
-    out_.provenance.push_back(r.from);
-    return Expression::of_leaf(leaf_count() - 1);
+    return Expression::of_leaf(add_leaf(std::move(*mesh), r.from));
   }
 
   // applyToChildren3D(UNION): the non-empty children; one passes through unchanged.
@@ -124,10 +156,14 @@ class Walker {
 
   // The pending transforms composed exactly per leaf (innermost first) and applied once
   // (exact_transform.hpp). Leaves under the same chain of transforms share its product.
-  void finish() {
+  void finish() { apply_pending(0, leaf_count()); }
+
+ private:
+  // Applies the pending transforms that lie within leaves [first, end) and forgets them.
+  void apply_pending(uint32_t first, uint32_t end) {
     std::map<std::vector<uint32_t>, ExactAffine> products;
     std::vector<uint32_t> chain;
-    for (uint32_t l = 0; l < leaf_count(); ++l) {
+    for (uint32_t l = first; l < end; ++l) {
       chain.clear();
       for (uint32_t t = 0; t < pending_.size(); ++t)
         if (pending_[t].first_leaf <= l && l < pending_[t].end_leaf) chain.push_back(t);
@@ -140,16 +176,53 @@ class Walker {
       }
       apply(it->second, out_.meshes[l]);
     }
-    pending_.clear();
+    std::erase_if(pending_, [&](const PendingTransform& t) { return first <= t.first_leaf && t.end_leaf <= end; });
   }
 
- private:
+  // A boolean under a transformation that moves doubles off their exact images (a rotation, a
+  // general scale): its operands' faces meet exactly only in its own frame, so it is evaluated
+  // there now (OpenSCAD transforms its exact result) and its mesh becomes one leaf.
+  void nest(Result& r, const Node& node) {
+    apply_pending(r.first_leaf, r.end_leaf);
+    Compiled sub;
+    sub.dimension = Dimension::k3;
+    for (uint32_t l = r.first_leaf; l < r.end_leaf; ++l) {
+      sub.meshes.push_back(std::move(out_.meshes[l]));
+      sub.provenance.push_back(out_.provenance[l]);
+      sub.triangle_provenance.push_back(std::move(out_.triangle_provenance[l]));
+      out_.meshes[l] = {};
+      out_.triangle_provenance[l] = {};
+    }
+    sub.expression = shifted(std::move(r.expression), r.first_leaf);
+    TriangleMesh mesh = nest_(sub);
+    std::vector<Provenance> origin;
+    for (const Provenance* p : face_provenance(mesh, sub)) origin.push_back(p ? *p : Provenance{"multmatrix", node.location, current_color()});
+    const uint32_t leaf = add_leaf(std::move(mesh), {"multmatrix", node.location, current_color()}, std::move(origin));
+    r.expression = Expression::of_leaf(leaf);
+    r.first_leaf = leaf;
+    r.end_leaf = leaf + 1;
+  }
+
+  static Expression shifted(Expression e, uint32_t first) {
+    if (e.kind == Expression::Kind::kLeaf) e.leaf -= first;
+    for (Expression& o : e.operands) o = shifted(std::move(o), first);
+    return e;
+  }
+
+  uint32_t add_leaf(TriangleMesh mesh, Provenance from, std::vector<Provenance> per_triangle = {}) {
+    out_.meshes.push_back(std::move(mesh));
+    out_.provenance.push_back(std::move(from));
+    out_.triangle_provenance.push_back(std::move(per_triangle));
+    return leaf_count() - 1;
+  }
+
   // The children that take part (not `%`, not `*`), 2D ones replaced by nothing with
   // OpenSCAD's warning (collectChildren3D).
   std::vector<Result> children_of(const Node& node) {
     std::vector<Result> out;
     for (const Node& c : node.children) {
       if (!geometry::participates(c)) continue;
+      if (!is_known(c)) throw ctx_.error(c, c.name + "(): unsupported node");
       if (geometry::dimension_of(c) == Dimension::k2) {
         ctx_.warn(c, "Ignoring 2D child object for 3D operation");
         out.emplace_back();
@@ -179,6 +252,7 @@ class Walker {
         r = {};
         return;
       }
+      if (nest_ && !keeps_contacts(m) && r.end_leaf - r.first_leaf >= 2) nest(r, node);
       pending_.push_back({r.first_leaf, r.end_leaf, m});
     }
   }
@@ -193,6 +267,7 @@ class Walker {
 
   const geometry::Context& ctx_;
   Compiled& out_;
+  const BooleanEvaluator& nest_;
   std::vector<std::optional<Rgba>> colors_;
   std::vector<PendingTransform> pending_;
 };
@@ -222,7 +297,7 @@ const Node* find_root_modifier(const std::vector<Node>& roots) {
   return nullptr;
 }
 
-Compiled compile(const parser::Ast& ast, const geometry::Context& ctx) {
+Compiled compile(const parser::Ast& ast, const geometry::Context& ctx, const BooleanEvaluator& nest) {
   Compiled out;
   std::vector<const Node*> tops;
   if (const Node* root = find_root_modifier(ast.roots)) {
@@ -241,9 +316,10 @@ Compiled compile(const parser::Ast& ast, const geometry::Context& ctx) {
     out.polygon = evaluate_top_2d(tops, ctx);
     return out;
   }
-  Walker walk(ctx, out);
+  Walker walk(ctx, out, nest);
   std::vector<Result> results;
   for (const Node* t : tops) {
+    if (!is_known(*t)) throw ctx.error(*t, t->name + "(): unsupported node");
     if (geometry::dimension_of(*t) == Dimension::k2) {
       ctx.warn(*t, "Ignoring 2D child object for 3D operation");
       results.emplace_back();
@@ -258,6 +334,7 @@ Compiled compile(const parser::Ast& ast, const geometry::Context& ctx) {
     out.through_cgal = false;
     out.meshes.push_back(triangulate_polyset(top.ps));
     out.provenance.push_back(top.from);
+    out.triangle_provenance.emplace_back();
     out.expression = Expression::of_leaf(uint32_t(out.meshes.size() - 1));
   } else if (top.kind == Result::Kind::kBoolean) {
     out.expression = std::move(top.expression);
@@ -265,10 +342,10 @@ Compiled compile(const parser::Ast& ast, const geometry::Context& ctx) {
   return out;
 }
 
-Compiled compile_subtree(const Node& node, const geometry::Context& ctx) {
+Compiled compile_subtree(const Node& node, const geometry::Context& ctx, const BooleanEvaluator& nest) {
   Compiled out;
   out.dimension = Dimension::k3;
-  Walker walk(ctx, out);
+  Walker walk(ctx, out, nest);
   Result r = walk.visit(node);
   out.expression = walk.as_operand(r);
   walk.finish();

@@ -23,6 +23,10 @@ class MeshBuilder {
     if (a != b && b != c && a != c) mesh_.triangles.push_back({a, b, c});
   }
   void triangle(const Vec3& a, const Vec3& b, const Vec3& c) { triangle(vertex(a), vertex(b), vertex(c)); }
+  // Keeps a triangle even with a repeated vertex (a file read as it is).
+  void triangle_as_is(const Vec3& a, const Vec3& b, const Vec3& c) {
+    mesh_.triangles.push_back({vertex(a), vertex(b), vertex(c)});
+  }
   size_t vertex_count() const { return mesh_.vertices.size(); }
   TriangleMesh take() { return std::move(mesh_); }
 

@@ -14,6 +14,10 @@ struct NumberText {
     if (v == 0) v = 0;
     length = size_t(std::to_chars(buf, buf + sizeof buf, v).ptr - buf);
   }
+  explicit NumberText(float v) {  // the shortest decimal that reads back to the same float
+    if (v == 0) v = 0;
+    length = size_t(std::to_chars(buf, buf + sizeof buf, v).ptr - buf);
+  }
   std::string_view view() const { return {buf, length}; }
   char buf[32];
   size_t length;

@@ -6,6 +6,7 @@
 #include "engine/compile/leaf_mesh.hpp"
 #include "engine/geometry/imports.hpp"
 #include "engine/geometry/node_support.hpp"
+#include "engine/io/mesh_builder.hpp"
 #include "parser/diagnostics.hpp"
 
 namespace csgeval::io {
@@ -52,7 +53,22 @@ TriangleMesh read_mesh(const std::filesystem::path& file) {
     else if (ext == ".amf") ps = geometry::import_amf(file);
     else if (ext == ".3mf") ps = geometry::import_3mf(file);
     else throw Error(file.string() + ": unknown mesh format (stl, off, obj, amf, 3mf)");
-    return compile::triangulate_polyset(ps);
+    // Triangles as the file has them (a float32 file may collapse a sliver to a segment: it stays,
+    // a degenerate triangle); larger polygons triangulated.
+    MeshBuilder b;
+    geometry::PolySet polygons;
+    for (size_t i = 0; i < ps.polygon_count(); ++i) {
+      const auto poly = ps.polygon(i);
+      if (poly.size() == 3) {
+        b.triangle_as_is(poly[0], poly[1], poly[2]);
+      } else {
+        polygons.begin_polygon();
+        for (const Vec3& v : poly) polygons.append_vertex(v);
+      }
+    }
+    TriangleMesh rest = compile::triangulate_polyset(polygons);
+    for (const Triangle& t : rest.triangles) b.triangle(rest.vertices[t[0]], rest.vertices[t[1]], rest.vertices[t[2]]);
+    return b.take();
   } catch (const geometry::ImportFailure& e) {
     throw Error(file.string() + ": " + e.what());
   } catch (const std::logic_error& e) {  // std::stol on a malformed index

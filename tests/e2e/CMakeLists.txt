@@ -6,4 +6,22 @@ csgeval_add_gtest(e2e_tests
     program_test.cpp
     compile_test.cpp
     evaluate_model_test.cpp
+    io_test.cpp
+    meshdiff_test.cpp
   LIBS csgeval_engine csgeval_meshdiff)
+target_sources(e2e_tests PRIVATE cli_test.cpp)
+target_compile_definitions(e2e_tests PRIVATE CSGEVAL_CLI_PATH="$<TARGET_FILE:csgeval>")
+add_dependencies(e2e_tests csgeval)
+target_sources(e2e_tests PRIVATE expected_test.cpp)
+
+# The ThingiCSG fast subset (models whose OpenSCAD reference took <= 2 s): every model at or above
+# its status in thingicsg/expected.json, every written file a valid solid. Skipped (exit 77) when
+# the corpus is absent.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME thingicsg_fast
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/thingicsg/run --subset fast --jobs 2 --timeout 120
+            --corpus ${CSGEVAL_CORPUS_DIR} --report ${CMAKE_CURRENT_BINARY_DIR}/thingicsg-fast
+            --csgeval $<TARGET_FILE:csgeval> --meshdiff $<TARGET_FILE:meshdiff>)
+  set_tests_properties(thingicsg_fast PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS corpus)
+endif()

@@ -113,14 +113,6 @@ TEST_F(Cli, EmptyTopLevel) {
   expect_failure("groups.csg", "groups.csg: the top level object is empty");
 }
 
-TEST_F(Cli, EvaluationIsNotSupportedYet) {
-  file("m.csg", "group() {\n\t%cube();\n\tmultmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) {\n"
-                "\t\tsphere(r = 1);\n\t}\n}\n");
-  expect_failure("m.csg", "not supported yet: sphere at m.csg:4:3");
-  file("root.csg", "cube();\ngroup() { !cylinder(); }\n");
-  expect_failure("root.csg", "not supported yet: cylinder at root.csg:2:12");
-}
-
 TEST_F(Cli, DumpAst) {
   file("m.csg", "group(){cube(size=[1,2,3]);}");
   Outcome r = run("--dump-ast m.csg");

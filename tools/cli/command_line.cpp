@@ -17,6 +17,7 @@ const char* const kHelp =
     "                         stl or asciistl (ASCII STL), binstl, off, obj, amf, 3mf for a 3D result,\n"
     "                         svg, dxf for a 2D result\n"
     "  --binary               write STL as binary (float32 coordinates)\n"
+    "  --colors               write each face's color() (OFF, AMF): the color of the leaf it lies on\n"
     "  --no-snap              keep exact input coordinates (OpenSCAD snaps every boolean operand to\n"
     "                         a 2^-20 grid; snapping is the default, for compatibility)\n"
     "  --stats                print statistics as one JSON line: seconds per phase, counts, volume,\n"
@@ -69,6 +70,8 @@ CommandLine parse_command_line(const std::vector<std::string_view>& args) {
       cl.quiet = true;
     } else if (a == "--binary") {
       cl.binary = true;
+    } else if (a == "--colors") {
+      cl.colors = true;
     } else if (a == "--no-snap") {
       cl.no_snap = true;
     } else if (a == "-o" || is(a, "--output")) {
@@ -105,6 +108,8 @@ CommandLine parse_command_line(const std::vector<std::string_view>& args) {
         throw UsageError{"--binary applies to STL output only"};
       cl.format = io::Format::kBinaryStl;
     }
+    if (cl.colors && *cl.format != io::Format::kOff && *cl.format != io::Format::kAmf)
+      throw UsageError{"--colors applies to OFF and AMF output only"};
     if (*cl.output == "-" && cl.dump_ast) throw UsageError{"--dump-ast and -o - both write to stdout"};
   }
   return cl;

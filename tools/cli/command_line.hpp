@@ -13,7 +13,7 @@ namespace csgeval::tools {
 
 struct CommandLine {
   bool help = false, version = false, dump_ast = false;
-  bool stats = false, quiet = false, binary = false, no_snap = false;
+  bool stats = false, quiet = false, binary = false, no_snap = false, colors = false;
   int threads = 0;  // 0 = every core
   std::string input;
   std::optional<std::string> output;

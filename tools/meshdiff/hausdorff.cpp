@@ -2,10 +2,13 @@
 // the other with an AABB tree), symmetric.
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <random>
 
@@ -19,17 +22,35 @@ using K = CGAL::Simple_cartesian<double>;
 using Triangles = std::vector<K::Triangle_3>;
 using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+using Segments = std::vector<K::Segment_3>;
+using SegmentTree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_segment_primitive<K, Segments::const_iterator>>>;
 
 constexpr size_t kRandomSamples = 20000;  // extra points on meshes below kDenseLimit triangles
 constexpr size_t kDenseLimit = 200000;
 
 K::Point_3 point(const Vec3& v) { return {v.x, v.y, v.z}; }
 
-Triangles non_degenerate(const TriangleMesh& m) {
-  Triangles out;
+// The surface as triangles, and its exactly collinear triangles as their longest edge: a float32
+// reference collapses thin slivers to segments, which are still where the surface is.
+struct Surface {
+  Triangles triangles;
+  Segments segments;
+};
+
+Surface surface_of(const TriangleMesh& m) {
+  Surface out;
   for (const Triangle& t : m.triangles) {
-    K::Triangle_3 tri(point(m.vertices[t[0]]), point(m.vertices[t[1]]), point(m.vertices[t[2]]));
-    if (!tri.is_degenerate()) out.push_back(tri);
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    using E = CGAL::Epick;
+    if (!CGAL::collinear(E::Point_3(a.x, a.y, a.z), E::Point_3(b.x, b.y, b.z), E::Point_3(c.x, c.y, c.z))) {
+      out.triangles.emplace_back(point(a), point(b), point(c));
+      continue;
+    }
+    const Vec3* ends[3][2] = {{&a, &b}, {&b, &c}, {&c, &a}};
+    int longest = 0;
+    for (int k = 1; k < 3; ++k)
+      if (norm(*ends[k][0] - *ends[k][1]) > norm(*ends[longest][0] - *ends[longest][1])) longest = k;
+    if (*ends[longest][0] != *ends[longest][1]) out.segments.emplace_back(point(*ends[longest][0]), point(*ends[longest][1]));
   }
   return out;
 }
@@ -62,14 +83,26 @@ std::vector<K::Point_3> samples_of(const TriangleMesh& a) {
   return s;
 }
 
-double one_sided(const TriangleMesh& a, const Triangles& b_triangles, size_t& count) {
-  if (b_triangles.empty()) return a.empty() ? 0 : INFINITY;
-  Tree tree(b_triangles.begin(), b_triangles.end());
-  tree.accelerate_distance_queries();
+double one_sided(const TriangleMesh& a, const Surface& b, size_t& count) {
+  if (b.triangles.empty() && b.segments.empty()) return a.empty() ? 0 : INFINITY;
+  std::optional<Tree> tree;
+  std::optional<SegmentTree> segments;
+  if (!b.triangles.empty()) {
+    tree.emplace(b.triangles.begin(), b.triangles.end());
+    tree->accelerate_distance_queries();
+  }
+  if (!b.segments.empty()) {
+    segments.emplace(b.segments.begin(), b.segments.end());
+    segments->accelerate_distance_queries();
+  }
   double worst = 0;
   const std::vector<K::Point_3> s = samples_of(a);
   count += s.size();
-  for (const K::Point_3& p : s) worst = std::max(worst, tree.squared_distance(p));
+  for (const K::Point_3& p : s) {
+    double d = tree ? tree->squared_distance(p) : INFINITY;
+    if (segments) d = std::min(d, segments->squared_distance(p));
+    worst = std::max(worst, d);
+  }
   return std::sqrt(worst);
 }
 
@@ -77,8 +110,8 @@ double one_sided(const TriangleMesh& a, const Triangles& b_triangles, size_t& co
 
 double hausdorff_distance(const TriangleMesh& a, const TriangleMesh& b, size_t* samples) {
   size_t count = 0;
-  const double ab = one_sided(a, non_degenerate(b), count);
-  const double ba = one_sided(b, non_degenerate(a), count);
+  const double ab = one_sided(a, surface_of(b), count);
+  const double ba = one_sided(b, surface_of(a), count);
   if (samples) *samples = count;
   return std::max(ab, ba);
 }

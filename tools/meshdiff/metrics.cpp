@@ -50,8 +50,13 @@ double relative(double a, double b) {
 
 }  // namespace
 
-MeshFigures mesh_figures(const TriangleMesh& mesh, bool test_self_intersections) {
+MeshFigures mesh_figures(const TriangleMesh& input, bool test_self_intersections) {
   MeshFigures f;
+  // Topology on the triangles that have three distinct vertices (a file may keep collapsed ones).
+  TriangleMesh mesh;
+  mesh.vertices = input.vertices;
+  for (const Triangle& t : input.triangles)
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) mesh.triangles.push_back(t);
   f.vertices = mesh.vertices.size();
   f.triangles = mesh.triangles.size();
   f.volume = signed_volume(mesh);
@@ -68,7 +73,7 @@ MeshFigures mesh_figures(const TriangleMesh& mesh, bool test_self_intersections)
   f.shells = count_shells(by_position(mesh));
   f.euler = euler_characteristic(mesh);
   f.closed = is_closed(mesh);
-  f.degenerate_triangles = count_degenerate_triangles(mesh);
+  f.degenerate_triangles = count_degenerate_triangles(input);
   if (test_self_intersections) {
     f.self_intersections = round::find_self_intersections(mesh).size();
     if (f.closed && f.self_intersections == 0) f.misoriented_shells = compile::misoriented_shells(mesh);

@@ -51,7 +51,8 @@ Comparison compare_meshes(const TriangleMesh& result, const TriangleMesh& refere
 
 // Sampled symmetric Hausdorff distance between the two surfaces: every vertex, edge midpoint and
 // triangle centroid of each (and area-weighted random points on small meshes) against the other
-// surface (AABB tree). A lower bound of the exact distance; `samples` receives the count.
+// surface (AABB trees; exactly collinear triangles count as their longest edge). A lower bound
+// of the exact distance; `samples` receives the count.
 double hausdorff_distance(const TriangleMesh& a, const TriangleMesh& b, size_t* samples = nullptr);
 
 }  // namespace csgeval::tools

@@ -1,0 +1,84 @@
+// tools/meshdiff: the metrics of DESIGN.md's "How a result is judged" on meshes whose figures
+// are known.
+#include <gtest/gtest.h>
+
+#include "tools/meshdiff/metrics.hpp"
+
+namespace csgeval::tools {
+namespace {
+
+TriangleMesh box(Vec3 lo, Vec3 hi) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i) m.vertices.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+TriangleMesh append(TriangleMesh a, const TriangleMesh& b) {
+  const uint32_t base = uint32_t(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (Triangle t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return a;
+}
+
+TEST(Meshdiff, FiguresOfABox) {
+  const MeshFigures f = mesh_figures(box({0, 0, 0}, {1, 2, 3}));
+  EXPECT_EQ(f.volume, 6);
+  EXPECT_EQ(f.area, 22);
+  EXPECT_EQ(f.bbox[1].z, 3);
+  EXPECT_EQ(f.components, 1u);
+  EXPECT_EQ(f.shells, 1u);
+  EXPECT_EQ(f.euler, 2);
+  EXPECT_TRUE(f.closed);
+  EXPECT_TRUE(f.valid());
+}
+
+TEST(Meshdiff, TouchingBoxes) {
+  // Along an edge: one component, one shell (the edge joins them), V - E + F = 14 - 35 + 24.
+  const MeshFigures edge = mesh_figures(append(box({0, 0, 0}, {1, 1, 1}), box({1, 1, 0}, {2, 2, 1})));
+  EXPECT_EQ(edge.components, 1u);
+  EXPECT_EQ(edge.shells, 1u);
+  EXPECT_EQ(edge.euler, 3);
+  // At a vertex: one component, two shells, 15 - 36 + 24.
+  const MeshFigures vertex = mesh_figures(append(box({0, 0, 0}, {1, 1, 1}), box({1, 1, 1}, {2, 2, 2})));
+  EXPECT_EQ(vertex.components, 1u);
+  EXPECT_EQ(vertex.shells, 2u);
+  EXPECT_EQ(vertex.euler, 3);
+  // Apart.
+  EXPECT_EQ(mesh_figures(append(box({0, 0, 0}, {1, 1, 1}), box({3, 0, 0}, {4, 1, 1}))).components, 2u);
+}
+
+TEST(Meshdiff, AnOpenMeshIsNotValid) {
+  TriangleMesh m = box({0, 0, 0}, {1, 1, 1});
+  m.triangles.pop_back();
+  const MeshFigures f = mesh_figures(m);
+  EXPECT_FALSE(f.closed);
+  EXPECT_FALSE(f.valid());
+  const Comparison c = compare_meshes(m, box({0, 0, 0}, {1, 1, 1}));
+  EXPECT_FALSE(c.match());
+  EXPECT_EQ(c.differences.front(), "result not closed");
+}
+
+TEST(Meshdiff, ComparisonMeasuresTheDistance) {
+  const TriangleMesh a = box({0, 0, 0}, {1, 1, 1});
+  const Comparison same = compare_meshes(a, a);
+  EXPECT_TRUE(same.match());
+  EXPECT_EQ(same.hausdorff, 0);
+  EXPECT_GT(same.hausdorff_samples, 8u);
+  // Moved by 1e-3 along x: the volume is the same, the box and the surface are not.
+  const Comparison moved = compare_meshes(box({1e-3, 0, 0}, {1 + 1e-3, 1, 1}), a);
+  EXPECT_EQ(moved.volume_rel, 0);
+  EXPECT_NEAR(moved.hausdorff, 1e-3, 1e-12);
+  EXPECT_NEAR(moved.bbox_rel, 1e-3 / std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(moved.differences, (std::vector<std::string>{"bbox", "hausdorff"}));
+  // Within the tolerances: 1e-7 of the diagonal.
+  EXPECT_TRUE(compare_meshes(box({1e-7, 0, 0}, {1 + 1e-7, 1, 1}), a).match());
+  // A bump in the middle of a face, away from every vertex, is found by the sampling.
+  const Comparison bigger = compare_meshes(box({0, 0, 0}, {1, 1, 1.01}), a);
+  EXPECT_NEAR(bigger.volume_rel, 0.01, 1e-12);
+  EXPECT_NEAR(bigger.hausdorff, 0.01, 1e-12);
+}
+
+}  // namespace
+}  // namespace csgeval::tools
