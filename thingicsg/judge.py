@@ -71,6 +71,11 @@ def compare_3d(row, model, corpus, out, tool, timeout):
     diffs += [k for k in ("components", "euler") if m[k][0] != m[k][1]]
     if diffs:
         row.update(status="differs", differs=diffs, note="differs: " + ", ".join(diffs))
+        # Evidence for expected.json: is OpenSCAD's own result a valid solid?
+        fig = meshdiff(tool, [corpus / ref["mesh"]], timeout)
+        row["reference_self_intersections"] = fig["self_intersections"]
+        if fig["self_intersections"]:
+            row["note"] += f" (OpenSCAD's reference self-intersects: {fig['self_intersections']} triangle pairs)"
     else:
         row["status"] = "match"
 
@@ -155,6 +160,8 @@ def regressions(rows, expected):
         if status == "skipped":
             continue
         want = expected.get(row["model"], {}).get("status")
+        if want == "skipped":
+            continue
         if want is None:
             want = "match" if row["ref_status"] in ("ok", "empty", "2d") else "valid"
         row["expected"] = want

@@ -11,7 +11,7 @@ WITH_REFERENCE = ("ok", "empty", "2d")
 
 def summarize(rows, failures):
     counts = Counter(r["status"] for r in rows)
-    with_ref = [r for r in rows if r["ref_status"] in WITH_REFERENCE]
+    with_ref = [r for r in rows if r["ref_status"] in WITH_REFERENCE and r["status"] != "skipped"]
     matches = sum(r["status"] == "match" for r in with_ref)
     both = [r for r in with_ref if r["status"] in ("match", "differs") and r.get("csgeval_seconds") is not None
             and r.get("openscad_seconds")]
@@ -24,6 +24,7 @@ def summarize(rows, failures):
         "models": len(rows),
         "counts": dict(sorted(counts.items())),
         "with_reference": len(with_ref),
+        "skipped": sorted(r["model"] for r in rows if r["status"] == "skipped"),
         "match": matches,
         "match_share": matches / len(with_ref) if with_ref else None,
         "timing": {"models": len(both), "csgeval_seconds": round(ours, 3), "openscad_seconds": round(theirs, 3),
@@ -47,7 +48,7 @@ def summary_text(s):
     ratio = f"{t['ratio']:.3f}" if t["ratio"] is not None else "-"
     lines = [
         f"models: {s['models']}  " + "  ".join(f"{k}: {v}" for k, v in s["counts"].items()),
-        f"with an OpenSCAD reference: {s['with_reference']}, match: {s['match']} ({share})",
+        f"with an OpenSCAD reference (and every input file): {s['with_reference']}, match: {s['match']} ({share})",
         f"time on the {t['models']} models both completed: csgeval {t['csgeval_seconds']:.2f} s, "
         f"OpenSCAD {t['openscad_seconds']:.2f} s, ratio {ratio}",
         f"without a reference (OpenSCAD timed out or failed): {nr['models']}, csgeval completed {nr['completed']}, "
@@ -65,8 +66,11 @@ def fmt(x, digits=1):
 
 
 def pair(p):
-    if not p:
+    """ "ours vs reference" for a pair, the value alone when they agree or there is no reference."""
+    if p is None or p == []:
         return "-"
+    if not isinstance(p, (list, tuple)):
+        return str(p)
     return str(p[0]) if p[0] == p[1] else f"{p[0]} vs {p[1]}"
 
 

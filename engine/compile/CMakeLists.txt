@@ -5,6 +5,7 @@ target_sources(csgeval_engine PRIVATE
   color.cpp
   evaluate_model.cpp
   exact_transform.cpp
+  pending_transforms.cpp
   expression.cpp
   leaf_mesh.cpp
   program.cpp

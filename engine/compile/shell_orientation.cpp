@@ -26,27 +26,6 @@ using kernel::Sign;
 
 K::Point_3 point(const Vec3& v) { return {v.x, v.y, v.z}; }
 
-size_t find(std::vector<size_t>& parent, size_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-// The shell of every triangle: connected through shared edges (vertices by index).
-std::vector<size_t> shells_of(const TriangleMesh& m) {
-  std::vector<size_t> parent(m.triangles.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::map<std::pair<uint32_t, uint32_t>, size_t> first;
-  for (size_t t = 0; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      uint32_t a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      auto [it, inserted] = first.emplace(std::pair{a, b}, t);
-      if (!inserted) parent[find(parent, t)] = find(parent, it->second);
-    }
-  for (size_t t = 0; t < parent.size(); ++t) parent[t] = find(parent, t);
-  return parent;
-}
-
 struct Indexed {
   Triangles triangles;
   std::vector<uint32_t> source;  // mesh triangle of each
@@ -104,11 +83,31 @@ Sign volume_sign(const TriangleMesh& m, const std::vector<uint32_t>& triangles) 
   return exact.sign();
 }
 
+size_t find(std::vector<size_t>& parent, size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
 }  // namespace
+
+std::vector<size_t> triangle_shells(const TriangleMesh& m) {
+  std::vector<size_t> parent(m.triangles.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::map<std::pair<uint32_t, uint32_t>, size_t> first;
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      uint32_t a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      auto [it, inserted] = first.emplace(std::pair{a, b}, t);
+      if (!inserted) parent[find(parent, t)] = find(parent, it->second);
+    }
+  for (size_t t = 0; t < parent.size(); ++t) parent[t] = find(parent, t);
+  return parent;
+}
 
 size_t misoriented_shells(const TriangleMesh& mesh) {
   if (mesh.empty()) return 0;
-  const std::vector<size_t> shell = shells_of(mesh);
+  const std::vector<size_t> shell = triangle_shells(mesh);
   // Each shell's largest triangle is where it is probed.
   std::map<size_t, std::pair<double, uint32_t>> largest;
   for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "engine/mesh/triangle_mesh.hpp"
 
@@ -16,5 +17,9 @@ namespace csgeval::compile {
 // one (a cavity). Exact predicates; the winding number from the signed crossings of a segment to
 // far away (a degenerate crossing picks another direction; a point on another shell is skipped).
 size_t misoriented_shells(const TriangleMesh& mesh);
+
+// The shell of every triangle (triangles connected through edges, vertices compared by index): a
+// representative triangle index per triangle.
+std::vector<size_t> triangle_shells(const TriangleMesh& mesh);
 
 }  // namespace csgeval::compile

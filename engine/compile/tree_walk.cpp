@@ -2,14 +2,12 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <cmath>
-#include <map>
 #include <string_view>
 
 #include "engine/compile/color.hpp"
 #include "engine/compile/compile.hpp"
-#include "engine/compile/exact_transform.hpp"
 #include "engine/compile/leaf_mesh.hpp"
+#include "engine/compile/pending_transforms.hpp"
 #include "engine/compile/provenance.hpp"
 #include "engine/geometry/node_support.hpp"
 
@@ -36,37 +34,11 @@ struct Result {
   bool empty() const { return kind == Kind::kEmpty; }
 };
 
-// A multmatrix over a boolean result: applied to the leaves it covers when the walk is done.
-struct PendingTransform {
-  uint32_t first_leaf, end_leaf;
-  Matrix4 m;
-};
-
 Eigen::Matrix4d eigen(const Matrix4& m) {
   Eigen::Matrix4d e;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) e(r, c) = m[r][c];
   return e;
-}
-
-// Transformations under which doubles stay exact and faces that meet keep meeting: translations
-// (they move equal coordinates equally, so shared vertices and axis-aligned contacts stay), and
-// axis permutations with signs and power-of-two scales.
-bool keeps_contacts(const Matrix4& m) {
-  if (m[3][0] != 0 || m[3][1] != 0 || m[3][2] != 0 || m[3][3] != 1) return false;
-  int column_used[3] = {0, 0, 0};
-  for (int i = 0; i < 3; ++i) {
-    int nonzero = 0;
-    for (int j = 0; j < 3; ++j) {
-      if (m[i][j] == 0) continue;
-      int e;
-      if (std::fabs(std::frexp(m[i][j], &e)) != 0.5) return false;
-      ++nonzero;
-      ++column_used[j];
-    }
-    if (nonzero != 1) return false;
-  }
-  return column_used[0] == 1 && column_used[1] == 1 && column_used[2] == 1;
 }
 
 // The node names of OpenSCAD 2021.01's .csg output that csgeval evaluates.
@@ -154,36 +126,15 @@ class Walker {
                    first);
   }
 
-  // The pending transforms composed exactly per leaf (innermost first) and applied once
-  // (exact_transform.hpp). Leaves under the same chain of transforms share its product.
-  void finish() { apply_pending(0, leaf_count()); }
+  // Every pending transform applied to its leaves.
+  void finish() { pending_.apply(0, leaf_count(), out_.meshes); }
 
  private:
-  // Applies the pending transforms that lie within leaves [first, end) and forgets them.
-  void apply_pending(uint32_t first, uint32_t end) {
-    std::map<std::vector<uint32_t>, ExactAffine> products;
-    std::vector<uint32_t> chain;
-    for (uint32_t l = first; l < end; ++l) {
-      chain.clear();
-      for (uint32_t t = 0; t < pending_.size(); ++t)
-        if (pending_[t].first_leaf <= l && l < pending_[t].end_leaf) chain.push_back(t);
-      if (chain.empty()) continue;
-      auto it = products.find(chain);
-      if (it == products.end()) {
-        ExactAffine product;
-        for (uint32_t t : chain) product = product.then(ExactAffine(pending_[t].m));
-        it = products.emplace(chain, std::move(product)).first;
-      }
-      apply(it->second, out_.meshes[l]);
-    }
-    std::erase_if(pending_, [&](const PendingTransform& t) { return first <= t.first_leaf && t.end_leaf <= end; });
-  }
-
   // A boolean under a transformation that moves doubles off their exact images (a rotation, a
   // general scale): its operands' faces meet exactly only in its own frame, so it is evaluated
   // there now (OpenSCAD transforms its exact result) and its mesh becomes one leaf.
   void nest(Result& r, const Node& node) {
-    apply_pending(r.first_leaf, r.end_leaf);
+    pending_.apply(r.first_leaf, r.end_leaf, out_.meshes);
     Compiled sub;
     sub.dimension = Dimension::k3;
     for (uint32_t l = r.first_leaf; l < r.end_leaf; ++l) {
@@ -253,7 +204,7 @@ class Walker {
         return;
       }
       if (nest_ && !keeps_contacts(m) && r.end_leaf - r.first_leaf >= 2) nest(r, node);
-      pending_.push_back({r.first_leaf, r.end_leaf, m});
+      pending_.add(r.first_leaf, r.end_leaf, m);
     }
   }
 
@@ -269,7 +220,7 @@ class Walker {
   Compiled& out_;
   const BooleanEvaluator& nest_;
   std::vector<std::optional<Rgba>> colors_;
-  std::vector<PendingTransform> pending_;
+  PendingTransforms pending_;
 };
 
 // A top level that is 2D: the implicit union of the top-level statements as a Polygon2d.

@@ -1,6 +1,6 @@
 // thingicsg/expected.json against the corpus's manifest: every model with an OpenSCAD reference
-// is accounted for, at least 95 % of them are expected to match, and every other status comes
-// with a concrete reason. (The runner checks the statuses themselves; this checks the claims.)
+// is accounted for, at least 95 % of them (those whose input files are all in the corpus) are
+// expected to match, and every other status comes with a concrete reason. (The runner checks the statuses themselves; this checks the claims.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -46,7 +46,7 @@ std::map<std::string, std::string> manifest_statuses() {
 TEST(Expected, EveryStatusIsKnownAndEveryNonMatchHasAReason) {
   const auto entries = expected_entries();
   ASSERT_FALSE(entries.empty());
-  const std::set<std::string> known = {"match", "valid", "differs", "unsupported", "error", "timeout"};
+  const std::set<std::string> known = {"match", "valid", "differs", "unsupported", "error", "timeout", "skipped"};
   for (const auto& [model, e] : entries) {
     EXPECT_TRUE(known.count(e.status)) << model << ": " << e.status;
     if (e.status != "match" && e.status != "valid") {
@@ -62,9 +62,10 @@ TEST(Expected, AtLeast95PercentOfTheModelsWithAReferenceMatch) {
   size_t with_reference = 0, matching = 0;
   for (const auto& [model, status] : statuses) {
     if (status != "ok" && status != "empty" && status != "2d") continue;
-    ++with_reference;
     const auto it = entries.find(model);
     ASSERT_NE(it, entries.end()) << model << " is not in expected.json";
+    if (it->second.status == "skipped") continue;  // its input files are not in the corpus
+    ++with_reference;
     matching += it->second.status == "match";
   }
   for (const auto& [model, e] : entries) EXPECT_TRUE(statuses.count(model)) << model << " is not in the manifest";

@@ -11,27 +11,15 @@
 #include "engine/io/write_mesh.hpp"
 #include "engine/io/write_polygon.hpp"
 #include "engine/mesh/mesh_checks.hpp"
+#include "tests/e2e/meshes.hpp"
 #include "tests/e2e/support.hpp"
 #include "tools/meshdiff/metrics.hpp"
 
 namespace csgeval::e2e {
 namespace {
 
-// A box [x0, x1] x [0, 1] x [0, 1], outward oriented.
-TriangleMesh box(double x0, double x1, double y1 = 1, double z1 = 1) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.push_back({i & 1 ? x1 : x0, i & 2 ? y1 : 0, i & 4 ? z1 : 0});
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
-
-TriangleMesh append(TriangleMesh a, const TriangleMesh& b) {
-  const uint32_t base = uint32_t(a.vertices.size());
-  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
-  for (Triangle t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-  return a;
-}
+// The box [x0, x1] x [0, y1] x [0, z1].
+TriangleMesh box(double x0, double x1, double y1 = 1, double z1 = 1) { return e2e::box({x0, 0, 0}, {x1, y1, z1}); }
 
 std::string written(const TriangleMesh& m, io::Format f) {
   std::ostringstream s(std::ios::out | std::ios::binary);

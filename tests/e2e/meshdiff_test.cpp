@@ -2,25 +2,14 @@
 // are known.
 #include <gtest/gtest.h>
 
+#include "tests/e2e/meshes.hpp"
 #include "tools/meshdiff/metrics.hpp"
 
 namespace csgeval::tools {
 namespace {
 
-TriangleMesh box(Vec3 lo, Vec3 hi) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
-
-TriangleMesh append(TriangleMesh a, const TriangleMesh& b) {
-  const uint32_t base = uint32_t(a.vertices.size());
-  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
-  for (Triangle t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-  return a;
-}
+using e2e::append;
+using e2e::box;
 
 TEST(Meshdiff, FiguresOfABox) {
   const MeshFigures f = mesh_figures(box({0, 0, 0}, {1, 2, 3}));

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <numeric>
 
 #include "engine/compile/shell_orientation.hpp"
 #include "engine/io/mesh_builder.hpp"
@@ -21,25 +19,11 @@ TriangleMesh by_position(const TriangleMesh& m) {
   return b.take();
 }
 
-size_t find(std::vector<size_t>& parent, size_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
 // Triangles connected through shared edges (any number of triangles at an edge).
 size_t count_shells(const TriangleMesh& m) {
-  std::vector<size_t> parent(m.triangles.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::map<std::pair<uint32_t, uint32_t>, size_t> first_at_edge;
-  for (size_t t = 0; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      uint32_t a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      auto [it, inserted] = first_at_edge.emplace(std::pair{a, b}, t);
-      if (!inserted) parent[find(parent, t)] = find(parent, it->second);
-    }
+  const std::vector<size_t> shell = compile::triangle_shells(m);
   size_t shells = 0;
-  for (size_t t = 0; t < parent.size(); ++t) shells += find(parent, t) == t;
+  for (size_t t = 0; t < shell.size(); ++t) shells += shell[t] == t;
   return shells;
 }
 
