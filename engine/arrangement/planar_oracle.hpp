@@ -32,10 +32,7 @@ class PlanarOracle {
     return mirror_ * arrangement::orient2d(*points_[a], *points_[b], *points_[c], axis_);
   }
 
-  // Delaunay with Simulation of Simplicity (Lévy 2.4): each point's lifted coordinate is
-  // raised by eps^rank, rank = position in the lexicographic order of points. When the exact
-  // test is zero, the first nonzero coefficient, in increasing rank, decides; the coefficient
-  // of row r of det[(u, v, u^2+v^2, 1)] is (-1)^r orient2d(the other three rows). Never Zero.
+  // The Delaunay test with Simulation of Simplicity (kernel/perturbed_incircle.hpp): never Zero.
   Sign incircle(int a, int b, int c, int d) const;
 
  private:

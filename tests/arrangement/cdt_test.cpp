@@ -2,6 +2,7 @@
 // present, Delaunay (perturbed) on every unconstrained edge, created crossing points, and the
 // uniqueness that overlapping coplanar triangles rely on (insertion order does not matter).
 #include "engine/arrangement/cdt.hpp"
+#include "kernel/perturbed_incircle.hpp"
 
 #include <gmpxx.h>
 #include <gtest/gtest.h>
@@ -41,18 +42,10 @@ struct RationalOracle {
   }
   // Simulation of Simplicity by lexicographic rank, as the arrangement's oracle does.
   Sign incircle(int a, int b, int c, int d) const {
-    Sign s = raw_incircle(a, b, c, d);
-    if (s != Sign::Zero) return s;
-    int rows[4] = {a, b, c, d}, order[4] = {0, 1, 2, 3};
-    std::sort(order, order + 4, [&](int x, int y) { return p[rows[x]] < p[rows[y]]; });
-    for (int r : order) {
-      int o[3], n = 0;
-      for (int i = 0; i < 4; ++i)
-        if (i != r) o[n++] = rows[i];
-      Sign m = orient2d(o[0], o[1], o[2]);
-      if (m != Sign::Zero) return r % 2 == 0 ? m : -m;
-    }
-    return Sign::Negative;
+    const int rows[4] = {a, b, c, d};
+    return kernel::perturbed_incircle(
+        raw_incircle(a, b, c, d), [&](int i, int j, int k) { return orient2d(rows[i], rows[j], rows[k]); },
+        [&](int i, int j) { return p[rows[i]] < p[rows[j]]; });
   }
   int crossing(int c1, int c2) {
     auto [a, b] = constraints[c1];

@@ -1,3 +1,3 @@
 csgeval_add_gtest(kernel_tests
-  SOURCES big_float_test.cpp predicates_test.cpp constructions_test.cpp
+  SOURCES big_float_test.cpp predicates_test.cpp constructions_test.cpp perturbed_incircle_test.cpp
   LIBS csgeval_kernel)
