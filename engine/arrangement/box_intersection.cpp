@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "engine/arrangement/morton.hpp"
+
 namespace csgeval::arrangement {
 
 namespace {
@@ -37,24 +39,10 @@ BoxTree::BoxTree(std::span<const Box3> boxes, std::span<const uint32_t> ids) {
       lo[k] = std::min(lo[k], c);
       hi[k] = std::max(hi[k], c);
     }
-  auto spread = [](uint64_t x) {  // 21 bits -> every third bit
-    x &= 0x1fffff;
-    x = (x | x << 32) & 0x1f00000000ffffull;
-    x = (x | x << 16) & 0x1f0000ff0000ffull;
-    x = (x | x << 8) & 0x100f00f00f00f00full;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
-    x = (x | x << 2) & 0x1249249249249249ull;
-    return x;
-  };
   std::vector<std::pair<uint64_t, uint32_t>> keyed(boxes.size());
   for (uint32_t i = 0; i < boxes.size(); ++i) {
     uint64_t code = 0;
-    for (int k = 0; k < 3; ++k) {
-      double range = hi[k] - lo[k];
-      double c = 0.5 * (boxes[i].lo[k] + boxes[i].hi[k]);
-      uint64_t q = range > 0 && std::isfinite(range) ? uint64_t((c - lo[k]) / range * 2097151.0) : 0;
-      code |= spread(q) << k;
-    }
+    for (int k = 0; k < 3; ++k) code |= spread_bits(quantize21(0.5 * (boxes[i].lo[k] + boxes[i].hi[k]), lo[k], hi[k])) << k;
     keyed[i] = {code, i};
   }
   std::sort(keyed.begin(), keyed.end());

@@ -1,8 +1,27 @@
 #include "engine/arrangement/planar_oracle.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "kernel/perturbed_incircle.hpp"
 
 namespace csgeval::arrangement {
+
+std::array<int, 3> PlanarOracle::add_bounding_triangle(const double (&lo)[2], const double (&hi)[2]) {
+  int u = (axis_ + 1) % 3, v = (axis_ + 2) % 3;
+  // Corners on integers plus powers of two: exact doubles, far outside the box.
+  double span = std::ldexp(1.0, std::ilogb(std::max({hi[0] - lo[0], hi[1] - lo[1], 1.0})) + 4);
+  double cu = std::floor(lo[0]), cv = std::floor(lo[1]);
+  auto corner = [&](double du, double dv) {
+    Vec3 p{};
+    p[u] = cu + du;
+    p[v] = cv + dv;
+    return add(LazyPoint(p));
+  };
+  int s0 = corner(-span, -span), s1 = corner(4 * span, -span), s2 = corner(-span, 4 * span);
+  if (orient2d(s0, s1, s2) != Sign::Positive) std::swap(s1, s2);
+  return {s0, s1, s2};
+}
 
 kernel::Sign PlanarOracle::incircle(int a, int b, int c, int d) const {
   const int rows[4] = {a, b, c, d};

@@ -2,6 +2,7 @@
 // and mirrored so that the plane's reference orientation is counter-clockwise.
 #pragma once
 
+#include <array>
 #include <deque>
 #include <vector>
 
@@ -26,6 +27,9 @@ class PlanarOracle {
     return add(&owned_.back());
   }
   const LazyPoint& point(int i) const { return *points_[i]; }
+  // Adds three points (not in any soup) of a triangle whose projection strictly contains the
+  // box [lo, hi] of the two projected coordinates; returns them counter-clockwise.
+  std::array<int, 3> add_bounding_triangle(const double (&lo)[2], const double (&hi)[2]);
   size_t size() const { return points_.size(); }
 
   Sign orient2d(int a, int b, int c) const {

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "engine/arrangement/cdt.hpp"
+#include "engine/arrangement/morton.hpp"
 #include "engine/arrangement/planar_oracle.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 
@@ -155,23 +156,10 @@ std::vector<PointKey> spatially_sorted(const Soup& soup, std::vector<PointKey> k
     lo[0] = std::min(lo[0], at[i].first), hi[0] = std::max(hi[0], at[i].first);
     lo[1] = std::min(lo[1], at[i].second), hi[1] = std::max(hi[1], at[i].second);
   }
-  auto spread = [](uint64_t x) {  // interleave zeros between the low 21 bits
-    x &= 0x1fffff;
-    x = (x | x << 32) & 0x1f00000000ffffull;
-    x = (x | x << 16) & 0x1f0000ff0000ffull;
-    x = (x | x << 8) & 0x100f00f00f00f00full;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
-    x = (x | x << 2) & 0x1249249249249249ull;
-    return x;
-  };
   std::vector<std::pair<uint64_t, size_t>> order(keys.size());
-  for (size_t i = 0; i < keys.size(); ++i) {
-    auto q = [&](double x, int k) {
-      double range = hi[k] - lo[k];
-      return range > 0 ? uint64_t((x - lo[k]) / range * 2097151.0) : 0;
-    };
-    order[i] = {spread(q(at[i].first, 0)) | spread(q(at[i].second, 1)) << 1, i};
-  }
+  for (size_t i = 0; i < keys.size(); ++i)
+    order[i] = {spread_bits(quantize21(at[i].first, lo[0], hi[0])) | spread_bits(quantize21(at[i].second, lo[1], hi[1])) << 1,
+                i};
   std::sort(order.begin(), order.end());
   std::vector<PointKey> out;
   out.reserve(keys.size());
@@ -203,17 +191,7 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
         lo[0] = std::min(lo[0], p[u]), hi[0] = std::max(hi[0], p[u]);
         lo[1] = std::min(lo[1], p[v]), hi[1] = std::max(hi[1], p[v]);
       }
-    double span = std::ldexp(1.0, std::ilogb(std::max({hi[0] - lo[0], hi[1] - lo[1], 1.0})) + 4);
-    double cu = std::floor(lo[0]), cv = std::floor(lo[1]);
-    auto corner = [&](double du, double dv) {
-      Vec3 p{};
-      p[u] = cu + du;
-      p[v] = cv + dv;
-      return LazyPoint(p);
-    };
-    int s0 = geometry.add(corner(-span, -span)), s1 = geometry.add(corner(4 * span, -span)),
-        s2 = geometry.add(corner(-span, 4 * span));
-    if (geometry.orient2d(s0, s1, s2) != Sign::Positive) std::swap(s1, s2);
+    auto [s0, s1, s2] = geometry.add_bounding_triangle(lo, hi);
     cdt.emplace(geometry, s0, s1, s2, Cdt::kNone, Cdt::kNone, Cdt::kNone);
   }
 

@@ -87,17 +87,7 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
     lo[1] = std::min(lo[1], box.c[v].lo);
     hi[1] = std::max(hi[1], box.c[v].hi);
   }
-  double span = std::ldexp(1.0, std::ilogb(std::max({hi[0] - lo[0], hi[1] - lo[1], 1.0})) + 4);
-  double cu = std::floor(lo[0]), cv = std::floor(lo[1]);
-  auto corner = [&](double du, double dv) {
-    Vec3 p{};
-    p[u] = cu + du;
-    p[v] = cv + dv;
-    return LazyPoint(p);
-  };
-  int s0 = oracle.add(corner(-span, -span)), s1 = oracle.add(corner(4 * span, -span)), s2 = oracle.add(corner(-span, 4 * span));
-  // Counter-clockwise in the mirrored frame.
-  if (oracle.orient2d(s0, s1, s2) != Sign::Positive) std::swap(s1, s2);
+  auto [s0, s1, s2] = oracle.add_bounding_triangle(lo, hi);
   using Cdt = arrangement::ConstrainedDelaunay<RegionOracle>;
   Cdt cdt(oracle, s0, s1, s2, Cdt::kNone, Cdt::kNone, Cdt::kNone);
   std::map<uint32_t, int> local;

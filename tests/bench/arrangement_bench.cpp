@@ -17,34 +17,13 @@
 #include "engine/evaluate.hpp"
 #include "engine/extract/boolean_functions.hpp"
 #include "engine/mesh/mesh_checks.hpp"
+#include "tests/arrangement/test_meshes.hpp"
 
 using namespace csgeval;
 using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
 namespace {
-
-TriangleMesh uv_sphere(Vec3 c, double r, int slices, int stacks) {
-  TriangleMesh m;
-  m.vertices.push_back({c.x, c.y, c.z + r});
-  for (int i = 1; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      double phi = M_PI * i / stacks, th = 2 * M_PI * j / slices;
-      m.vertices.push_back({c.x + r * std::sin(phi) * std::cos(th), c.y + r * std::sin(phi) * std::sin(th),
-                            c.z + r * std::cos(phi)});
-    }
-  m.vertices.push_back({c.x, c.y, c.z - r});
-  auto ring = [&](int i, int j) { return uint32_t(1 + (i - 1) * slices + (j % slices)); };
-  uint32_t bottom = uint32_t(m.vertices.size() - 1);
-  for (int j = 0; j < slices; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
-  for (int i = 1; i + 1 < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
-      m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
-    }
-  for (int j = 0; j < slices; ++j) m.triangles.push_back({bottom, ring(stacks - 1, j + 1), ring(stacks - 1, j)});
-  return m;
-}
 
 Mesh to_cgal(const TriangleMesh& m) {
   Mesh out;
@@ -109,12 +88,12 @@ int main() {
   tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
   // Two spheres of ~20k triangles each.
   compare("union of two 20k-triangle spheres",
-          {uv_sphere({0, 0, 0}, 1, 100, 101), uv_sphere({0.37, 0.21, 0.13}, 1, 100, 101)});
+          {testing::sphere({0, 0, 0}, 1, 100, 101), testing::sphere({0.37, 0.21, 0.13}, 1, 100, 101)});
   // Twenty overlapping spheres in a ring.
   std::vector<TriangleMesh> ring;
   for (int i = 0; i < 20; ++i) {
     double a = 2 * M_PI * i / 20;
-    ring.push_back(uv_sphere({3 * std::cos(a), 3 * std::sin(a), 0.1 * (i % 3)}, 0.8, 40, 26));
+    ring.push_back(testing::sphere({3 * std::cos(a), 3 * std::sin(a), 0.1 * (i % 3)}, 0.8, 40, 26));
   }
   compare("union of 20 overlapping spheres", ring);
 }
