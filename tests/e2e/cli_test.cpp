@@ -89,6 +89,17 @@ TEST_F(CsgevalCli, StatsAreJson) {
   EXPECT_EQ(run("m.csg --threads 0 -o x.stl").exit_code, 2);
 }
 
+TEST_F(CsgevalCli, SnappingIsTheDefault) {
+  // A 3e-7 shift is below OpenSCAD's 2^-20 grid: snapped away by default, kept with --no-snap.
+  file("m.csg",
+       "union() { cube(size = [1, 1, 1]); multmatrix([[1, 0, 0, 3e-07], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) "
+       "cube(size = [1, 1, 1]); }\n");
+  ASSERT_EQ(run("m.csg -o snapped.off").exit_code, 0);
+  EXPECT_EQ(signed_volume(io::read_mesh(path("snapped.off"))), 1);
+  ASSERT_EQ(run("--no-snap m.csg -o exact.off").exit_code, 0);
+  EXPECT_NEAR(signed_volume(io::read_mesh(path("exact.off"))), 1 + 3e-7, 1e-15);
+}
+
 TEST_F(CsgevalCli, WarningsLikeOpenSCADsAndQuiet) {
   file("mixed.csg", "union() {\n\tcube(size = [1, 1, 1]);\n\tsquare(size = [1, 1]);\n}\n");
   const Outcome r = run("mixed.csg -o out.off");
