@@ -62,6 +62,16 @@ TEST_F(CsgevalCli, FormatsByExtension) {
   EXPECT_EQ(piped.out, bin);
 }
 
+TEST_F(CsgevalCli, Colors) {
+  file("c.csg", "union() { color([1, 0, 0, 1]) cube(size = [1, 1, 1]); color([0, 0, 1, 0.5]) "
+                "multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(size = [1, 1, 1]); }\n");
+  ASSERT_EQ(run("c.csg --colors -o c.off").exit_code, 0);
+  const std::string off = slurp(path("c.off"));
+  EXPECT_NE(off.find(" 1 0 0 1\n"), std::string::npos);
+  EXPECT_NE(off.find(" 0 0 1 0.5\n"), std::string::npos);
+  EXPECT_EQ(run("c.csg --colors -o c.stl").exit_code, 2);  // STL has no colors
+}
+
 TEST_F(CsgevalCli, TwoDimensionalResults) {
   file("flat.csg", "difference() { square(size = [2, 2]); square(size = [1, 1]); }\n");
   ASSERT_EQ(run("flat.csg -o flat.svg").exit_code, 0);

@@ -2,6 +2,7 @@
 // booleans, and agreement with OpenSCAD 2021.01 itself (when openscad is on PATH).
 #include <gtest/gtest.h>
 
+#include "engine/compile/provenance.hpp"
 #include "engine/mesh/mesh_checks.hpp"
 #include "engine/round/self_intersections.hpp"
 #include "tests/e2e/support.hpp"
@@ -87,6 +88,44 @@ TEST(EvaluateModel, BarriersSeeTheirBooleanChildrenTransformed) {
   EXPECT_EQ(f.bbox[1].x, 11.5);
   EXPECT_EQ(f.volume, 1.5);
   EXPECT_EQ(e.stats.boolean_calls, 2u);  // the nested union, then the hull's self-union
+}
+
+TEST(EvaluateModel, FacesKeepTheirLeafNodeAndColor) {
+  // Red cube [0,1]^3, blue cube [0.5,1.5]x[0,1]^2 rotated with it (a nested boolean), a green
+  // sphere far away: every face tells where it comes from.
+  Evaluated e = evaluate_text(
+      "union() { multmatrix([[0.866025, -0.5, 0, 0], [0.5, 0.866025, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) union() { "
+      "color([1, 0, 0, 1]) cube(size = [1, 1, 1]); color([0, 0, 1, 1]) multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], "
+      "[0, 0, 1, 0], [0, 0, 0, 1]]) cube(size = [1, 1, 1]); } color([0, 1, 0, 1]) multmatrix([[1, 0, 0, 10], "
+      "[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) sphere(r = 1); }");
+  EXPECT_EQ(e.stats.boolean_calls, 2u);  // the rotated union on its own, then the whole
+  const std::vector<const compile::Provenance*> from = compile::face_provenance(e.model.mesh, e.model.compiled);
+  ASSERT_EQ(from.size(), e.model.mesh.triangles.size());
+  size_t red = 0, blue = 0, green = 0;
+  for (size_t t = 0; t < from.size(); ++t) {
+    ASSERT_NE(from[t], nullptr) << t;
+    ASSERT_TRUE(from[t]->color);
+    const Triangle& tri = e.model.mesh.triangles[t];
+    const Vec3 c = (1.0 / 3) * (e.model.mesh.vertices[tri[0]] + e.model.mesh.vertices[tri[1]] + e.model.mesh.vertices[tri[2]]);
+    // Undo the rotation (cos 30, sin 30) to see which cube's part the face is in.
+    const double x = 0.866025 * c.x + 0.5 * c.y;
+    const compile::Rgba color = *from[t]->color;
+    if (c.x > 5) {
+      EXPECT_EQ(color, (compile::Rgba{0, 1, 0, 1}));
+      EXPECT_EQ(from[t]->node, "sphere");
+      ++green;
+    } else if (x < 0.49) {
+      EXPECT_EQ(color, (compile::Rgba{1, 0, 0, 1})) << x;
+      EXPECT_EQ(from[t]->node, "cube");
+      ++red;
+    } else if (x > 1.01) {
+      EXPECT_EQ(color, (compile::Rgba{0, 0, 1, 1})) << x;
+      ++blue;
+    }
+  }
+  EXPECT_GT(red, 0u);
+  EXPECT_GT(blue, 0u);
+  EXPECT_GT(green, 0u);
 }
 
 TEST(EvaluateModel, ATwoDimensionalModel) {
