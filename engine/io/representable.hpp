@@ -1,8 +1,8 @@
 // The written mesh must be a valid solid in the precision the file holds (DESIGN.md: closed,
 // without self-intersections). Binary STL and 3MF store float32: rounding a valid double mesh to
 // floats can make triangles flat or make them cross. Here the mesh is rounded, checked exactly,
-// and where needed repaired by the engine (a self-union of the rounded mesh, whose new vertices
-// are rounded again) until it is valid.
+// and where needed repaired by the engine (a self-union of the rounded mesh; the vertices it adds
+// join a float vertex a few float spacings away, else round) until it is valid.
 #pragma once
 
 #include "engine/io/format.hpp"

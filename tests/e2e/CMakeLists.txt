@@ -23,5 +23,10 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/thingicsg/run --subset fast --jobs 2 --timeout 120
             --corpus ${CSGEVAL_CORPUS_DIR} --report ${CMAKE_CURRENT_BINARY_DIR}/thingicsg-fast
             --csgeval $<TARGET_FILE:csgeval> --meshdiff $<TARGET_FILE:meshdiff>)
-  set_tests_properties(thingicsg_fast PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS corpus)
+  # The same models written as binary STL: float32 coordinates, still valid solids that match.
+  add_test(NAME thingicsg_fast_binstl
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/thingicsg/run --subset fast --jobs 2 --timeout 120 --format binstl
+            --corpus ${CSGEVAL_CORPUS_DIR} --report ${CMAKE_CURRENT_BINARY_DIR}/thingicsg-fast-binstl
+            --csgeval $<TARGET_FILE:csgeval> --meshdiff $<TARGET_FILE:meshdiff>)
+  set_tests_properties(thingicsg_fast thingicsg_fast_binstl PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS corpus)
 endif()

@@ -170,6 +170,16 @@ INSTANTIATE_TEST_SUITE_P(
         "difference() { linear_extrude(height = 3, twist = 45, slices = 4) square(size = [4, 2], center = true); "
         "hull() { union() { sphere($fn = 12, r = 1); multmatrix([[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 3], [0, 0, 0, 1]]) "
         "sphere($fn = 12, r = 0.5); } } }",
+        // rotated differences whose operands share faces (coplanar in their own frame only), nested
+        "union() { multmatrix([[0.75, -0.216506, 0.625, 0], [0.433013, 0.875, -0.216506, 0], [-0.5, 0.433013, 0.75, 0], "
+        "[0, 0, 0, 1]]) difference() { cube(size = [6, 6, 6], center = true); cube(size = [6, 4.9, 4.9], center = true); "
+        "cube(size = [4.9, 6, 4.9], center = true); } multmatrix([[0.67101, -0.200354, 0.713865, 0], [0.469846, 0.859711, "
+        "-0.200354, 0], [-0.573576, 0.469846, 0.67101, 0], [0, 0, 0, 1]]) difference() { cube(size = [7, 7, 7], center = "
+        "true); cube(size = [7, 5.9, 5.9], center = true); cube(size = [5.9, 7, 5.9], center = true); } }",
+        // two rotated unions meeting on the plane x = 0 (exact only if the transforms are exact)
+        "union() { multmatrix([[0.866025, -0.5, 0, 0], [0.5, 0.866025, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) union() { "
+        "cube(size = [2, 2, 1]); cylinder($fn = 12, h = 2, r = 0.5); } multmatrix([[-0.866025, 0.5, 0, 0], [0.5, "
+        "0.866025, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) union() { cube(size = [2, 2, 1]); cylinder($fn = 12, h = 2, r = 0.5); } }",
         // a mirrored, scaled boolean
         "multmatrix([[-1, 0, 0, 0], [0, 2, 0, 0], [0, 0, 0.5, 0], [0, 0, 0, 1]]) union() { cube(size = [1, 2, 3]); "
         "multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0.5], [0, 0, 1, 0.5], [0, 0, 0, 1]]) sphere($fn = 16, r = 1); }"));
