@@ -1,7 +1,5 @@
 #include "engine/compile/leaf_mesh.hpp"
 
-#include <cmath>
-
 #include "engine/io/mesh_builder.hpp"
 #include "engine/mesh/mesh_checks.hpp"
 
@@ -13,12 +11,6 @@ namespace {
 
 std::string where(const Provenance& from) {
   return from.node + "()";
-}
-
-bool finite(const TriangleMesh& m) {
-  for (const Vec3& v : m.vertices)
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
-  return true;
 }
 
 }  // namespace
@@ -67,11 +59,7 @@ std::optional<TriangleMesh> operand_mesh(const PolySet& ps, const Provenance& fr
     }
   }
   if (mesh.empty()) return std::nullopt;
-  if (!finite(mesh)) {
-    ctx.warnings.add(ctx.file, from.location, where(from) + ": non-finite coordinates; the object is removed");
-    return std::nullopt;
-  }
-  return mesh;
+  return mesh;  // (evaluate_compiled removes a leaf with non-finite coordinates, with a warning)
 }
 
 }  // namespace csgeval::compile

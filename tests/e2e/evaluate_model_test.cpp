@@ -78,6 +78,16 @@ TEST(EvaluateModel, DropsAnOpenOperandWithAWarning) {
   EXPECT_EQ(signed_volume(e.model.mesh), 1);
 }
 
+TEST(EvaluateModel, TheEngineDropsAnOpenTopLevelMeshAndRetries) {
+  // No boolean: the mesh goes to the engine as it is; the engine finds it open
+  // (arrangement::NotClosedError), it is dropped with a warning, and nothing is left.
+  Evaluated e = evaluate_text(
+      "polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 3, 1], [0, 2, 3], [1, 3, 2]]);");
+  EXPECT_TRUE(e.model.mesh.empty());
+  EXPECT_TRUE(e.warned("its edges do not cancel"));
+  EXPECT_EQ(e.stats.dropped_operands, 1u);
+}
+
 TEST(EvaluateModel, BarriersSeeTheirBooleanChildrenTransformed) {
   // hull() of a union under a translation: the nested boolean comes back in the hull's frame.
   Evaluated e = evaluate_text(
