@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "engine/compile/shell_orientation.hpp"
@@ -19,39 +21,50 @@ namespace {
 
 constexpr int kMaxRepairs = 8;
 
-bool is_float(const Vec3& v) {
-  return v.x == double(float(v.x)) && v.y == double(float(v.y)) && v.z == double(float(v.z));
+// A coordinate as the file stores it and reads back: float32, or lib3mf 1.8's text: the float
+// times 10^6 in float arithmetic, truncated to an integer, written with 6 decimals
+// (CModelWriterNode100_Mesh::putFloat), read back as the nearest float.
+double stored(double x, Precision p) {
+  const float f = float(x);
+  if (p != Precision::kSixDecimals) return f;
+  const float scaled = f * 1000000.0f;
+  const long long n = static_cast<long long>(scaled);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", double(n) / 1e6);
+  return std::strtof(buf, nullptr);
 }
-Vec3 nearest_float(const Vec3& v) { return {double(float(v.x)), double(float(v.y)), double(float(v.z))}; }
+Vec3 stored(const Vec3& v, Precision p) { return {stored(v.x, p), stored(v.y, p), stored(v.z, p)}; }
+bool is_stored(const Vec3& v, Precision p) { return stored(v, p) == v; }
 
-// The spacing of floats around the largest coordinate of the mesh.
-double float_ulp(const TriangleMesh& m) {
+// The spacing of stored values around the largest coordinate of the mesh.
+double spacing(const TriangleMesh& m, Precision p) {
   double largest = 1e-30;
   for (const Vec3& v : m.vertices) largest = std::max({largest, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
   int e;
   std::frexp(largest, &e);
-  return std::ldexp(1.0, e - 24);
+  const double ulp = std::ldexp(1.0, e - 24);
+  return p == Precision::kSixDecimals ? std::max(ulp, 1e-6) : ulp;
 }
 
-// Every vertex to float. A vertex that is not a float already (one the repair made where
-// triangles crossed) joins the nearest float vertex within `reach` float spacings, if any:
-// rounded on its own it would recreate the sliver it came from. Vertices that meet are merged;
-// triangles left with a repeated vertex go, which keeps every edge cancelling (closed).
-TriangleMesh round_to_float(const TriangleMesh& mesh, double reach) {
-  const double cell = std::max(reach, 1.0) * float_ulp(mesh);
+// Every vertex as stored. A vertex that is not stored exactly already (one the repair made where
+// triangles crossed) joins the nearest stored vertex within `reach` spacings, if any: rounded on
+// its own it would recreate the sliver it came from. Vertices that meet are merged; triangles
+// left with a repeated vertex go, which keeps every edge cancelling (closed).
+TriangleMesh round_to_stored(const TriangleMesh& mesh, Precision p, double reach) {
+  const double cell = std::max(reach, 1.0) * spacing(mesh, p);
   auto key = [cell](const Vec3& v) {
     return std::array<int64_t, 3>{int64_t(std::floor(v.x / cell)), int64_t(std::floor(v.y / cell)), int64_t(std::floor(v.z / cell))};
   };
   std::map<std::array<int64_t, 3>, std::vector<uint32_t>> grid;
   if (reach > 0)
     for (uint32_t i = 0; i < mesh.vertices.size(); ++i)
-      if (is_float(mesh.vertices[i])) grid[key(mesh.vertices[i])].push_back(i);
+      if (is_stored(mesh.vertices[i], p)) grid[key(mesh.vertices[i])].push_back(i);
   MeshBuilder b;
   std::vector<uint32_t> index(mesh.vertices.size());
   for (uint32_t i = 0; i < mesh.vertices.size(); ++i) {
     const Vec3& v = mesh.vertices[i];
-    Vec3 target = nearest_float(v);
-    if (reach > 0 && !is_float(v)) {
+    Vec3 target = stored(v, p);
+    if (reach > 0 && !is_stored(v, p)) {
       double best = cell;
       const auto k = key(v);
       for (int64_t dx = -1; dx <= 1; ++dx)
@@ -71,7 +84,11 @@ TriangleMesh round_to_float(const TriangleMesh& mesh, double reach) {
 
 }  // namespace
 
-Precision precision_of(Format f) { return is_binary(f) ? Precision::kFloat : Precision::kDouble; }
+Precision precision_of(Format f) {
+  if (f == Format::kBinaryStl) return Precision::kFloat;
+  if (f == Format::kThreeMf) return Precision::kSixDecimals;
+  return Precision::kDouble;
+}
 
 Validity check_validity(const TriangleMesh& mesh) {
   Validity v;
@@ -84,18 +101,18 @@ Validity check_validity(const TriangleMesh& mesh) {
 
 TriangleMesh make_representable(const TriangleMesh& mesh, Precision p) {
   if (p == Precision::kDouble || mesh.empty()) return mesh;
-  TriangleMesh current = round_to_float(mesh, 0);
+  TriangleMesh current = round_to_stored(mesh, p, 0);
   for (int pass = 0; pass < kMaxRepairs; ++pass) {
     if (check_validity(current).valid()) return current;
     const TriangleMesh operands[1] = {std::move(current)};
     try {
-      current = round_to_float(evaluate_boolean(operands, extract::union_of()), 4 << pass);
+      current = round_to_stored(evaluate_boolean(operands, extract::union_of()), p, 4 << pass);
     } catch (const std::exception& e) {
-      throw Error(std::string("cannot round the result to float precision: ") + e.what());
+      throw Error(std::string("cannot round the result to the output's precision: ") + e.what());
     }
   }
   if (check_validity(current).valid()) return current;
-  throw Error("cannot round the result to float precision without self-intersections");
+  throw Error("cannot round the result to the output's precision without self-intersections");
 }
 
 }  // namespace csgeval::io

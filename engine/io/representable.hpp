@@ -1,6 +1,7 @@
 // The written mesh must be a valid solid in the precision the file holds (DESIGN.md: closed,
-// without self-intersections). Binary STL and 3MF store float32: rounding a valid double mesh to
-// floats can make triangles flat or make them cross. Here the mesh is rounded, checked exactly,
+// without self-intersections). Binary STL stores float32, 3MF (lib3mf 1.8, as OpenSCAD) floats
+// written with 6 decimals: rounding a valid double mesh to those can make triangles flat or make
+// them cross. Here the mesh is rounded, checked exactly,
 // and where needed repaired by the engine (a self-union of the rounded mesh; the vertices it adds
 // join a float vertex a few float spacings away, else round) until it is valid.
 #pragma once
@@ -10,7 +11,7 @@
 
 namespace csgeval::io {
 
-enum class Precision : uint8_t { kDouble, kFloat };
+enum class Precision : uint8_t { kDouble, kFloat, kSixDecimals };
 Precision precision_of(Format f);
 
 struct Validity {

@@ -1,5 +1,6 @@
 // 3MF through lib3mf 1.8, as export_3mf.cc: one mesh object "OpenSCAD Model", one build item.
-// lib3mf stores float coordinates (representable.hpp rounds for it). The zip writer seeks, so
+// lib3mf stores float coordinates and writes them with 6 decimals (representable.hpp rounds for
+// that). The zip writer seeks, so
 // `out` must be seekable (a file or a string stream).
 #include <Model/COM/NMR_DLLInterfaces.h>
 

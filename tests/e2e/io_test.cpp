@@ -52,6 +52,19 @@ TEST(Io, EveryFormatReadsBack) {
   }
 }
 
+TEST(Io, ThreeMfHoldsWhatRepresentableRoundsTo) {
+  // lib3mf writes floats with 6 decimals: the rounded mesh is exactly what reads back.
+  TempDir dir;
+  const TriangleMesh m = box(0.1234567891, 1234.5678912345, 0.30000000001, 2.0 / 3);
+  const TriangleMesh r = io::make_representable(m, io::precision_of(io::Format::kThreeMf));
+  const TriangleMesh back = io::read_mesh(dir.file("m.3mf", written(r, io::Format::kThreeMf)));
+  std::vector<Vec3> a = r.vertices, b = back.vertices;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a[0].x, double(0.123456f));  // lib3mf truncates
+}
+
 TEST(Io, LayoutsFollowOpenSCAD) {
   const TriangleMesh m = box(0, 1);
   const std::string stl = written(m, io::Format::kAsciiStl);
