@@ -2,6 +2,7 @@ target_sources(csgeval_engine PRIVATE
   soup.cpp
   point_key.cpp
   lazy_point.cpp
+  recipe_collinear.cpp
   box_intersection.cpp
   triangle_intersection.cpp
   planar_oracle.cpp

@@ -1,5 +1,7 @@
 #include "engine/arrangement/arrangement.hpp"
 
+#include <chrono>
+
 #include "engine/arrangement/cells.hpp"
 #include "engine/arrangement/corefine.hpp"
 #include "engine/arrangement/edge_fans.hpp"
@@ -10,21 +12,36 @@ namespace csgeval::arrangement {
 
 namespace {
 
+// Seconds since `t`, which is then reset to now.
+double lap(std::chrono::steady_clock::time_point& t) {
+  auto now = std::chrono::steady_clock::now();
+  double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+
 Arrangement build(std::span<const TriangleMesh> operands, const std::vector<bool>& clean_operands) {
   Arrangement arr;
+  auto t = std::chrono::steady_clock::now();
   arr.soup = std::make_unique<Soup>(make_soup(operands));
   arr.stats.input_triangles = arr.soup->triangles.size();
+  arr.stats.seconds_soup = lap(t);
   Corefinement co = corefine(*arr.soup, clean_operands);
+  arr.stats.seconds_corefine = lap(t);
   arr.stats.candidate_pairs = co.stats.candidate_pairs;
   arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
   arr.stats.remeshed_triangles = co.stats.remeshed_triangles;
   arr.vertices = std::move(co.vertices);
   arr.faces = merge_faces(co.faces);
   arr.stats.faces = arr.faces.size();
+  arr.stats.seconds_faces = lap(t);
   EdgeFans fans = build_edge_fans(arr.faces);
   check_closed(fans, arr.faces);
+  arr.stats.seconds_fans = lap(t);
   arr.patches = build_patches(arr.faces, fans);
+  arr.stats.seconds_patches = lap(t);
   build_cells(arr, fans);
+  arr.stats.seconds_cells = lap(t);
   return arr;
 }
 

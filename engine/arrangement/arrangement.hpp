@@ -65,6 +65,9 @@ struct ArrangementStats {
   size_t faces = 0;
   size_t nonmanifold_edges = 0;
   size_t components = 0;
+  // Seconds per phase (for --stats and the benchmarks).
+  double seconds_soup = 0, seconds_corefine = 0, seconds_faces = 0, seconds_fans = 0, seconds_patches = 0,
+         seconds_cells = 0;
 };
 
 struct Arrangement {

@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "engine/arrangement/morton.hpp"
+#include "engine/arrangement/radix_sort.hpp"
 
 namespace csgeval::arrangement {
 
@@ -45,7 +46,7 @@ BoxTree::BoxTree(std::span<const Box3> boxes, std::span<const uint32_t> ids) {
     for (int k = 0; k < 3; ++k) code |= spread_bits(quantize21(0.5 * (boxes[i].lo[k] + boxes[i].hi[k]), lo[k], hi[k])) << k;
     keyed[i] = {code, i};
   }
-  std::sort(keyed.begin(), keyed.end());
+  radix_sort_by_key(keyed);  // ties stay in index order
   boxes_.resize(boxes.size());
   order_.resize(boxes.size());
   for (size_t i = 0; i < keyed.size(); ++i) {
@@ -114,6 +115,27 @@ void BoxTree::self_pairs(PairList& out) const {
 
 void BoxTree::pairs_with(const BoxTree& other, PairList& out) const {
   if (!empty() && !other.empty()) traverse_other(other, 1, 0, order_.size(), 1, 0, other.order_.size(), out);
+}
+
+void BoxTree::query(const Box3& box, std::vector<uint32_t>& out) const {
+  if (empty()) return;
+  struct Range {
+    size_t n, b, e;
+  };
+  Range stack[64];
+  int top = 0;
+  stack[top++] = {1, 0, order_.size()};
+  while (top > 0) {
+    Range r = stack[--top];
+    if (!boxes_intersect(nodes_[r.n], box)) continue;
+    if (r.e - r.b == 1) {
+      out.push_back(order_[r.b]);
+      continue;
+    }
+    size_t m = r.b + (r.e - r.b) / 2;
+    stack[top++] = {2 * r.n + 1, m, r.e};
+    stack[top++] = {2 * r.n, r.b, m};
+  }
 }
 
 PairList intersecting_pairs(std::span<const Box3> boxes) {

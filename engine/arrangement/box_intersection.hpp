@@ -31,6 +31,8 @@ class BoxTree {
   void self_pairs(PairList& out) const;
   // Every intersecting pair (box of this tree, box of `other`), as (smaller id, larger id).
   void pairs_with(const BoxTree& other, PairList& out) const;
+  // Appends the ids of this tree's boxes that intersect `box`.
+  void query(const Box3& box, std::vector<uint32_t>& out) const;
 
  private:
   void build(size_t n, size_t b, size_t e);

@@ -303,6 +303,9 @@ Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands)
     return global_of_constructed[size_t(std::lower_bound(constructed.begin(), constructed.end(), k) - constructed.begin())];
   };
 
+  size_t face_count = soup.triangles.size();
+  for (const RemeshOutput& o : outputs) face_count += o.triangles.size();
+  result.faces.reserve(face_count);
   for (uint32_t t = 0; t < soup.triangles.size(); ++t) {
     if (slot[t] >= 0) continue;
     const SoupTriangle& st = soup.triangles[t];

@@ -1,10 +1,10 @@
 #include "engine/arrangement/edge_fans.hpp"
 
-#include <tbb/parallel_sort.h>
-
 #include <algorithm>
 #include <set>
 #include <string>
+
+#include "engine/arrangement/vertex_bucket_sort.hpp"
 
 namespace csgeval::arrangement {
 
@@ -19,9 +19,11 @@ EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces) {
       uint32_t u = faces[f].v[k], v = faces[f].v[(k + 1) % 3];
       half[3 * f + k] = {std::min(u, v), std::max(u, v), f, 3 * f + k, u < v};
     }
-  tbb::parallel_sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
-  });
+  sort_by_vertex(
+      half, [](const HalfEdge& x) { return x.a; },
+      [](const HalfEdge& x, const HalfEdge& y) {
+        return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
+      });
   EdgeFans out;
   out.entries.reserve(half.size());
   out.face_fans.resize(half.size());

@@ -1,9 +1,9 @@
 #include "engine/arrangement/face_merge.hpp"
 
-#include <tbb/parallel_sort.h>
-
 #include <algorithm>
 #include <numeric>
+
+#include "engine/arrangement/vertex_bucket_sort.hpp"
 
 namespace csgeval::arrangement {
 
@@ -35,9 +35,9 @@ std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces
     items[i].even = even;
     items[i].face = i;
   }
-  tbb::parallel_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-    return a.key < b.key || (a.key == b.key && a.face < b.face);
-  });
+  sort_by_vertex(
+      items, [](const Item& x) { return x.key[0]; },
+      [](const Item& a, const Item& b) { return a.key < b.key || (a.key == b.key && a.face < b.face); });
   std::vector<ArrangementFace> out;
   for (size_t i = 0; i < items.size();) {
     size_t j = i;

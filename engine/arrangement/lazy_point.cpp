@@ -4,10 +4,15 @@ namespace csgeval::arrangement {
 
 using kernel::Sign;
 
-Sign orient2d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis) {
+std::optional<Sign> orient2d_filtered(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis) {
   if (a.is_input() && b.is_input() && c.is_input()) return kernel::orient2d(a.input(), b.input(), c.input(), axis);
   Sign s = kernel::orient2d(a.box(), b.box(), c.box(), axis);
   if (s != Sign::Zero) return s;
+  return std::nullopt;
+}
+
+Sign orient2d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis) {
+  if (std::optional<Sign> s = orient2d_filtered(a, b, c, axis)) return *s;
   return kernel::orient2d(a.exact(), b.exact(), c.exact(), axis);
 }
 

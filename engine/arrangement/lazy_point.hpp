@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "engine/arrangement/point_key.hpp"
 #include "kernel/predicates.hpp"
@@ -51,6 +52,8 @@ class LazyPoint {
 };
 
 kernel::Sign orient2d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis);
+// Its stages without exact coordinates: nullopt when only those can decide.
+std::optional<kernel::Sign> orient2d_filtered(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis);
 kernel::Sign orient3d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const LazyPoint& d);
 // Not perturbed: Zero when the four points are co-circular.
 kernel::Sign incircle(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const LazyPoint& d, int axis);

@@ -17,6 +17,7 @@ class PlanarOracle {
   PlanarOracle(int axis, Sign mirror) : axis_(axis), mirror_(mirror) {}
 
   int axis() const { return axis_; }
+  Sign mirror() const { return mirror_; }
   // Adds a point owned elsewhere (it must outlive the oracle) or owned here.
   int add(const LazyPoint* p) {
     points_.push_back(p);

@@ -238,6 +238,20 @@ TriangleIntersection intersect_triangles(const Soup& soup, uint32_t t, uint32_t 
     return s[0] != Sign::Zero && s[0] == s[1] && s[1] == s[2];
   };
   if (strictly_one_side(sa) || strictly_one_side(sb)) return result;
+  // Sharing one vertex, with the other two corners of either strictly on one side of the
+  // other's plane: that triangle meets the plane only at the shared vertex (nothing new).
+  if (shared == 1) {
+    auto others_one_side = [](const Sign* s, const uint32_t* ids, const uint32_t* other_ids) {
+      Sign side = Sign::Zero;
+      for (int k = 0; k < 3; ++k) {
+        if (ids[k] == other_ids[0] || ids[k] == other_ids[1] || ids[k] == other_ids[2]) continue;
+        if (s[k] == Sign::Zero || (side != Sign::Zero && s[k] != side)) return false;
+        side = s[k];
+      }
+      return true;
+    };
+    if (others_one_side(sa, A.id, B.id) || others_one_side(sb, B.id, A.id)) return result;
+  }
 
   PointList pts{&result.points};
   result.coplanar = sb[0] == Sign::Zero && sb[1] == Sign::Zero && sb[2] == Sign::Zero;

@@ -146,16 +146,26 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
 
 std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangement& arr, const std::vector<Tri>& triangles,
                                                     const std::vector<uint32_t>& faces) {
-  // Directed edges of all output triangles, sorted, to find the neighbour across each edge.
+  auto parent = [&](uint32_t t) { return arr.faces[faces[t]].parent; };
+  // Only re-triangulated faces carry scars; input triangles kept whole stay as they are.
+  auto remeshed = [&](uint32_t t) { return arr.faces[faces[t]].remeshed; };
+  // Directed edges of the output triangles, sorted, to find the neighbour across each edge of
+  // a re-triangulated face: only edges between vertices of such faces are ever looked up.
+  std::vector<char> near_remeshed(arr.vertices.size(), 0);
+  for (uint32_t t = 0; t < triangles.size(); ++t)
+    if (remeshed(t))
+      for (uint32_t v : triangles[t]) near_remeshed[v] = 1;
   struct HalfEdge {
     uint64_t key;
     uint32_t triangle;
     bool operator<(const HalfEdge& o) const { return key < o.key || (key == o.key && triangle < o.triangle); }
   };
   std::vector<HalfEdge> half;
-  half.reserve(3 * triangles.size());
   for (uint32_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) half.push_back({edge_key(triangles[t][k], triangles[t][(k + 1) % 3]), t});
+    for (int k = 0; k < 3; ++k) {
+      uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      if (near_remeshed[a] && near_remeshed[b]) half.push_back({edge_key(a, b), t});
+    }
   std::sort(half.begin(), half.end());
   auto range = [&](uint64_t key) {
     auto lo = std::lower_bound(half.begin(), half.end(), HalfEdge{key, 0});
@@ -166,9 +176,6 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
   std::vector<uint32_t> uses(arr.vertices.size(), 0);
   for (const Tri& t : triangles)
     for (uint32_t v : t) ++uses[v];
-  auto parent = [&](uint32_t t) { return arr.faces[faces[t]].parent; };
-  // Only re-triangulated faces carry scars; input triangles kept whole stay as they are.
-  auto remeshed = [&](uint32_t t) { return arr.faces[faces[t]].remeshed; };
   std::vector<char> seen(triangles.size(), 0);
   std::vector<Tri> out;
   out.reserve(triangles.size());

@@ -30,19 +30,32 @@ bool between(Vec3 a, Vec3 b, Vec3 c) {
 }
 
 // Merges equal coordinates and drops triangles with a repeated vertex. A vertex that absorbed
-// a moved one counts as moved (its triangles changed).
+// a moved one counts as moved (its triangles changed). Unmoved vertices are distinct (they
+// were distinct before), so only coordinates of moved vertices can repeat.
 void merge_equal_vertices(TriangleMesh& m, std::vector<char>& moved, RoundStats& stats) {
-  std::vector<uint32_t> order(m.vertices.size());
-  for (uint32_t v = 0; v < order.size(); ++v) {
-    order[v] = v;
-    Vec3& p = m.vertices[v];
-    p = {p.x + 0.0, p.y + 0.0, p.z + 0.0};  // -0 is 0
-  }
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+  for (Vec3& p : m.vertices) p = {p.x + 0.0, p.y + 0.0, p.z + 0.0};  // -0 is 0
+  std::vector<uint32_t> order;
+  for (uint32_t v = 0; v < m.vertices.size(); ++v)
+    if (moved[v]) order.push_back(v);
+  auto less = [&](uint32_t a, uint32_t b) {
     return m.vertices[a] < m.vertices[b] || (m.vertices[a] == m.vertices[b] && a < b);
-  });
+  };
+  std::sort(order.begin(), order.end(), less);
+  // The unmoved vertices at a moved one's coordinates join its run.
+  if (!order.empty()) {
+    size_t moved_count = order.size();
+    for (uint32_t v = 0; v < m.vertices.size(); ++v) {
+      if (moved[v]) continue;
+      auto it = std::lower_bound(order.begin(), order.begin() + moved_count, v, [&](uint32_t a, uint32_t b) {
+        return m.vertices[a] < m.vertices[b];
+      });
+      if (it != order.begin() + moved_count && m.vertices[*it] == m.vertices[v]) order.push_back(v);
+    }
+    std::sort(order.begin(), order.end(), less);
+  }
   // Each run of equal coordinates becomes its first vertex (in index order: stable output).
   std::vector<uint32_t> keep_as(m.vertices.size());
+  for (uint32_t v = 0; v < keep_as.size(); ++v) keep_as[v] = v;
   for (size_t i = 0; i < order.size();) {
     size_t j = i;
     while (j < order.size() && m.vertices[order[j]] == m.vertices[order[i]]) ++j;
@@ -186,8 +199,10 @@ TriangleMesh round_solid(const arrangement::Arrangement& arr, const std::vector<
       for (auto [a, b] : crossing)
         for (uint32_t t : {a, b})
           for (uint32_t v : m.triangles[t]) coarse.insert(v);
-      for (uint32_t v : coarse)
+      for (uint32_t v : coarse) {
         for (int k = 0; k < 3; ++k) m.vertices[v][k] = double(float(m.vertices[v][k]));
+        moved[v] = 1;
+      }
       clean(m, moved, stats);
     }
     m = self_union(m, moved, stats);

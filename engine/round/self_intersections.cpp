@@ -12,40 +12,80 @@ namespace csgeval::round {
 
 using namespace arrangement;
 
+namespace {
+
+Box3 triangle_box(const TriangleMesh& mesh, const Triangle& t) {
+  Box3 b;
+  for (int k = 0; k < 3; ++k) {
+    double x = mesh.vertices[t[0]][k], y = mesh.vertices[t[1]][k], z = mesh.vertices[t[2]][k];
+    b.lo[k] = std::min({x, y, z});
+    b.hi[k] = std::max({x, y, z});
+  }
+  return b;
+}
+
+// Candidate pairs of mesh triangles (i < j) whose boxes meet: all of them, or those where a
+// triangle has a moved vertex (each mesh box queried against a tree of the few moved ones).
+PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* moved) {
+  std::vector<Box3> boxes(mesh.triangles.size());
+  for (uint32_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(mesh, mesh.triangles[t]);
+  if (!moved) return intersecting_pairs(boxes);
+  std::vector<char> touched(boxes.size(), 0);
+  std::vector<uint32_t> ids;
+  std::vector<Box3> touched_boxes;
+  for (uint32_t t = 0; t < boxes.size(); ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    if ((*moved)[tri[0]] || (*moved)[tri[1]] || (*moved)[tri[2]]) {
+      touched[t] = 1;
+      ids.push_back(t);
+      touched_boxes.push_back(boxes[t]);
+    }
+  }
+  PairList pairs;
+  if (ids.empty()) return pairs;
+  BoxTree tree(touched_boxes, ids);
+  std::vector<uint32_t> hits;
+  for (uint32_t t = 0; t < boxes.size(); ++t) {
+    if (!boxes_intersect(boxes[t], tree.bounds())) continue;
+    hits.clear();
+    tree.query(boxes[t], hits);
+    for (uint32_t u : hits)
+      if (u != t && (!touched[t] || t < u)) pairs.push_back({std::min(t, u), std::max(t, u)});
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+}  // namespace
+
 std::vector<std::pair<uint32_t, uint32_t>> find_self_intersections(const TriangleMesh& mesh,
                                                                    const std::vector<char>* moved) {
-  Soup soup = make_soup(std::span<const TriangleMesh>(&mesh, 1));
-  std::vector<Box3> boxes(soup.triangles.size());
-  for (uint32_t t = 0; t < boxes.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      double a = soup.corner(t, 0)[k], b = soup.corner(t, 1)[k], c = soup.corner(t, 2)[k];
-      boxes[t].lo[k] = std::min({a, b, c});
-      boxes[t].hi[k] = std::max({a, b, c});
-    }
-  PairList pairs;
-  if (!moved) {
-    pairs = intersecting_pairs(boxes);
-  } else {
-    // The triangles with a moved vertex against all.
-    std::vector<uint32_t> all(boxes.size()), touched;
-    std::vector<Box3> touched_boxes;
-    for (uint32_t t = 0; t < boxes.size(); ++t) {
-      all[t] = t;
-      const Triangle& tri = mesh.triangles[soup.triangles[t].source];
-      if ((*moved)[tri[0]] || (*moved)[tri[1]] || (*moved)[tri[2]]) {
-        touched.push_back(t);
-        touched_boxes.push_back(boxes[t]);
+  PairList pairs = candidate_pairs(mesh, moved);
+  // A soup of just the triangles in some pair (its predicates know shared vertices by id).
+  std::vector<uint32_t> sub_of(mesh.triangles.size(), ~0u), vertex_of(mesh.vertices.size(), ~0u);
+  TriangleMesh sub;
+  for (auto [a, b] : pairs)
+    for (uint32_t t : {a, b})
+      if (sub_of[t] == ~0u) {
+        sub_of[t] = uint32_t(sub.triangles.size());
+        Triangle tri = mesh.triangles[t];
+        for (uint32_t& v : tri) {
+          if (vertex_of[v] == ~0u) {
+            vertex_of[v] = uint32_t(sub.vertices.size());
+            sub.vertices.push_back(mesh.vertices[v]);
+          }
+          v = vertex_of[v];
+        }
+        sub.triangles.push_back(tri);
       }
-    }
-    BoxTree(touched_boxes, touched).pairs_with(BoxTree(boxes, all), pairs);
-    pairs.erase(std::remove_if(pairs.begin(), pairs.end(), [](const auto& p) { return p.first == p.second; }),
-                pairs.end());
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  }
+  Soup soup = make_soup(std::span<const TriangleMesh>(&sub, 1));
+  // Degenerate triangles are not in the soup (they are reported elsewhere).
+  std::vector<uint32_t> soup_of(sub.triangles.size(), ~0u);
+  for (uint32_t s = 0; s < soup.triangles.size(); ++s) soup_of[soup.triangles[s].source] = s;
   std::vector<char> bad(pairs.size(), 0);
   tbb::parallel_for(size_t(0), pairs.size(), [&](size_t i) {
-    auto [t, u] = pairs[i];
+    uint32_t t = soup_of[sub_of[pairs[i].first]], u = soup_of[sub_of[pairs[i].second]];
+    if (t == ~0u || u == ~0u) return;
     TriangleIntersection r = intersect_triangles(soup, t, u);
     for (const IntersectionPoint& p : r.points) {
       bool shared = is_vertex(p.in_first) && is_vertex(p.in_second) &&
@@ -58,10 +98,7 @@ std::vector<std::pair<uint32_t, uint32_t>> find_self_intersections(const Triangl
   });
   std::vector<std::pair<uint32_t, uint32_t>> out;
   for (size_t i = 0; i < pairs.size(); ++i)
-    if (bad[i]) {
-      uint32_t a = soup.triangles[pairs[i].first].source, b = soup.triangles[pairs[i].second].source;
-      out.push_back({std::min(a, b), std::max(a, b)});
-    }
+    if (bad[i]) out.push_back(pairs[i]);
   return out;
 }
 

@@ -2,7 +2,7 @@ add_library(csgeval_test_arrangement STATIC exact_result.cpp)
 target_link_libraries(csgeval_test_arrangement PUBLIC csgeval_engine csgeval_options)
 
 csgeval_add_gtest(arrangement_tests
-  SOURCES named_cases_test.cpp cdt_test.cpp determinism_test.cpp
+  SOURCES named_cases_test.cpp cdt_test.cpp determinism_test.cpp recipe_collinear_test.cpp
   LIBS csgeval_test_arrangement)
 
 # The CGAL Nef oracle: heavy headers, one translation unit.

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "engine/evaluate.hpp"
@@ -75,6 +77,9 @@ void compare(const char* name, const std::vector<TriangleMesh>& operands) {
   std::printf("  csgeval %.3f s (arrangement %.3f, extract %.3f, merge %.3f, round %.3f), %zu triangles, volume %.9g\n",
               t_ours, stats.seconds_arrangement, stats.seconds_extract, stats.seconds_merge, stats.seconds_round,
               ours.triangles.size(), signed_volume(ours));
+  const auto& a = stats.arrangement;
+  std::printf("    arrangement phases: soup %.3f, corefine %.3f, faces %.3f, fans %.3f, patches %.3f, cells %.3f\n",
+              a.seconds_soup, a.seconds_corefine, a.seconds_faces, a.seconds_fans, a.seconds_patches, a.seconds_cells);
   std::printf("  CGAL corefine_and_compute_union (Epeck, chained) %.3f s, %zu faces, volume %.9g\n", t_cgal,
               size_t(cgal.number_of_faces()), v_cgal);
   std::printf("  ratio CGAL / csgeval = %.2fx (target >= 3x)\n", t_cgal / t_ours);
@@ -84,8 +89,29 @@ void compare(const char* name, const std::vector<TriangleMesh>& operands) {
 
 }  // namespace
 
-int main() {
+// `arrangement_bench --profile N` runs only csgeval's two-sphere union N times (for perf).
+int main(int argc, char** argv) {
   tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+  if (argc == 3 && std::string(argv[1]) == "--profile") {
+    std::vector<TriangleMesh> spheres{testing::sphere({0, 0, 0}, 1, 100, 101),
+                                      testing::sphere({0.37, 0.21, 0.13}, 1, 100, 101)};
+    EvaluateOptions options;
+    options.clean_operands.assign(spheres.size(), true);
+    double best[10];
+    std::fill(best, best + 10, 1e9);
+    for (int i = 0, n = std::atoi(argv[2]); i < n; ++i) {
+      EvaluateStats s;
+      evaluate_boolean(spheres, extract::union_of(), options, &s);
+      const auto& a = s.arrangement;
+      double t[10] = {s.seconds_arrangement, s.seconds_extract, s.seconds_merge, s.seconds_round, a.seconds_soup,
+                      a.seconds_corefine, a.seconds_faces, a.seconds_fans, a.seconds_patches, a.seconds_cells};
+      for (int k = 0; k < 10; ++k) best[k] = std::min(best[k], t[k]);
+    }
+    std::printf("best: arrangement %.4f (soup %.4f, corefine %.4f, faces %.4f, fans %.4f, patches %.4f, cells %.4f), "
+                "extract %.4f, merge %.4f, round %.4f\n",
+                best[0], best[4], best[5], best[6], best[7], best[8], best[9], best[1], best[2], best[3]);
+    return 0;
+  }
   // Two spheres of ~20k triangles each.
   compare("union of two 20k-triangle spheres",
           {testing::sphere({0, 0, 0}, 1, 100, 101), testing::sphere({0.37, 0.21, 0.13}, 1, 100, 101)});

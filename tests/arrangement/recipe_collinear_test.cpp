@@ -1,0 +1,163 @@
+// The collinearity the re-triangulation takes from the points' recipes must be exact: every
+// triple it claims collinear is collinear in exact arithmetic (in all three projections), on
+// points constructed as co-refinement constructs them (intersections of edges with planes,
+// crossings of coplanar edges), and it must find the zeros it exists for.
+#include "engine/arrangement/recipe_collinear.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "engine/arrangement/triangle_intersection.hpp"
+#include "kernel/predicates.hpp"
+#include "tests/arrangement/test_meshes.hpp"
+
+namespace csgeval::arrangement {
+namespace {
+
+using kernel::Sign;
+
+// Points in the plane of triangle t: its corners, where other triangles' edges cross its
+// plane, where its edges cross other triangles' planes, and (for coplanar triangles) where
+// its edges cross theirs.
+std::vector<PointKey> keys_in_plane(const Soup& soup, uint32_t t) {
+  std::vector<PointKey> keys;
+  const SoupTriangle& T = soup.triangles[t];
+  Vec3 a = soup.corner(t, 0), b = soup.corner(t, 1), c = soup.corner(t, 2);
+  for (uint32_t v : T.v) keys.push_back(vertex_key(v));
+  int axis = dominant_axis(a, b, c);
+  for (uint32_t u = 0; u < soup.triangles.size(); ++u) {
+    if (u == t) continue;
+    const SoupTriangle& U = soup.triangles[u];
+    for (int k = 0; k < 3; ++k) {
+      uint32_t p = U.v[k], q = U.v[(k + 1) % 3];
+      Sign sp = kernel::orient3d(a, b, c, soup.point(p)), sq = kernel::orient3d(a, b, c, soup.point(q));
+      if (sp != Sign::Zero && sq != Sign::Zero && sp != sq) keys.push_back(edge_plane_key(p, q, t));
+      uint32_t r = T.v[k], s = T.v[(k + 1) % 3];
+      Vec3 x = soup.corner(u, 0), y = soup.corner(u, 1), z = soup.corner(u, 2);
+      Sign sr = kernel::orient3d(x, y, z, soup.point(r)), ss = kernel::orient3d(x, y, z, soup.point(s));
+      if (sr != Sign::Zero && ss != Sign::Zero && sr != ss) keys.push_back(edge_plane_key(r, s, u));
+      // Coplanar triangles: crossings of t's edges with u's edges.
+      if (sp == Sign::Zero && sq == Sign::Zero)
+        for (int j = 0; j < 3; ++j) {
+          uint32_t e0 = T.v[j], e1 = T.v[(j + 1) % 3];
+          Vec3 P = soup.point(p), Q = soup.point(q), E0 = soup.point(e0), E1 = soup.point(e1);
+          Sign s1 = kernel::orient2d(P, Q, E0, axis), s2 = kernel::orient2d(P, Q, E1, axis);
+          Sign s3 = kernel::orient2d(E0, E1, P, axis), s4 = kernel::orient2d(E0, E1, Q, axis);
+          if (s1 != Sign::Zero && s2 != Sign::Zero && s1 != s2 && s3 != Sign::Zero && s4 != Sign::Zero && s3 != s4)
+            keys.push_back(coplanar_edges_key(p, q, e0, e1, axis));
+        }
+    }
+  }
+  // Triangles coplanar with t: their corners, and the crossings of t's plane under their
+  // name (a coplanar group's members describe one point by several recipes).
+  std::vector<PointKey> renamed;
+  for (uint32_t u = 0; u < soup.triangles.size(); ++u) {
+    if (u == t) continue;
+    bool coplanar = true;
+    for (int k = 0; k < 3; ++k) coplanar &= kernel::orient3d(a, b, c, soup.corner(u, k)) == Sign::Zero;
+    if (!coplanar) continue;
+    for (uint32_t v : soup.triangles[u].v) renamed.push_back(vertex_key(v));
+    for (const PointKey& k : keys)
+      if (k.kind == PointKind::EdgePlane && k.id[2] == t) renamed.push_back(edge_plane_key(k.id[0], k.id[1], u));
+  }
+  keys.insert(keys.end(), renamed.begin(), renamed.end());
+  return keys;
+}
+
+bool exactly_collinear(const Soup& soup, const PointKey& p, const PointKey& q, const PointKey& r) {
+  kernel::ExactPoint3 a = exact_of(p, soup), b = exact_of(q, soup), c = exact_of(r, soup);
+  for (int axis = 0; axis < 3; ++axis)
+    if (kernel::orient2d(a, b, c, axis) != Sign::Zero) return false;
+  return true;
+}
+
+// Every claim on random triples (biased towards points that share an edge or a plane) holds.
+void check_soup(const Soup& soup, uint32_t seed, size_t& proofs) {
+  std::mt19937 rng(seed);
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t) {
+    std::vector<PointKey> keys = keys_in_plane(soup, t);
+    if (keys.size() < 3) continue;
+    std::uniform_int_distribution<size_t> pick(0, keys.size() - 1);
+    for (int trial = 0; trial < 200; ++trial) {
+      const PointKey &p = keys[pick(rng)], &q = keys[pick(rng)], &r = keys[pick(rng)];
+      if (!recipes_prove_collinear(soup, t, p, q, r)) continue;
+      ++proofs;
+      ASSERT_TRUE(exactly_collinear(soup, p, q, r)) << "seed " << seed << " triangle " << t;
+    }
+  }
+}
+
+TEST(RecipeCollinear, ClaimsHoldExactly) {
+  size_t proofs = 0;
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> angle(0, 90), shift(-0.4, 0.4);
+    std::vector<TriangleMesh> operands{testing::octahedron({0, 0, 0}, 1),
+                                       testing::rotated_z(testing::cube(1.2, {-0.6, -0.6, -0.6}), angle(rng),
+                                                          {shift(rng), shift(rng), shift(rng)}),
+                                       testing::sphere({shift(rng), shift(rng), 0.2}, 0.8, 6, 5)};
+    Soup soup = make_soup(operands);
+    check_soup(soup, seed, proofs);
+  }
+  EXPECT_GT(proofs, 1000u);
+}
+
+TEST(RecipeCollinear, CoplanarCrossingsAndTheirPlanes) {
+  // Two boxes sharing the planes z = 0 and z = 1, one turned: coplanar edge crossings.
+  size_t proofs = 0;
+  std::vector<TriangleMesh> operands{testing::box({0, 0, 0}, {1, 1, 1}),
+                                     testing::rotated_z(testing::box({-0.5, -0.5, 0}, {0.5, 0.5, 1}), 30, {0.5, 0.5, 0})};
+  Soup soup = make_soup(operands);
+  check_soup(soup, 7, proofs);
+  EXPECT_GT(proofs, 100u);
+}
+
+TEST(RecipeCollinear, TheZerosItExistsFor) {
+  std::vector<TriangleMesh> operands{testing::cube(1), testing::rotated_z(testing::cube(1), 20, {0.3, 0.2, 0.4})};
+  Soup soup = make_soup(operands);
+  // Per soup triangle u: the crossing points of triangle t's plane that lie on u's plane too
+  // (u's edges through t's plane, t's edges through u's plane), on pairwise different lines.
+  size_t line_zeros = 0, plane_zeros = 0;
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t) {
+    const SoupTriangle& T = soup.triangles[t];
+    std::vector<PointKey> keys = keys_in_plane(soup, t);
+    for (const PointKey& k : keys) {
+      if (k.kind != PointKind::EdgePlane) continue;
+      for (int e = 0; e < 3; ++e) {
+        uint32_t a = T.v[e], b = T.v[(e + 1) % 3];
+        if (k.id[0] != std::min(a, b) || k.id[1] != std::max(a, b)) continue;
+        EXPECT_TRUE(recipes_prove_collinear(soup, t, vertex_key(a), vertex_key(b), k));  // on t's own edge
+        ++line_zeros;
+      }
+    }
+    Vec3 a = soup.corner(t, 0), b = soup.corner(t, 1), c = soup.corner(t, 2);
+    for (uint32_t u = 0; u < soup.triangles.size(); ++u) {
+      bool coplanar = true;
+      for (int k = 0; k < 3; ++k) coplanar &= kernel::orient3d(a, b, c, soup.corner(u, k)) == Sign::Zero;
+      if (coplanar) continue;  // t's own plane, under another name: no line
+      const auto& U = soup.triangles[u].v;
+      auto corner = [&](uint32_t v) { return v == U[0] || v == U[1] || v == U[2]; };
+      std::vector<PointKey> on_u;
+      for (const PointKey& k : keys)
+        if (k.kind == PointKind::EdgePlane && (k.id[2] == u || (k.id[2] == t && corner(k.id[0]) && corner(k.id[1]))))
+          on_u.push_back(k);
+      for (size_t i = 0; i + 2 < on_u.size(); ++i) {
+        const PointKey &p = on_u[i], &q = on_u[i + 1], &r = on_u[i + 2];
+        auto line = [](const PointKey& k) { return std::pair{k.id[0], k.id[1]}; };
+        if (line(p) == line(q) || line(q) == line(r) || line(r) == line(p)) continue;
+        EXPECT_TRUE(recipes_prove_collinear(soup, t, p, q, r));
+        ++plane_zeros;
+      }
+    }
+  }
+  EXPECT_GT(line_zeros, 10u);
+  EXPECT_GT(plane_zeros, 0u);
+  const SoupTriangle& T = soup.triangles[0];
+  EXPECT_TRUE(recipes_prove_collinear(soup, 0, vertex_key(T.v[0]), vertex_key(T.v[0]), vertex_key(T.v[1])));
+  // Three corners of a triangle are not collinear; nor are points on a coplanar triangle's plane.
+  EXPECT_FALSE(recipes_prove_collinear(soup, 0, vertex_key(T.v[0]), vertex_key(T.v[1]), vertex_key(T.v[2])));
+}
+
+}  // namespace
+}  // namespace csgeval::arrangement
