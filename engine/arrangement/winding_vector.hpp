@@ -7,13 +7,21 @@
 #include <climits>
 #include <cstdint>
 #include <utility>
-#include <vector>
+
+// GCC 12 misreads boost's inline-buffer copies as overreads (-Wstringop-overread).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-overread"
+#include <boost/container/small_vector.hpp>
+#pragma GCC diagnostic pop
 
 namespace csgeval::arrangement {
 
 class WindingVector {
  public:
   using Entry = std::pair<uint32_t, int32_t>;  // (operand, value)
+  // Inline room for two operands: most faces and cells carry one or two, and an arrangement
+  // copies one vector per face, so they must not each cost a heap allocation.
+  using Entries = boost::container::small_vector<Entry, 2>;
 
   WindingVector() = default;
   static WindingVector unit(uint32_t operand, int32_t value) {
@@ -28,7 +36,7 @@ class WindingVector {
     return 0;
   }
   bool is_zero() const { return entries_.empty(); }
-  const std::vector<Entry>& entries() const { return entries_; }
+  const Entries& entries() const { return entries_; }
 
   // *this + scale * other
   void add(const WindingVector& other, int32_t scale = 1) {
@@ -37,7 +45,7 @@ class WindingVector {
       add_entry(other.entries_[0].first, scale * other.entries_[0].second);
       return;
     }
-    std::vector<Entry> out;
+    Entries out;
     out.reserve(entries_.size() + other.entries_.size());
     size_t i = 0, j = 0;
     while (i < entries_.size() || j < other.entries_.size()) {
@@ -73,7 +81,7 @@ class WindingVector {
   friend bool operator==(const WindingVector&, const WindingVector&) = default;
 
  private:
-  std::vector<Entry> entries_;
+  Entries entries_;
 };
 
 }  // namespace csgeval::arrangement
