@@ -28,9 +28,9 @@ void report(uint32_t i, uint32_t j, PairList& out) { out.push_back({std::min(i, 
 
 }  // namespace
 
-// Leaves in Morton (Z-curve) order of the box centres: sorting 64-bit keys, then an implicit
-// balanced tree over that order (Lévy 2.1.1 uses a median split; the curve is as coherent
-// and much cheaper to compute).
+// Slots in Morton (Z-curve) order of the box centres (a radix sort of 64-bit keys), then an
+// implicit balanced tree over that order whose leaves hold up to kLeaf consecutive slots
+// (Lévy 2.1.1 uses a median split; the curve is as coherent and much cheaper to compute).
 BoxTree::BoxTree(std::span<const Box3> boxes, std::span<const uint32_t> ids) {
   if (boxes.empty()) return;
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -53,15 +53,18 @@ BoxTree::BoxTree(std::span<const Box3> boxes, std::span<const uint32_t> ids) {
     boxes_[i] = boxes[keyed[i].second];
     order_[i] = ids[keyed[i].second];
   }
-  size_t leaves = 1;
-  while (leaves < boxes_.size()) leaves *= 2;
-  nodes_.resize(2 * leaves);
+  // Halving d times leaves ranges of at most kLeaf slots: node indices stay below 2^(d+1).
+  size_t depth = 0;
+  for (size_t m = boxes_.size(); m > kLeaf; m = (m + 1) / 2) ++depth;
+  nodes_.resize(size_t(2) << depth);
   build(1, 0, boxes_.size());
 }
 
 void BoxTree::build(size_t n, size_t b, size_t e) {
-  if (e - b == 1) {
-    nodes_[n] = boxes_[b];
+  if (is_leaf(b, e)) {
+    Box3 box = boxes_[b];
+    for (size_t i = b + 1; i < e; ++i) box = merge(box, boxes_[i]);
+    nodes_[n] = box;
     return;
   }
   size_t m = b + (e - b) / 2;
@@ -70,21 +73,25 @@ void BoxTree::build(size_t n, size_t b, size_t e) {
   nodes_[n] = merge(nodes_[2 * n], nodes_[2 * n + 1]);
 }
 
-// Lévy's traversal: visit each unordered pair of slots once.
+// Lévy's traversal: visit each unordered pair of slots once (a range entirely before the
+// other is the mirror of a pair already visited).
 void BoxTree::traverse_self(size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2, PairList& out) const {
   if (e2 <= b1) return;
   if (!boxes_intersect(nodes_[n1], nodes_[n2])) return;
-  size_t c1 = e1 - b1, c2 = e2 - b2;
-  if (c1 == 1 && c2 == 1) {
-    if (b1 != b2) report(order_[b1], order_[b2], out);
+  bool leaf1 = is_leaf(b1, e1), leaf2 = is_leaf(b2, e2);
+  if (leaf1 && leaf2) {
+    // The same leaf, or two disjoint ones with the second after the first.
+    for (size_t i = b1; i < e1; ++i)
+      for (size_t j = std::max(b2, i + 1); j < e2; ++j)
+        if (boxes_intersect(boxes_[i], boxes_[j])) report(order_[i], order_[j], out);
     return;
   }
-  if (c2 > c1) {
-    size_t m2 = b2 + c2 / 2;
+  if (leaf1 || (!leaf2 && e2 - b2 > e1 - b1)) {
+    size_t m2 = b2 + (e2 - b2) / 2;
     traverse_self(n1, b1, e1, 2 * n2, b2, m2, out);
     traverse_self(n1, b1, e1, 2 * n2 + 1, m2, e2, out);
   } else {
-    size_t m1 = b1 + c1 / 2;
+    size_t m1 = b1 + (e1 - b1) / 2;
     traverse_self(2 * n1, b1, m1, n2, b2, e2, out);
     traverse_self(2 * n1 + 1, m1, e1, n2, b2, e2, out);
   }
@@ -93,17 +100,21 @@ void BoxTree::traverse_self(size_t n1, size_t b1, size_t e1, size_t n2, size_t b
 void BoxTree::traverse_other(const BoxTree& o, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2,
                              PairList& out) const {
   if (!boxes_intersect(nodes_[n1], o.nodes_[n2])) return;
-  size_t c1 = e1 - b1, c2 = e2 - b2;
-  if (c1 == 1 && c2 == 1) {
-    report(order_[b1], o.order_[b2], out);
+  bool leaf1 = is_leaf(b1, e1), leaf2 = is_leaf(b2, e2);
+  if (leaf1 && leaf2) {
+    for (size_t i = b1; i < e1; ++i) {
+      if (!boxes_intersect(boxes_[i], o.nodes_[n2])) continue;
+      for (size_t j = b2; j < e2; ++j)
+        if (boxes_intersect(boxes_[i], o.boxes_[j])) report(order_[i], o.order_[j], out);
+    }
     return;
   }
-  if (c2 > c1) {
-    size_t m2 = b2 + c2 / 2;
+  if (leaf1 || (!leaf2 && e2 - b2 > e1 - b1)) {
+    size_t m2 = b2 + (e2 - b2) / 2;
     traverse_other(o, n1, b1, e1, 2 * n2, b2, m2, out);
     traverse_other(o, n1, b1, e1, 2 * n2 + 1, m2, e2, out);
   } else {
-    size_t m1 = b1 + c1 / 2;
+    size_t m1 = b1 + (e1 - b1) / 2;
     traverse_other(o, 2 * n1, b1, m1, n2, b2, e2, out);
     traverse_other(o, 2 * n1 + 1, m1, e1, n2, b2, e2, out);
   }
@@ -128,8 +139,9 @@ void BoxTree::query(const Box3& box, std::vector<uint32_t>& out) const {
   while (top > 0) {
     Range r = stack[--top];
     if (!boxes_intersect(nodes_[r.n], box)) continue;
-    if (r.e - r.b == 1) {
-      out.push_back(order_[r.b]);
+    if (is_leaf(r.b, r.e)) {
+      for (size_t i = r.b; i < r.e; ++i)
+        if (boxes_intersect(boxes_[i], box)) out.push_back(order_[i]);
       continue;
     }
     size_t m = r.b + (r.e - r.b) / 2;

@@ -1,5 +1,5 @@
 // The broad phase: pairs of closed axis-aligned boxes that intersect (touching counts), through
-// implicit balanced bounding-box trees over a spatial median ordering (Lévy 2.1.1).
+// implicit balanced bounding-box trees over a spatial ordering (Lévy 2.1.1).
 #pragma once
 
 #include <cstdint>
@@ -35,6 +35,8 @@ class BoxTree {
   void query(const Box3& box, std::vector<uint32_t>& out) const;
 
  private:
+  static constexpr size_t kLeaf = 8;  // slots per leaf: fewer nodes, brute force inside
+  static bool is_leaf(size_t b, size_t e) { return e - b <= kLeaf; }
   void build(size_t n, size_t b, size_t e);
   void traverse_self(size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2, PairList& out) const;
   void traverse_other(const BoxTree& o, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2,
