@@ -220,38 +220,26 @@ void connect(TriangleIntersection& r) {
 TriangleIntersection intersect_triangles(const Soup& soup, uint32_t t, uint32_t u) {
   TriangleIntersection result;
   Corners A = corners_of(soup, t), B = corners_of(soup, u);
-  // Sides of each triangle's corners with respect to the other's plane.
-  Sign sa[3], sb[3];
-  for (int k = 0; k < 3; ++k) {
-    sa[k] = orient3d_ids(B.p[0], B.id[0], B.p[1], B.id[1], B.p[2], B.id[2], A.p[k], A.id[k]);
-    sb[k] = orient3d_ids(A.p[0], A.id[0], A.p[1], A.id[1], A.p[2], A.id[2], B.p[k], B.id[k]);
-  }
-  // Sharing an edge without being coplanar: they meet exactly along it (nothing new).
-  int shared = 0;
-  for (uint32_t a : A.id)
-    for (uint32_t b : B.id) shared += a == b;
-  if (shared == 2) {
-    bool coplanar = sb[0] == Sign::Zero && sb[1] == Sign::Zero && sb[2] == Sign::Zero;
-    if (!coplanar) return result;
-  }
-  auto strictly_one_side = [](const Sign* s) {
-    return s[0] != Sign::Zero && s[0] == s[1] && s[1] == s[2];
+  auto is_shared = [](uint32_t v, const Corners& other) { return v == other.id[0] || v == other.id[1] || v == other.id[2]; };
+  // Sides of B's corners with respect to A's plane, then of A's with respect to B's: the
+  // corners shared are on both planes. Nothing new when the corners not shared of either
+  // triangle lie strictly on one side of the other's plane: then that triangle meets the
+  // plane only in the shared corners, which both triangles contain (for two shared corners:
+  // in their common edge).
+  auto strictly_one_side = [&](const Sign* s, const Corners& T, const Corners& other) {
+    Sign side = Sign::Zero;
+    for (int k = 0; k < 3; ++k) {
+      if (is_shared(T.id[k], other)) continue;
+      if (s[k] == Sign::Zero || (side != Sign::Zero && s[k] != side)) return false;
+      side = s[k];
+    }
+    return side != Sign::Zero;
   };
-  if (strictly_one_side(sa) || strictly_one_side(sb)) return result;
-  // Sharing one vertex, with the other two corners of either strictly on one side of the
-  // other's plane: that triangle meets the plane only at the shared vertex (nothing new).
-  if (shared == 1) {
-    auto others_one_side = [](const Sign* s, const uint32_t* ids, const uint32_t* other_ids) {
-      Sign side = Sign::Zero;
-      for (int k = 0; k < 3; ++k) {
-        if (ids[k] == other_ids[0] || ids[k] == other_ids[1] || ids[k] == other_ids[2]) continue;
-        if (s[k] == Sign::Zero || (side != Sign::Zero && s[k] != side)) return false;
-        side = s[k];
-      }
-      return true;
-    };
-    if (others_one_side(sa, A.id, B.id) || others_one_side(sb, B.id, A.id)) return result;
-  }
+  Sign sa[3], sb[3];
+  for (int k = 0; k < 3; ++k) sb[k] = orient3d_ids(A.p[0], A.id[0], A.p[1], A.id[1], A.p[2], A.id[2], B.p[k], B.id[k]);
+  if (strictly_one_side(sb, B, A)) return result;
+  for (int k = 0; k < 3; ++k) sa[k] = orient3d_ids(B.p[0], B.id[0], B.p[1], B.id[1], B.p[2], B.id[2], A.p[k], A.id[k]);
+  if (strictly_one_side(sa, A, B)) return result;
 
   PointList pts{&result.points};
   result.coplanar = sb[0] == Sign::Zero && sb[1] == Sign::Zero && sb[2] == Sign::Zero;
