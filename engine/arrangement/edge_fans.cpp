@@ -26,6 +26,7 @@ EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces) {
       });
   EdgeFans out;
   out.entries.reserve(half.size());
+  out.fans.reserve(half.size() / 2 + 1);
   out.face_fans.resize(half.size());
   for (size_t i = 0; i < half.size();) {
     size_t j = i;

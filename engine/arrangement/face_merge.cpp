@@ -39,6 +39,7 @@ std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces
       items, [](const Item& x) { return x.key[0]; },
       [](const Item& a, const Item& b) { return a.key < b.key || (a.key == b.key && a.face < b.face); });
   std::vector<ArrangementFace> out;
+  out.reserve(items.size());  // growth would copy and touch fresh pages again
   for (size_t i = 0; i < items.size();) {
     size_t j = i;
     const CorefinedFace& first = faces[items[i].face];

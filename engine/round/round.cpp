@@ -70,6 +70,8 @@ void merge_equal_vertices(TriangleMesh& m, std::vector<char>& moved, RoundStats&
   std::vector<uint32_t> remap(m.vertices.size(), ~0u);
   std::vector<Vec3> vertices;
   std::vector<char> moved_out;
+  vertices.reserve(m.vertices.size());
+  moved_out.reserve(m.vertices.size());
   for (uint32_t v = 0; v < m.vertices.size(); ++v) {
     if (keep_as[v] != v) continue;
     remap[v] = uint32_t(vertices.size());
@@ -80,6 +82,7 @@ void merge_equal_vertices(TriangleMesh& m, std::vector<char>& moved, RoundStats&
   stats.merged_vertices += m.vertices.size() - vertices.size();
   moved = std::move(moved_out);
   std::vector<Triangle> tris;
+  tris.reserve(m.triangles.size());
   for (Triangle t : m.triangles) {
     for (uint32_t& v : t) v = remap[v];
     if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0]) tris.push_back(t);
@@ -148,6 +151,7 @@ TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std:
   TriangleMesh m;
   moved.clear();
   std::vector<uint32_t> index(arr.vertices.size(), ~0u);
+  m.triangles.reserve(triangles.size());
   for (const auto& t : triangles) {
     Triangle out;
     for (int k = 0; k < 3; ++k) {

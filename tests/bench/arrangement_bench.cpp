@@ -62,16 +62,18 @@ void compare(const char* name, const std::vector<TriangleMesh>& operands) {
   for (int rep = 0; rep < 3; ++rep)
     t_ours = std::min(t_ours, seconds([&] { ours = evaluate_boolean(operands, extract::union_of(), options, &stats); }));
   long rss_after = peak_rss_kb();
-  // CGAL: chained binary unions.
+  // CGAL: chained binary unions, best of 3 as well.
   Mesh cgal;
-  double t_cgal = seconds([&] {
-    cgal = to_cgal(operands[0]);
-    for (size_t i = 1; i < operands.size(); ++i) {
-      Mesh next = to_cgal(operands[i]), out;
-      CGAL::Polygon_mesh_processing::corefine_and_compute_union(cgal, next, out);
-      cgal = std::move(out);
-    }
-  });
+  double t_cgal = 1e9;
+  for (int rep = 0; rep < 3; ++rep)
+    t_cgal = std::min(t_cgal, seconds([&] {
+      cgal = to_cgal(operands[0]);
+      for (size_t i = 1; i < operands.size(); ++i) {
+        Mesh next = to_cgal(operands[i]), out;
+        CGAL::Polygon_mesh_processing::corefine_and_compute_union(cgal, next, out);
+        cgal = std::move(out);
+      }
+    }));
   double v_cgal = CGAL::to_double(CGAL::Polygon_mesh_processing::volume(cgal));
   std::printf("%s: %zu input triangles\n", name, input_triangles);
   std::printf("  csgeval %.3f s (arrangement %.3f, extract %.3f, merge %.3f, round %.3f), %zu triangles, volume %.9g\n",
