@@ -16,7 +16,7 @@ struct Harness {
   Warnings warnings;
   std::filesystem::path folder;
   Context ctx;
-  explicit Harness(std::filesystem::path dir = std::filesystem::temp_directory_path())
+  explicit Harness(std::filesystem::path dir = process_scratch_folder())
       : folder(std::move(dir)), ctx{"test.csg", folder, warnings} {}
 
   bool warned(const std::string& needle) const {

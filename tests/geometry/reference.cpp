@@ -41,13 +41,18 @@ std::string show(const ExactPoint& p) {
 
 }  // namespace
 
+std::filesystem::path process_scratch_folder() {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("csgeval_geom_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 OpenscadRun run_openscad(const std::string& csg, const std::string& ext, const std::string& folder) {
   static std::atomic<int> counter{0};
-  std::filesystem::path dir = folder.empty() ? std::filesystem::temp_directory_path() /
-                                                   ("csgeval_geom_" + std::to_string(getpid()))
-                                             : std::filesystem::path(folder);
+  std::filesystem::path dir = folder.empty() ? process_scratch_folder() : std::filesystem::path(folder);
   std::filesystem::create_directories(dir);
-  const std::string stem = "case" + std::to_string(counter++);
+  // The process id in the name too: a folder given may be shared.
+  const std::string stem = "case" + std::to_string(getpid()) + "_" + std::to_string(counter++);
   const auto in = dir / (stem + ".csg"), out = dir / (stem + "." + ext), log = dir / (stem + ".log");
   std::ofstream(in) << csg;
   std::filesystem::remove(out);

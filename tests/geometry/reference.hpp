@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct OpenscadRun {
 // Runs `openscad -o <tmp>.<ext> <tmp>.csg` on `csg` text written to `folder` (default: a fresh
 // temporary folder). Fails the test (ADD_FAILURE) when openscad is not on PATH.
 OpenscadRun run_openscad(const std::string& csg, const std::string& ext, const std::string& folder = "");
+
+// A scratch folder of this process (ctest runs tests in parallel processes: fixed file names
+// in a shared folder would collide).
+std::filesystem::path process_scratch_folder();
 
 // The vertex section of a .nef3 file: "| X Y Z W }" -> (X/W, Y/W, Z/W), sorted.
 std::vector<ExactPoint> nef3_vertices(const std::string& nef3);
