@@ -5,6 +5,7 @@ target_sources(csgeval_engine PRIVATE
   arguments.cpp
   boolean_operand.cpp
   clipper_booleans.cpp
+  convex_decomposition.cpp
   convexity.cpp
   cube.cpp
   cylinder.cpp

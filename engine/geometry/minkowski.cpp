@@ -1,6 +1,9 @@
 // 3D minkowski as OpenSCAD 2021.01's CGALUtils::applyMinkowski: each operand through CGAL's
-// polyhedron builder (grid-snapped), convex operands used whole, pairwise hulls of point sums.
-// Non-convex operands need a convex decomposition (CGAL Nef); not supported yet.
+// polyhedron builder (grid-snapped), convex operands used whole and non-convex ones as the
+// parts of a convex decomposition, the hull of the point sums of every pair of parts, and the
+// union of those hulls (through the boolean engine) when there is more than one.
+#include "engine/evaluate.hpp"
+#include "engine/extract/boolean_functions.hpp"
 #include "engine/geometry/geometry.hpp"
 #include "engine/geometry/grid.hpp"
 #include "engine/geometry/node_support.hpp"
@@ -27,6 +30,32 @@ std::vector<Vec3> builder_vertices(const PolySet& ps) {
   return verts;
 }
 
+// The convex pieces OpenSCAD sums for one operand: the operand itself when it is convex, else
+// the parts of its decomposition (none when it is not a closed solid: OpenSCAD's empty Nef).
+std::vector<std::vector<Vec3>> convex_pieces(const PolySet& ps, const Context& ctx) {
+  // PolySet::is_convex() on the untessellated polygons (OpenSCAD does not tessellate here).
+  if (is_convex(ps)) return {builder_vertices(ps)};
+  const BooleanOperand op = to_boolean_operand(ps, ctx.options.snap_to_grid);
+  if (op.mesh.empty() || op.openscad_drops) return {};
+  return convex_parts(op.mesh);
+}
+
+PolySet from_mesh(const TriangleMesh& mesh) {
+  PolySet ps;
+  for (const Triangle& t : mesh.triangles) {
+    ps.begin_polygon();
+    for (uint32_t v : t) ps.append_vertex(mesh.vertices[v]);
+  }
+  return ps;
+}
+
+// The union of convex hulls, each snapped as OpenSCAD's Nef conversion snaps it.
+PolySet union_of_parts(const std::vector<PolySet>& parts, const Context& ctx) {
+  std::vector<TriangleMesh> operands;
+  for (const PolySet& part : parts) operands.push_back(to_boolean_operand(part, ctx.options.snap_to_grid).mesh);
+  return from_mesh(evaluate_boolean(operands, extract::union_of()));
+}
+
 }  // namespace
 
 PolySet minkowski_3d_node(const parser::Node& node, const Context& ctx) {
@@ -37,23 +66,25 @@ PolySet minkowski_3d_node(const parser::Node& node, const Context& ctx) {
   if (kids.size() == 1) return std::move(kids[0]);
   PolySet acc = std::move(kids[0]);
   for (size_t c = 1; c < kids.size(); ++c) {
-    const PolySet* operands[2] = {&acc, &kids[c]};
-    std::vector<Vec3> points[2];
-    for (int i = 0; i < 2; ++i) {
-      const PolySet& ps = *operands[i];
-      // PolySet::is_convex() on the untessellated polygons (OpenSCAD does not tessellate here).
-      if (!is_convex(ps))
-        throw ctx.error(node, "minkowski(): a non-convex operand needs a convex decomposition; not supported yet");
-      points[i] = builder_vertices(ps);
-    }
-    std::vector<Vec3> sum;
-    sum.reserve(points[0].size() * points[1].size());
-    for (const Vec3& a : points[0])
-      for (const Vec3& b : points[1]) sum.push_back(a + b);
-    PolySet part;
-    if (!hull_3d_strict(sum, part)) part = PolySet{};
-    part.convex = Convexity::kConvex;
-    acc = std::move(part);
+    const std::vector<std::vector<Vec3>> pieces[2] = {convex_pieces(acc, ctx), convex_pieces(kids[c], ctx)};
+    std::vector<PolySet> parts;
+    for (const std::vector<Vec3>& a : pieces[0])
+      for (const std::vector<Vec3>& b : pieces[1]) {
+        std::vector<Vec3> sum;
+        sum.reserve(a.size() * b.size());
+        for (const Vec3& p : a)
+          for (const Vec3& q : b) sum.push_back(p + q);
+        PolySet part;
+        if (sum.size() <= 3 || !hull_3d_strict(sum, part)) continue;
+        part.convex = Convexity::kConvex;
+        parts.push_back(std::move(part));
+      }
+    if (parts.empty())
+      acc = PolySet{};
+    else if (parts.size() == 1)
+      acc = std::move(parts[0]);
+    else
+      acc = union_of_parts(parts, ctx);
   }
   const Arguments a(node, ctx, {"convexity"});
   acc.convexity = int(a.number("convexity", 0));

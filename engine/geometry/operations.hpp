@@ -117,4 +117,8 @@ struct BooleanOperand {
 // What OpenSCAD 2021's createNefPolyhedronFromPolySet sees for a world-space PolySet.
 BooleanOperand to_boolean_operand(const PolySet& ps, bool snap_to_grid);
 
+// The vertices of each part of a convex decomposition of a closed solid (CGAL's
+// convex_decomposition_3, as OpenSCAD's minkowski); none when the mesh is not closed.
+std::vector<std::vector<Vec3>> convex_parts(const TriangleMesh& solid);
+
 }  // namespace csgeval::geometry

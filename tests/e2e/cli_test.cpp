@@ -146,11 +146,10 @@ TEST_F(CsgevalCli, UnwritableOutput) {
 TEST_F(CsgevalCli, UnsupportedNode) {
   file("u.csg", "union() {\n\tcube();\n\troof(method = \"straight\") square();\n}\n");
   expect_failure("u.csg -o out.stl", "csgeval: u.csg:3:2: roof(): unsupported node", {"u.csg"});
-  // A case the geometry does not support yet.
-  file("m.csg", "minkowski() {\n\tlinear_extrude(height = 1) polygon(points = [[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], "
-                "[0, 2]]);\n\tcube(size = 0.1);\n}\n");
-  expect_failure("m.csg -o out.stl", "m.csg:1:1: minkowski(): a non-convex operand needs a convex decomposition; not supported yet",
-                 {"m.csg", "u.csg"});
+  // A case the geometry does not support yet: a PNG heightmap.
+  file("h.png", std::string("\x89PNG\r\n\x1a\n", 8));
+  file("p.csg", "union() {\n\tcube();\n\tsurface(file = \"h.png\");\n}\n");
+  expect_failure("p.csg -o out.stl", "p.csg:3:10: surface(): PNG heightmaps are not supported yet", {"h.png", "p.csg", "u.csg"});
 }
 
 TEST_F(CsgevalCli, ScadInputNeedsOpenSCAD) {
