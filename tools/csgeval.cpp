@@ -15,7 +15,6 @@
 #include <string>
 #include <tbb/global_control.h>
 
-#include "engine/allocator_tuning.hpp"
 #include "engine/compile/evaluate_model.hpp"
 #include "engine/compile/provenance.hpp"
 #include "engine/io/output_file.hpp"
@@ -166,7 +165,6 @@ int run_with_large_stack(std::function<int()> body) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  csgeval::tune_allocator_for_batch_work();
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporary_and_die);
   CommandLine cl;
   try {

@@ -16,7 +16,6 @@
 #include <string>
 #include <vector>
 
-#include "engine/allocator_tuning.hpp"
 #include "engine/evaluate.hpp"
 #include "engine/extract/boolean_functions.hpp"
 #include "engine/mesh/mesh_checks.hpp"
@@ -94,7 +93,6 @@ void compare(const char* name, const std::vector<TriangleMesh>& operands) {
 
 // `arrangement_bench --profile N` runs only csgeval's two-sphere union N times (for perf).
 int main(int argc, char** argv) {
-  tune_allocator_for_batch_work();  // as the csgeval CLI does (both engines profit)
   tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
   if (argc == 3 && std::string(argv[1]) == "--profile") {
     std::vector<TriangleMesh> spheres{testing::sphere({0, 0, 0}, 1, 100, 101),
