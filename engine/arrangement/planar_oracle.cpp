@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/arrangement/recipe_collinear.hpp"
 #include "kernel/perturbed_incircle.hpp"
 
 namespace csgeval::arrangement {
@@ -21,6 +22,15 @@ std::array<int, 3> PlanarOracle::add_bounding_triangle(const double (&lo)[2], co
   int s0 = corner(-span, -span), s1 = corner(4 * span, -span), s2 = corner(-span, 4 * span);
   if (orient2d(s0, s1, s2) != Sign::Positive) std::swap(s1, s2);
   return {s0, s1, s2};
+}
+
+kernel::Sign PlanarOracle::orient2d(int a, int b, int c) const {
+  const LazyPoint &p = *points_[a], &q = *points_[b], &r = *points_[c];
+  if (std::optional<Sign> s = orient2d_filtered(p, q, r, axis_)) return mirror_ * *s;
+  if (recipe_soup_ && p.in_soup() && q.in_soup() && r.in_soup() &&
+      recipes_prove_collinear(*recipe_soup_, recipe_plane_, p.key(), q.key(), r.key()))
+    return Sign::Zero;
+  return mirror_ * kernel::orient2d(p.exact(), q.exact(), r.exact(), axis_);
 }
 
 kernel::Sign PlanarOracle::incircle(int a, int b, int c, int d) const {

@@ -15,9 +15,12 @@ class PlanarOracle {
   using Sign = kernel::Sign;
 
   PlanarOracle(int axis, Sign mirror) : axis_(axis), mirror_(mirror) {}
+  // Points of `soup` added here all lie in the plane of its triangle `plane`: orientation zeros
+  // their recipes prove (recipe_collinear.hpp) then need no exact coordinates.
+  PlanarOracle(int axis, Sign mirror, const Soup& soup, uint32_t plane)
+      : axis_(axis), mirror_(mirror), recipe_soup_(&soup), recipe_plane_(plane) {}
 
   int axis() const { return axis_; }
-  Sign mirror() const { return mirror_; }
   // Adds a point owned elsewhere (it must outlive the oracle) or owned here.
   int add(const LazyPoint* p) {
     points_.push_back(p);
@@ -33,9 +36,7 @@ class PlanarOracle {
   std::array<int, 3> add_bounding_triangle(const double (&lo)[2], const double (&hi)[2]);
   size_t size() const { return points_.size(); }
 
-  Sign orient2d(int a, int b, int c) const {
-    return mirror_ * arrangement::orient2d(*points_[a], *points_[b], *points_[c], axis_);
-  }
+  Sign orient2d(int a, int b, int c) const;
 
   // The Delaunay test with Simulation of Simplicity (kernel/perturbed_incircle.hpp): never Zero.
   Sign incircle(int a, int b, int c, int d) const;
@@ -43,6 +44,8 @@ class PlanarOracle {
  private:
   int axis_;
   Sign mirror_;
+  const Soup* recipe_soup_ = nullptr;
+  uint32_t recipe_plane_ = 0;
   std::vector<const LazyPoint*> points_;
   std::deque<LazyPoint> owned_;
 };

@@ -8,7 +8,6 @@
 #include "engine/arrangement/cdt.hpp"
 #include "engine/arrangement/morton.hpp"
 #include "engine/arrangement/planar_oracle.hpp"
-#include "engine/arrangement/recipe_collinear.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 
 namespace csgeval::arrangement {
@@ -22,7 +21,9 @@ namespace {
 class TriangleGeometry : public PlanarOracle {
  public:
   TriangleGeometry(const Soup& soup, uint32_t triangle)
-      : PlanarOracle(axis_of(soup, triangle), mirror_of(soup, triangle)), soup_(soup), triangle_(triangle) {}
+      : PlanarOracle(axis_of(soup, triangle), mirror_of(soup, triangle), soup, triangle),
+        soup_(soup),
+        triangle_(triangle) {}
 
   int add_point(const PointKey& key) { return add(LazyPoint(key, soup_)); }
   int add_constraint(Support s) {
@@ -30,16 +31,6 @@ class TriangleGeometry : public PlanarOracle {
     return int(supports_.size()) - 1;
   }
   const PointKey& key(int p) const { return point(p).key(); }
-
-  // The plane's orientation test; zeros that the points' recipes prove need no exact
-  // coordinates. (Hides PlanarOracle::orient2d for the CDT, which is a template on this.)
-  Sign orient2d(int a, int b, int c) const {
-    const LazyPoint &p = point(a), &q = point(b), &r = point(c);
-    if (std::optional<Sign> s = orient2d_filtered(p, q, r, axis())) return mirror() * *s;
-    if (p.in_soup() && q.in_soup() && r.in_soup() && recipes_prove_collinear(soup_, triangle_, p.key(), q.key(), r.key()))
-      return Sign::Zero;
-    return PlanarOracle::orient2d(a, b, c);
-  }
 
   // Where constraints c1 and c2 cross: the intersection of their supports with this
   // triangle's plane, constructed from input data only.
