@@ -32,28 +32,20 @@ std::vector<Vec3> builder_vertices(const PolySet& ps) {
 
 // The convex pieces OpenSCAD sums for one operand: the operand itself when it is convex, else
 // the parts of its decomposition (none when it is not a closed solid: OpenSCAD's empty Nef).
+// A boolean result is a Nef polyhedron in OpenSCAD: decomposed as it is, not snapped again.
 std::vector<std::vector<Vec3>> convex_pieces(const PolySet& ps, const Context& ctx) {
   // PolySet::is_convex() on the untessellated polygons (OpenSCAD does not tessellate here).
   if (is_convex(ps)) return {builder_vertices(ps)};
-  const BooleanOperand op = to_boolean_operand(ps, ctx.options.snap_to_grid);
+  const BooleanOperand op = to_boolean_operand(ps, ctx.options.snap_to_grid && !ps.from_boolean);
   if (op.mesh.empty() || op.openscad_drops) return {};
   return convex_parts(op.mesh);
-}
-
-PolySet from_mesh(const TriangleMesh& mesh) {
-  PolySet ps;
-  for (const Triangle& t : mesh.triangles) {
-    ps.begin_polygon();
-    for (uint32_t v : t) ps.append_vertex(mesh.vertices[v]);
-  }
-  return ps;
 }
 
 // The union of convex hulls, each snapped as OpenSCAD's Nef conversion snaps it.
 PolySet union_of_parts(const std::vector<PolySet>& parts, const Context& ctx) {
   std::vector<TriangleMesh> operands;
   for (const PolySet& part : parts) operands.push_back(to_boolean_operand(part, ctx.options.snap_to_grid).mesh);
-  return from_mesh(evaluate_boolean(operands, extract::union_of()));
+  return polyset_from_mesh(evaluate_boolean(operands, extract::union_of()));
 }
 
 }  // namespace

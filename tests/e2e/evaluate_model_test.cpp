@@ -201,7 +201,13 @@ INSTANTIATE_TEST_SUITE_P(
         "[4, 0, 2], [4, 4, 2], [2, 1, 2], [0, 4, 2]], faces = [[0, 1, 2, 3, 4], [9, 8, 7, 6, 5], [0, 5, 6, 1], [1, 6, 7, 2], "
         "[2, 7, 8, 3], [3, 8, 9, 4], [4, 9, 5, 0]], convexity = 1); cylinder($fn = 6, h = 0.5, r = 0.4, center = true); }",
         "minkowski(convexity = 0) { linear_extrude(height = 1) polygon(points = [[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], "
-        "[0, 2]]); cube(size = 0.1); }"));
+        "[0, 2]]); cube(size = 0.1); }",
+        // a minkowski union (a Nef in OpenSCAD: not snapped again) in a boolean and in a minkowski
+        "union() { minkowski(convexity = 0) { union() { cube(size = [2, 1, 1]); cube(size = [1, 2, 1]); } "
+        "sphere($fn = 8, r = 0.3); } multmatrix([[1, 0, 0, 0.7], [0, 1, 0, 0.7], [0, 0, 1, 0.5], [0, 0, 0, 1]]) "
+        "cube(size = 1.3); }",
+        "minkowski(convexity = 0) { minkowski(convexity = 0) { union() { cube(size = [2, 1, 1]); cube(size = [1, 2, 1]); } "
+        "sphere($fn = 8, r = 0.3); } cube(size = 0.25); }"));
 
 }  // namespace
 }  // namespace csgeval::e2e
