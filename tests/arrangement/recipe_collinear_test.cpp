@@ -17,6 +17,13 @@ namespace {
 
 using kernel::Sign;
 
+bool coplanar_triangles(const Soup& soup, uint32_t t, uint32_t u) {
+  for (int k = 0; k < 3; ++k)
+    if (kernel::orient3d(soup.corner(t, 0), soup.corner(t, 1), soup.corner(t, 2), soup.corner(u, k)) != Sign::Zero)
+      return false;
+  return true;
+}
+
 // Points in the plane of triangle t: its corners, where other triangles' edges cross its
 // plane, where its edges cross other triangles' planes, and (for coplanar triangles) where
 // its edges cross theirs.
@@ -54,9 +61,7 @@ std::vector<PointKey> keys_in_plane(const Soup& soup, uint32_t t) {
   std::vector<PointKey> renamed;
   for (uint32_t u = 0; u < soup.triangles.size(); ++u) {
     if (u == t) continue;
-    bool coplanar = true;
-    for (int k = 0; k < 3; ++k) coplanar &= kernel::orient3d(a, b, c, soup.corner(u, k)) == Sign::Zero;
-    if (!coplanar) continue;
+    if (!coplanar_triangles(soup, t, u)) continue;
     for (uint32_t v : soup.triangles[u].v) renamed.push_back(vertex_key(v));
     for (const PointKey& k : keys)
       if (k.kind == PointKind::EdgePlane && k.id[2] == t) renamed.push_back(edge_plane_key(k.id[0], k.id[1], u));
@@ -131,11 +136,8 @@ TEST(RecipeCollinear, TheZerosItExistsFor) {
         ++line_zeros;
       }
     }
-    Vec3 a = soup.corner(t, 0), b = soup.corner(t, 1), c = soup.corner(t, 2);
     for (uint32_t u = 0; u < soup.triangles.size(); ++u) {
-      bool coplanar = true;
-      for (int k = 0; k < 3; ++k) coplanar &= kernel::orient3d(a, b, c, soup.corner(u, k)) == Sign::Zero;
-      if (coplanar) continue;  // t's own plane, under another name: no line
+      if (coplanar_triangles(soup, t, u)) continue;  // t's own plane, under another name: no line
       const auto& U = soup.triangles[u].v;
       auto corner = [&](uint32_t v) { return v == U[0] || v == U[1] || v == U[2]; };
       std::vector<PointKey> on_u;
@@ -155,7 +157,7 @@ TEST(RecipeCollinear, TheZerosItExistsFor) {
   EXPECT_GT(plane_zeros, 0u);
   const SoupTriangle& T = soup.triangles[0];
   EXPECT_TRUE(recipes_prove_collinear(soup, 0, vertex_key(T.v[0]), vertex_key(T.v[0]), vertex_key(T.v[1])));
-  // Three corners of a triangle are not collinear; nor are points on a coplanar triangle's plane.
+  // Three corners of a triangle are not collinear.
   EXPECT_FALSE(recipes_prove_collinear(soup, 0, vertex_key(T.v[0]), vertex_key(T.v[1]), vertex_key(T.v[2])));
 }
 
