@@ -48,21 +48,36 @@ struct ApproximateVolume {
   double bound() const { return error + double(terms + 1) * 0x1p-52 * magnitude + 0x1p-1070; }
 };
 
-ApproximateVolume patch_volume(const Arrangement& arr, const Patch& p, Vec3 origin) {
+// Vertex box centres relative to the origin, and the largest |coordinate| + half width and
+// half width of each, gathered once in vertex order: the volume pass then reads 32 bytes per
+// face corner instead of a whole lazy point (most of its cost was cache misses).
+struct VertexCentres {
+  std::vector<Vec3> c;
+  std::vector<double> m, w;
+  VertexCentres(const Arrangement& arr, Vec3 origin) : c(arr.vertices.size()), m(c.size()), w(c.size()) {
+    for (size_t v = 0; v < c.size(); ++v) {
+      const auto& box = arr.vertices[v].box();
+      double mv = 0, wv = 0;
+      for (int k = 0; k < 3; ++k) {
+        double half = 0.5 * (box.c[k].hi - box.c[k].lo);
+        c[v][k] = box.c[k].mid() - origin[k];
+        mv = std::max(mv, std::fabs(c[v][k]) + half);
+        wv = std::max(wv, half);
+      }
+      m[v] = mv;
+      w[v] = wv;
+    }
+  }
+};
+
+ApproximateVolume patch_volume(const Arrangement& arr, const Patch& p, const VertexCentres& vc) {
   ApproximateVolume v;
-  double m = 0, w = 0;
   for (uint32_t f : p.faces) {
     const ArrangementFace& face = arr.faces[f];
-    Vec3 c[3];
-    for (int i = 0; i < 3; ++i) {
-      const auto& box = arr.vertices[face.v[i]].box();
-      for (int k = 0; k < 3; ++k) {
-        c[i][k] = box.c[k].mid() - origin[k];
-        m = std::max(m, std::fabs(c[i][k]) + 0.5 * (box.c[k].hi - box.c[k].lo));
-        w = std::max(w, 0.5 * (box.c[k].hi - box.c[k].lo));
-      }
-    }
-    double det = dot(c[0], cross(c[1], c[2]));
+    const Vec3 &a = vc.c[face.v[0]], &b = vc.c[face.v[1]], &c = vc.c[face.v[2]];
+    double m = std::max({vc.m[face.v[0]], vc.m[face.v[1]], vc.m[face.v[2]]});
+    double w = std::max({vc.w[face.v[0]], vc.w[face.v[1]], vc.w[face.v[2]]});
+    double det = dot(a, cross(b, c));
     v.add(face.flipped ? -det : det, 16 * 0x1p-53 * m * m * m + 7 * m * m * w + 0x1p-1070);
   }
   return v;
@@ -89,8 +104,9 @@ mpq_class exact_patch_volume(const Arrangement& arr, const Patch& p) {
 std::vector<uint32_t> outer_cells(const Arrangement& arr, uint32_t components) {
   Vec3 origin = arr.soup->vertices.empty() ? Vec3{} : arr.soup->vertices.front();
   std::vector<ApproximateVolume> cell_vol(arr.cells.size());
+  VertexCentres centres(arr, origin);
   for (const Patch& patch : arr.patches) {
-    ApproximateVolume pv = patch_volume(arr, patch, origin);
+    ApproximateVolume pv = patch_volume(arr, patch, centres);
     cell_vol[patch.back_cell].add(pv.value, pv.bound());
     cell_vol[patch.front_cell].add(-pv.value, pv.bound());
   }
@@ -151,7 +167,7 @@ void build_cells(Arrangement& arr, const EdgeFans& fans) {
   for (const EdgeFan& fan : fans.fans) {
     if (fan.end - fan.begin <= 2) continue;
     ++nonmanifold;
-    std::vector<FanEntry> sorted = radial_sort(normals, arr.faces, fans, fan);
+    std::vector<FanEntry> sorted = radial_sort(normals, arr.vertices, arr.faces, fans, fan);
     for (size_t i = 0; i < sorted.size(); ++i) {
       const FanEntry &cur = sorted[i], &next = sorted[(i + 1) % sorted.size()];
       // The wedge from cur (counter-clockwise) to next: cur's +n side, next's -n side.

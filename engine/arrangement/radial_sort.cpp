@@ -33,18 +33,75 @@ struct Spoke {
   int s;
 };
 
+bool nonzero(const V3<mpz_class>& v) { return sgn(v[0]) != 0 || sgn(v[1]) != 0 || sgn(v[2]) != 0; }
+
+// The edge direction d: the cross product of two parents' normals that are not parallel,
+// pointing from the edge's lexicographically smaller end a to b. Its interval is found from
+// the normals' intervals and the ends' boxes whenever they decide (d is parallel to b - a, so
+// d . (b - a) is far from 0); exact integers only when a comparison needs them.
+class EdgeDirection {
+ public:
+  EdgeDirection(PlaneNormals& normals, const std::vector<Spoke>& spokes, const LazyPoint& a, const LazyPoint& b)
+      : normals_(normals) {
+    V3<Interval> ab;
+    for (int k = 0; k < 3; ++k) ab[k] = b.box().c[k] - a.box().c[k];
+    for (size_t i = 0; i < spokes.size() && !found_; ++i)
+      for (size_t j = i + 1; j < spokes.size() && !found_; ++j) {
+        V3<Interval> c = cross(normals.interval(spokes[i].parent), normals.interval(spokes[j].parent));
+        if (!c[0].decided() && !c[1].decided() && !c[2].decided()) continue;
+        Sign along = dot(c, ab).certain_sign();
+        if (along == Sign::Zero) continue;
+        found_ = true;
+        pair_ = {spokes[i].parent, spokes[j].parent};
+        negate_ = along == Sign::Negative;
+        interval_ = negate_ ? V3<Interval>{-c[0], -c[1], -c[2]} : c;
+      }
+    if (!found_) {
+      // Parallel-looking normals or ends too close for the boxes: all exact.
+      for (size_t i = 0; i < spokes.size() && !exact_; ++i)
+        for (size_t j = i + 1; j < spokes.size() && !exact_; ++j) {
+          V3<mpz_class> c = cross(normals.exact(spokes[i].parent), normals.exact(spokes[j].parent));
+          if (nonzero(c)) exact_ = std::move(c);
+        }
+      if (!exact_) throw ArrangementError("radial sort around an edge whose faces are all coplanar");
+      for (int k = 0; k < 3; ++k) {
+        if (sgn((*exact_)[k]) == 0) continue;
+        if (sgn((*exact_)[k]) < 0)
+          for (mpz_class& c : *exact_) c = -c;
+        break;
+      }
+      for (int k = 0; k < 3; ++k) interval_[k] = kernel::to_interval((*exact_)[k]);
+    }
+  }
+  const V3<Interval>& interval() const { return interval_; }
+  const V3<mpz_class>& exact() {
+    if (!exact_) {
+      V3<mpz_class> c = cross(normals_.exact(pair_[0]), normals_.exact(pair_[1]));
+      if (negate_)
+        for (mpz_class& x : c) x = -x;
+      exact_ = std::move(c);
+    }
+    return *exact_;
+  }
+
+ private:
+  PlaneNormals& normals_;
+  bool found_ = false, negate_ = false;
+  std::array<uint32_t, 2> pair_{};
+  V3<Interval> interval_;
+  std::optional<V3<mpz_class>> exact_;
+};
+
 class Comparator {
  public:
-  Comparator(PlaneNormals& normals, V3<mpz_class> d) : normals_(normals), de_(std::move(d)) {
-    for (int k = 0; k < 3; ++k) di_[k] = kernel::to_interval(de_[k]);
-  }
+  Comparator(PlaneNormals& normals, EdgeDirection& d) : normals_(normals), d_(d) {}
 
   // sign(det(n1, n2, d)): > 0 when spoke 2 is counter-clockwise after spoke 1 (within pi).
   Sign turn(const Spoke& s1, const Spoke& s2) const {
     const V3<Interval>& a = normals_.interval(s1.parent);
     const V3<Interval>& b = normals_.interval(s2.parent);
-    Sign s = dot(cross(a, b), di_).certain_sign();
-    if (s == Sign::Zero) s = sign_z(dot(cross(normals_.exact(s1.parent), normals_.exact(s2.parent)), de_));
+    Sign s = dot(cross(a, b), d_.interval()).certain_sign();
+    if (s == Sign::Zero) s = sign_z(dot(cross(normals_.exact(s1.parent), normals_.exact(s2.parent)), d_.exact()));
     return s1.s * s2.s > 0 ? s : -s;
   }
   Sign alignment(const Spoke& s1, const Spoke& s2) const {
@@ -55,11 +112,9 @@ class Comparator {
 
  private:
   PlaneNormals& normals_;
-  V3<mpz_class> de_;
-  V3<Interval> di_;
+  EdgeDirection& d_;
 };
 
-bool nonzero(const V3<mpz_class>& v) { return sgn(v[0]) != 0 || sgn(v[1]) != 0 || sgn(v[2]) != 0; }
 
 }  // namespace
 
@@ -87,29 +142,15 @@ const std::array<mpz_class, 3>& PlaneNormals::exact(uint32_t t) {
   return *exact_[t];
 }
 
-std::vector<FanEntry> radial_sort(PlaneNormals& normals, const std::vector<ArrangementFace>& faces,
-                                  const EdgeFans& fans, const EdgeFan& fan) {
+std::vector<FanEntry> radial_sort(PlaneNormals& normals, const std::vector<LazyPoint>& vertices,
+                                  const std::vector<ArrangementFace>& faces, const EdgeFans& fans, const EdgeFan& fan) {
   std::vector<Spoke> spokes;
   for (uint32_t i = fan.begin; i < fan.end; ++i) {
     const FanEntry& e = fans.entries[i];
     spokes.push_back({e, faces[e.face].parent, e.forward ? 1 : -1});
   }
-  // The edge direction from two non-parallel normals.
-  std::optional<V3<mpz_class>> d;
-  for (size_t i = 0; i < spokes.size() && !d; ++i)
-    for (size_t j = i + 1; j < spokes.size() && !d; ++j) {
-      V3<mpz_class> c = cross(normals.exact(spokes[i].parent), normals.exact(spokes[j].parent));
-      if (nonzero(c)) d = std::move(c);
-    }
-  if (!d) throw ArrangementError("radial sort around an edge whose faces are all coplanar");
-  // Point from the lexicographically smaller end a to b: first nonzero component positive.
-  for (int k = 0; k < 3; ++k) {
-    if (sgn((*d)[k]) == 0) continue;
-    if (sgn((*d)[k]) < 0)
-      for (mpz_class& c : *d) c = -c;
-    break;
-  }
-  Comparator cmp(normals, std::move(*d));
+  EdgeDirection d(normals, spokes, vertices[fan.a], vertices[fan.b]);
+  Comparator cmp(normals, d);
 
   // Angle classes relative to spoke 0: 0 itself, 1 in (0, pi), 2 at pi, 3 in (pi, 2 pi).
   const Spoke& ref = spokes[0];

@@ -3,6 +3,7 @@
 // angles compare through sign(det(n1, n2, d)) and sign(n1 . n2). Both n (a parent triangle's
 // normal) and d (the cross product of two non-parallel parent normals, pointing from the
 // lexicographically smaller vertex to the larger) come from input points only: cheap, exact.
+// Interval filters decide nearly always; exact integers are computed only when they cannot.
 #pragma once
 
 #include <gmpxx.h>
@@ -32,7 +33,7 @@ class PlaneNormals {
 };
 
 // The fan's entries in counter-clockwise order around a -> b (right-hand rule).
-std::vector<FanEntry> radial_sort(PlaneNormals& normals, const std::vector<ArrangementFace>& faces,
-                                  const EdgeFans& fans, const EdgeFan& fan);
+std::vector<FanEntry> radial_sort(PlaneNormals& normals, const std::vector<LazyPoint>& vertices,
+                                  const std::vector<ArrangementFace>& faces, const EdgeFans& fans, const EdgeFan& fan);
 
 }  // namespace csgeval::arrangement
