@@ -7,6 +7,7 @@
 #include "engine/arrangement/box_intersection.hpp"
 #include "engine/arrangement/soup.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
+#include "kernel/predicates.hpp"
 
 namespace csgeval::round {
 
@@ -56,11 +57,46 @@ PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* move
   return pairs;
 }
 
+// True when the triangles meet at most in vertices they share (by index) or in an edge they
+// share, decided in a projection: a line through an edge of one has the other's corners on
+// its other side or on it, and those on it are that edge's own ends. The closed projected
+// triangles then meet only in those ends (or that edge), and, as the projection is one to
+// one on each non-degenerate projected triangle, so do the triangles. Exact 2D predicates on
+// well-separated points: this settles most pairs of neighbours without a 3D test.
+bool separated_in_projection(const TriangleMesh& mesh, const Triangle& t, const Triangle& u) {
+  Vec3 tp[3] = {mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]};
+  Vec3 up[3] = {mesh.vertices[u[0]], mesh.vertices[u[1]], mesh.vertices[u[2]]};
+  int axis = dominant_axis(tp[0], tp[1], tp[2]);
+  if (kernel::orient2d(up[0], up[1], up[2], axis) == kernel::Sign::Zero) return false;
+  auto separates = [&](const Triangle& a, const Vec3* ap, const Triangle& b, const Vec3* bp) {
+    for (int e = 0; e < 3; ++e) {
+      int i = e, j = (e + 1) % 3, k = (e + 2) % 3;
+      kernel::Sign own = kernel::orient2d(ap[i], ap[j], ap[k], axis);
+      if (own == kernel::Sign::Zero) return false;  // degenerate in this projection
+      bool ok = true;
+      for (int c = 0; c < 3 && ok; ++c) {
+        if (b[c] == a[i] || b[c] == a[j]) continue;  // the edge's own end
+        kernel::Sign s = kernel::orient2d(ap[i], ap[j], bp[c], axis);
+        ok = s != kernel::Sign::Zero && s != own;
+      }
+      if (ok) return true;
+    }
+    return false;
+  };
+  return separates(t, tp, u, up) || separates(u, up, t, tp);
+}
+
 }  // namespace
 
 std::vector<std::pair<uint32_t, uint32_t>> find_self_intersections(const TriangleMesh& mesh,
                                                                    const std::vector<char>* moved) {
   PairList pairs = candidate_pairs(mesh, moved);
+  // Most candidates are neighbours that a projection separates; the rest get the 3D test.
+  pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                             [&](const std::pair<uint32_t, uint32_t>& p) {
+                               return separated_in_projection(mesh, mesh.triangles[p.first], mesh.triangles[p.second]);
+                             }),
+              pairs.end());
   // A soup of just the triangles in some pair (its predicates know shared vertices by id).
   std::vector<uint32_t> sub_of(mesh.triangles.size(), ~0u), vertex_of(mesh.vertices.size(), ~0u);
   TriangleMesh sub;
