@@ -32,10 +32,10 @@ Arrangement build(std::span<const TriangleMesh> operands, const std::vector<bool
   arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
   arr.stats.remeshed_triangles = co.stats.remeshed_triangles;
   arr.vertices = std::move(co.vertices);
-  arr.faces = merge_faces(co.faces);
+  arr.faces = merge_faces(co.faces, uint32_t(arr.vertices.size()));
   arr.stats.faces = arr.faces.size();
   arr.stats.seconds_faces = lap(t);
-  EdgeFans fans = build_edge_fans(arr.faces);
+  EdgeFans fans = build_edge_fans(arr.faces, uint32_t(arr.vertices.size()));
   check_closed(fans, arr.faces);
   arr.stats.seconds_fans = lap(t);
   arr.patches = build_patches(arr.faces, fans);

@@ -8,37 +8,44 @@
 
 namespace csgeval::arrangement {
 
-EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces) {
+EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces, uint32_t vertex_count) {
+  // Half-edges bucketed by their smaller vertex; the record holds the larger one and the
+  // face's edge slot 3 f + k, whose top bit says the face runs from smaller to larger.
   struct HalfEdge {
-    uint32_t a, b, face, slot;
-    bool forward;
+    uint32_t b, slot_forward;
   };
-  std::vector<HalfEdge> half(faces.size() * 3);
-  for (uint32_t f = 0; f < faces.size(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      uint32_t u = faces[f].v[k], v = faces[f].v[(k + 1) % 3];
-      half[3 * f + k] = {std::min(u, v), std::max(u, v), f, 3 * f + k, u < v};
-    }
-  sort_by_vertex(
-      half, [](const HalfEdge& x) { return x.a; },
-      [](const HalfEdge& x, const HalfEdge& y) {
-        return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
-      });
+  constexpr uint32_t kForward = 1u << 31;
+  if (faces.size() >= kForward / 3) throw ArrangementError("too many faces");
+  auto produce = [&](auto emit) {
+    for (uint32_t f = 0; f < faces.size(); ++f)
+      for (uint32_t k = 0; k < 3; ++k) {
+        uint32_t u = faces[f].v[k], v = faces[f].v[(k + 1) % 3];
+        emit(std::min(u, v), HalfEdge{std::max(u, v), (3 * f + k) | (u < v ? kForward : 0)});
+      }
+  };
+  // Within a bucket by the other vertex, then by slot (that is, by face).
+  auto less = [](const HalfEdge& x, const HalfEdge& y) {
+    return x.b != y.b ? x.b < y.b : (x.slot_forward & ~kForward) < (y.slot_forward & ~kForward);
+  };
+  VertexBuckets<HalfEdge> buckets = bucket_by_vertex<HalfEdge>(vertex_count, produce, less);
+  const std::vector<HalfEdge>& half = buckets.items;
   EdgeFans out;
   out.entries.reserve(half.size());
   out.fans.reserve(half.size() / 2 + 1);
   out.face_fans.resize(half.size());
-  for (size_t i = 0; i < half.size();) {
-    size_t j = i;
-    EdgeFan fan{half[i].a, half[i].b, uint32_t(out.entries.size()), 0};
-    for (; j < half.size() && half[j].a == half[i].a && half[j].b == half[i].b; ++j) {
-      out.entries.push_back({half[j].face, half[j].forward});
-      out.face_fans[half[j].slot] = uint32_t(out.fans.size());
+  for (uint32_t a = 0; a < vertex_count; ++a)
+    for (uint32_t i = buckets.start[a], end = buckets.start[a + 1]; i < end;) {
+      uint32_t j = i;
+      EdgeFan fan{a, half[i].b, uint32_t(out.entries.size()), 0};
+      for (; j < end && half[j].b == half[i].b; ++j) {
+        uint32_t slot = half[j].slot_forward & ~kForward;
+        out.entries.push_back({slot / 3, (half[j].slot_forward & kForward) != 0});
+        out.face_fans[slot] = uint32_t(out.fans.size());
+      }
+      fan.end = uint32_t(out.entries.size());
+      out.fans.push_back(fan);
+      i = j;
     }
-    fan.end = uint32_t(out.entries.size());
-    out.fans.push_back(fan);
-    i = j;
-  }
   return out;
 }
 

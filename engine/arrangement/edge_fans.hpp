@@ -25,7 +25,8 @@ struct EdgeFans {
   std::vector<uint32_t> face_fans;  // 3 per face: the fan of edge (v[k], v[k+1])
 };
 
-EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces);
+// Vertex indices are below `vertex_count`.
+EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces, uint32_t vertex_count);
 
 // Throws NotClosedError naming the operands whose boundary does not cancel along some edge.
 void check_closed(const EdgeFans& fans, const std::vector<ArrangementFace>& faces);

@@ -1,7 +1,6 @@
 #include "engine/arrangement/face_merge.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 #include "engine/arrangement/vertex_bucket_sort.hpp"
 
@@ -22,36 +21,42 @@ std::array<uint32_t, 3> sorted_key(const std::array<uint32_t, 3>& v, bool& even)
 
 }  // namespace
 
-std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces) {
+std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces, uint32_t vertex_count) {
+  // Bucketed by the smallest vertex; the record holds the other two and the face, whose top
+  // bit says whether the face's order is an even permutation of its sorted triple.
   struct Item {
-    std::array<uint32_t, 3> key;
-    bool even;
-    uint32_t face;
+    uint32_t v1, v2, face_even;
   };
-  std::vector<Item> items(faces.size());
-  for (uint32_t i = 0; i < faces.size(); ++i) {
-    bool even;
-    items[i].key = sorted_key(faces[i].v, even);
-    items[i].even = even;
-    items[i].face = i;
-  }
-  sort_by_vertex(
-      items, [](const Item& x) { return x.key[0]; },
-      [](const Item& a, const Item& b) { return a.key < b.key || (a.key == b.key && a.face < b.face); });
-  std::vector<ArrangementFace> out;
-  out.reserve(items.size());  // growth would copy and touch fresh pages again
-  for (size_t i = 0; i < items.size();) {
-    size_t j = i;
-    const CorefinedFace& first = faces[items[i].face];
-    ArrangementFace merged{first.v, first.parent, {}, 0, false, false};
-    for (; j < items.size() && items[j].key == items[i].key; ++j) {
-      int sign = items[j].even == items[i].even ? 1 : -1;
-      merged.jump.add(faces[items[j].face].jump, sign);
-      merged.remeshed |= faces[items[j].face].remeshed;
+  constexpr uint32_t kEven = 1u << 31;
+  if (faces.size() >= kEven) throw ArrangementError("too many faces");
+  auto produce = [&](auto emit) {
+    for (uint32_t i = 0; i < faces.size(); ++i) {
+      bool even;
+      std::array<uint32_t, 3> key = sorted_key(faces[i].v, even);
+      emit(key[0], Item{key[1], key[2], i | (even ? kEven : 0)});
     }
-    if (!merged.jump.is_zero()) out.push_back(std::move(merged));
-    i = j;
-  }
+  };
+  auto less = [](const Item& a, const Item& b) {
+    return a.v1 != b.v1 ? a.v1 < b.v1 : a.v2 != b.v2 ? a.v2 < b.v2 : (a.face_even & ~kEven) < (b.face_even & ~kEven);
+  };
+  VertexBuckets<Item> buckets = bucket_by_vertex<Item>(vertex_count, produce, less);
+  std::vector<ArrangementFace> out;
+  out.reserve(faces.size());  // growth would copy and touch fresh pages again
+  const std::vector<Item>& items = buckets.items;
+  for (uint32_t v = 0; v < vertex_count; ++v)
+    for (uint32_t i = buckets.start[v], end = buckets.start[v + 1]; i < end;) {
+      uint32_t j = i;
+      const CorefinedFace& first = faces[items[i].face_even & ~kEven];
+      ArrangementFace merged{first.v, first.parent, {}, 0, false, false};
+      for (; j < end && items[j].v1 == items[i].v1 && items[j].v2 == items[i].v2; ++j) {
+        const CorefinedFace& f = faces[items[j].face_even & ~kEven];
+        int sign = (items[j].face_even & kEven) == (items[i].face_even & kEven) ? 1 : -1;
+        merged.jump.add(f.jump, sign);
+        merged.remeshed |= f.remeshed;
+      }
+      if (!merged.jump.is_zero()) out.push_back(std::move(merged));
+      i = j;
+    }
   return out;
 }
 

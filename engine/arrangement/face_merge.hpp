@@ -10,6 +10,6 @@
 
 namespace csgeval::arrangement {
 
-std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces);
+std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces, uint32_t vertex_count);
 
 }  // namespace csgeval::arrangement

@@ -119,27 +119,29 @@ class Comparator {
 }  // namespace
 
 const std::array<Interval, 3>& PlaneNormals::interval(uint32_t t) {
-  if (!interval_[t]) {
+  if (interval_slot_[t] == kNone) {
     V3<Interval> p[3];
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) p[i][k] = Interval(soup_.corner(t, i)[k]);
     V3<Interval> u{p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
     V3<Interval> v{p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
-    interval_[t] = cross(u, v);
+    interval_slot_[t] = uint32_t(interval_.size());
+    interval_.push_back(cross(u, v));
   }
-  return *interval_[t];
+  return interval_[interval_slot_[t]];
 }
 
 const std::array<mpz_class, 3>& PlaneNormals::exact(uint32_t t) {
-  if (!exact_[t]) {
+  if (exact_slot_[t] == kNone) {
     V3<BigFloat> p[3];
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) p[i][k] = BigFloat(soup_.corner(t, i)[k]);
     V3<BigFloat> u{p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
     V3<BigFloat> v{p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
-    exact_[t] = kernel::integer_vector(cross(u, v));
+    exact_slot_[t] = uint32_t(exact_.size());
+    exact_.push_back(kernel::integer_vector(cross(u, v)));
   }
-  return *exact_[t];
+  return exact_[exact_slot_[t]];
 }
 
 std::vector<FanEntry> radial_sort(PlaneNormals& normals, const std::vector<LazyPoint>& vertices,

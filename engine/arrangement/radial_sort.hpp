@@ -9,6 +9,7 @@
 #include <gmpxx.h>
 
 #include <array>
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -19,17 +20,21 @@
 namespace csgeval::arrangement {
 
 // Soup triangles' normals (b - a) x (c - a), as intervals and as exact integer vectors of the
-// same direction, computed once each and on demand. Not thread-safe.
+// same direction, computed once each and on demand. Only the parents of faces around
+// non-manifold edges need them: a slot per triangle, values stored densely. Not thread-safe.
 class PlaneNormals {
  public:
-  explicit PlaneNormals(const Soup& soup) : soup_(soup), interval_(soup.triangles.size()), exact_(soup.triangles.size()) {}
+  explicit PlaneNormals(const Soup& soup)
+      : soup_(soup), interval_slot_(soup.triangles.size(), kNone), exact_slot_(soup.triangles.size(), kNone) {}
   const std::array<kernel::Interval, 3>& interval(uint32_t t);
   const std::array<mpz_class, 3>& exact(uint32_t t);
 
  private:
+  static constexpr uint32_t kNone = ~0u;
   const Soup& soup_;
-  std::vector<std::optional<std::array<kernel::Interval, 3>>> interval_;
-  std::vector<std::optional<std::array<mpz_class, 3>>> exact_;
+  std::vector<uint32_t> interval_slot_, exact_slot_;
+  std::deque<std::array<kernel::Interval, 3>> interval_;  // (deques: references stay valid as they grow)
+  std::deque<std::array<mpz_class, 3>> exact_;
 };
 
 // The fan's entries in counter-clockwise order around a -> b (right-hand rule).

@@ -1,7 +1,8 @@
-// Sorting records keyed first by a vertex index: a counting sort on that vertex, then a
-// comparison sort within each (small) bucket. The same order as std::sort with `less`, whose
-// first criterion must be the vertex; O(n + vertices) instead of O(n log n) for the millions
-// of faces and edges an arrangement sorts.
+// Records grouped by a vertex index: a counting sort that writes each record straight into
+// its vertex's bucket (the producer runs twice: once to count, once to place), then a
+// comparison sort within each (small) bucket. O(n + vertices) instead of O(n log n) for the
+// millions of faces and edges an arrangement sorts, and one array of compact records instead
+// of a copy of the input: most of the cost of those passes is touching memory.
 #pragma once
 
 #include <algorithm>
@@ -10,20 +11,25 @@
 
 namespace csgeval::arrangement {
 
-template <class T, class Vertex, class Less>
-void sort_by_vertex(std::vector<T>& items, Vertex vertex_of, Less less) {
-  if (items.size() < 2) return;
-  uint32_t vertices = 0;
-  for (const T& x : items) vertices = std::max(vertices, vertex_of(x) + 1);
-  std::vector<uint32_t> start(size_t(vertices) + 1, 0);
-  for (const T& x : items) ++start[vertex_of(x) + 1];
-  for (size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
-  std::vector<T> out(items.size());
-  std::vector<uint32_t> next(start.begin(), start.end() - 1);
-  for (T& x : items) out[next[vertex_of(x)]++] = std::move(x);
-  for (size_t v = 0; v < vertices; ++v)
-    if (start[v + 1] - start[v] > 1) std::sort(out.begin() + start[v], out.begin() + start[v + 1], less);
-  items = std::move(out);
+template <class T>
+struct VertexBuckets {
+  std::vector<uint32_t> start;  // bucket of vertex v: items[start[v], start[v + 1])
+  std::vector<T> items;
+};
+
+// produce(emit) calls emit(vertex, record) for every record, the same each time it runs.
+template <class T, class Produce, class Less>
+VertexBuckets<T> bucket_by_vertex(uint32_t vertex_count, Produce produce, Less less) {
+  VertexBuckets<T> b;
+  b.start.assign(size_t(vertex_count) + 1, 0);
+  produce([&](uint32_t v, const T&) { ++b.start[v + 1]; });
+  for (size_t v = 0; v < vertex_count; ++v) b.start[v + 1] += b.start[v];
+  b.items.resize(b.start[vertex_count]);
+  std::vector<uint32_t> next(b.start.begin(), b.start.end() - 1);
+  produce([&](uint32_t v, const T& x) { b.items[next[v]++] = x; });
+  for (size_t v = 0; v < vertex_count; ++v)
+    if (b.start[v + 1] - b.start[v] > 1) std::sort(b.items.begin() + b.start[v], b.items.begin() + b.start[v + 1], less);
+  return b;
 }
 
 }  // namespace csgeval::arrangement
