@@ -98,25 +98,30 @@ void BoxTree::traverse_self(size_t n1, size_t b1, size_t e1, size_t n2, size_t b
 }
 
 void BoxTree::traverse_other(const BoxTree& o, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2,
-                             PairList& out) const {
+                             PairList& out, bool ordered) const {
   if (!boxes_intersect(nodes_[n1], o.nodes_[n2])) return;
   bool leaf1 = is_leaf(b1, e1), leaf2 = is_leaf(b2, e2);
   if (leaf1 && leaf2) {
     for (size_t i = b1; i < e1; ++i) {
       if (!boxes_intersect(boxes_[i], o.nodes_[n2])) continue;
       for (size_t j = b2; j < e2; ++j)
-        if (boxes_intersect(boxes_[i], o.boxes_[j])) report(order_[i], o.order_[j], out);
+        if (boxes_intersect(boxes_[i], o.boxes_[j])) {
+          if (ordered)
+            out.push_back({order_[i], o.order_[j]});
+          else
+            report(order_[i], o.order_[j], out);
+        }
     }
     return;
   }
   if (leaf1 || (!leaf2 && e2 - b2 > e1 - b1)) {
     size_t m2 = b2 + (e2 - b2) / 2;
-    traverse_other(o, n1, b1, e1, 2 * n2, b2, m2, out);
-    traverse_other(o, n1, b1, e1, 2 * n2 + 1, m2, e2, out);
+    traverse_other(o, n1, b1, e1, 2 * n2, b2, m2, out, ordered);
+    traverse_other(o, n1, b1, e1, 2 * n2 + 1, m2, e2, out, ordered);
   } else {
     size_t m1 = b1 + (e1 - b1) / 2;
-    traverse_other(o, 2 * n1, b1, m1, n2, b2, e2, out);
-    traverse_other(o, 2 * n1 + 1, m1, e1, n2, b2, e2, out);
+    traverse_other(o, 2 * n1, b1, m1, n2, b2, e2, out, ordered);
+    traverse_other(o, 2 * n1 + 1, m1, e1, n2, b2, e2, out, ordered);
   }
 }
 
@@ -124,8 +129,8 @@ void BoxTree::self_pairs(PairList& out) const {
   if (order_.size() > 1) traverse_self(1, 0, order_.size(), 1, 0, order_.size(), out);
 }
 
-void BoxTree::pairs_with(const BoxTree& other, PairList& out) const {
-  if (!empty() && !other.empty()) traverse_other(other, 1, 0, order_.size(), 1, 0, other.order_.size(), out);
+void BoxTree::pairs_with(const BoxTree& other, PairList& out, bool ordered) const {
+  if (!empty() && !other.empty()) traverse_other(other, 1, 0, order_.size(), 1, 0, other.order_.size(), out, ordered);
 }
 
 void BoxTree::query(const Box3& box, std::vector<uint32_t>& out) const {

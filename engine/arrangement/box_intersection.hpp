@@ -29,8 +29,9 @@ class BoxTree {
   const Box3& bounds() const { return nodes_[1]; }
   // Every intersecting pair of this tree's boxes, as (smaller id, larger id).
   void self_pairs(PairList& out) const;
-  // Every intersecting pair (box of this tree, box of `other`), as (smaller id, larger id).
-  void pairs_with(const BoxTree& other, PairList& out) const;
+  // Every intersecting pair (box of this tree, box of `other`), as (smaller id, larger id),
+  // or with `ordered` as (id in this tree, id in `other`).
+  void pairs_with(const BoxTree& other, PairList& out, bool ordered = false) const;
   // Appends the ids of this tree's boxes that intersect `box`.
   void query(const Box3& box, std::vector<uint32_t>& out) const;
 
@@ -40,7 +41,7 @@ class BoxTree {
   void build(size_t n, size_t b, size_t e);
   void traverse_self(size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2, PairList& out) const;
   void traverse_other(const BoxTree& o, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2,
-                      PairList& out) const;
+                      PairList& out, bool ordered) const;
   std::vector<Box3> boxes_;     // by leaf slot
   std::vector<uint32_t> order_;  // leaf slot -> id
   std::vector<Box3> nodes_;     // node n covers slots [b, e); children 2n, 2n+1

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/arrangement/box_intersection.hpp"
 #include "engine/arrangement/soup.hpp"
@@ -25,38 +26,6 @@ Box3 triangle_box(const TriangleMesh& mesh, const Triangle& t) {
   return b;
 }
 
-// Candidate pairs of mesh triangles (i < j) whose boxes meet: all of them, or those where a
-// triangle has a moved vertex (each mesh box queried against a tree of the few moved ones).
-PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* moved) {
-  std::vector<Box3> boxes(mesh.triangles.size());
-  for (uint32_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(mesh, mesh.triangles[t]);
-  if (!moved) return intersecting_pairs(boxes);
-  std::vector<char> touched(boxes.size(), 0);
-  std::vector<uint32_t> ids;
-  std::vector<Box3> touched_boxes;
-  for (uint32_t t = 0; t < boxes.size(); ++t) {
-    const Triangle& tri = mesh.triangles[t];
-    if ((*moved)[tri[0]] || (*moved)[tri[1]] || (*moved)[tri[2]]) {
-      touched[t] = 1;
-      ids.push_back(t);
-      touched_boxes.push_back(boxes[t]);
-    }
-  }
-  PairList pairs;
-  if (ids.empty()) return pairs;
-  BoxTree tree(touched_boxes, ids);
-  std::vector<uint32_t> hits;
-  for (uint32_t t = 0; t < boxes.size(); ++t) {
-    if (!boxes_intersect(boxes[t], tree.bounds())) continue;
-    hits.clear();
-    tree.query(boxes[t], hits);
-    for (uint32_t u : hits)
-      if (u != t && (!touched[t] || t < u)) pairs.push_back({std::min(t, u), std::max(t, u)});
-  }
-  std::sort(pairs.begin(), pairs.end());
-  return pairs;
-}
-
 // True when the triangles meet at most in vertices they share (by index) or in an edge they
 // share, decided in a projection: a line through an edge of one has the other's corners on
 // its other side or on it, and those on it are that edge's own ends. The closed projected
@@ -66,7 +35,10 @@ PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* move
 bool separated_in_projection(const TriangleMesh& mesh, const Triangle& t, const Triangle& u) {
   Vec3 tp[3] = {mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]};
   Vec3 up[3] = {mesh.vertices[u[0]], mesh.vertices[u[1]], mesh.vertices[u[2]]};
-  int axis = dominant_axis(tp[0], tp[1], tp[2]);
+  // Any projection in which both triangles are non-degenerate will do: roughly t's dominant.
+  Vec3 n = cross(tp[1] - tp[0], tp[2] - tp[0]);
+  int axis = std::fabs(n.x) >= std::fabs(n.y) ? (std::fabs(n.x) >= std::fabs(n.z) ? 0 : 2)
+                                              : (std::fabs(n.y) >= std::fabs(n.z) ? 1 : 2);
   if (kernel::orient2d(up[0], up[1], up[2], axis) == kernel::Sign::Zero) return false;
   auto separates = [&](const Triangle& a, const Vec3* ap, const Triangle& b, const Vec3* bp) {
     for (int e = 0; e < 3; ++e) {
@@ -86,17 +58,56 @@ bool separated_in_projection(const TriangleMesh& mesh, const Triangle& t, const 
   return separates(t, tp, u, up) || separates(u, up, t, tp);
 }
 
+// Candidate pairs of mesh triangles (i < j) whose boxes meet and that a projection does not
+// separate: all of them, or those where a triangle has a moved vertex (a tree of the few
+// moved ones traversed against a tree of all).
+PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* moved) {
+  std::vector<Box3> boxes(mesh.triangles.size());
+  for (uint32_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(mesh, mesh.triangles[t]);
+  PairList pairs;
+  auto keep = [&](uint32_t t, uint32_t u) {
+    if (!separated_in_projection(mesh, mesh.triangles[t], mesh.triangles[u])) pairs.push_back({std::min(t, u), std::max(t, u)});
+  };
+  if (!moved) {
+    for (auto [t, u] : intersecting_pairs(boxes)) keep(t, u);
+    return pairs;
+  }
+  std::vector<char> touched(boxes.size(), 0);
+  std::vector<uint32_t> ids;
+  std::vector<Box3> touched_boxes;
+  for (uint32_t t = 0; t < boxes.size(); ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    if ((*moved)[tri[0]] || (*moved)[tri[1]] || (*moved)[tri[2]]) {
+      touched[t] = 1;
+      ids.push_back(t);
+      touched_boxes.push_back(boxes[t]);
+    }
+  }
+  if (ids.empty()) return pairs;
+  BoxTree moved_tree(touched_boxes, ids);
+  // All triangles near the moved ones.
+  std::vector<uint32_t> near_ids;
+  std::vector<Box3> near_boxes;
+  for (uint32_t t = 0; t < boxes.size(); ++t)
+    if (boxes_intersect(boxes[t], moved_tree.bounds())) {
+      near_ids.push_back(t);
+      near_boxes.push_back(boxes[t]);
+    }
+  BoxTree near_tree(near_boxes, near_ids);
+  PairList hits;
+  moved_tree.pairs_with(near_tree, hits, /*ordered=*/true);
+  // (moved t, u): once for each pair, u either unmoved or after t.
+  for (auto [t, u] : hits)
+    if (u != t && (!touched[u] || t < u)) keep(t, u);
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 }  // namespace
 
 std::vector<std::pair<uint32_t, uint32_t>> find_self_intersections(const TriangleMesh& mesh,
                                                                    const std::vector<char>* moved) {
   PairList pairs = candidate_pairs(mesh, moved);
-  // Most candidates are neighbours that a projection separates; the rest get the 3D test.
-  pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
-                             [&](const std::pair<uint32_t, uint32_t>& p) {
-                               return separated_in_projection(mesh, mesh.triangles[p.first], mesh.triangles[p.second]);
-                             }),
-              pairs.end());
   // A soup of just the triangles in some pair (its predicates know shared vertices by id).
   std::vector<uint32_t> sub_of(mesh.triangles.size(), ~0u), vertex_of(mesh.vertices.size(), ~0u);
   TriangleMesh sub;
