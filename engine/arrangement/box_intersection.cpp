@@ -40,10 +40,15 @@ BoxTree::BoxTree(std::span<const Box3> boxes, std::span<const uint32_t> ids) {
       lo[k] = std::min(lo[k], c);
       hi[k] = std::max(hi[k], c);
     }
+  // A grid of about 2^8 cells per box is as fine as the ordering needs, and fewer bits are
+  // fewer radix passes (the sort's cost is its scattered writes).
+  int bits = 4;
+  while (bits < 21 && (size_t(1) << (3 * bits)) < (boxes.size() << 8)) ++bits;
   std::vector<std::pair<uint64_t, uint32_t>> keyed(boxes.size());
   for (uint32_t i = 0; i < boxes.size(); ++i) {
     uint64_t code = 0;
-    for (int k = 0; k < 3; ++k) code |= spread_bits(quantize21(0.5 * (boxes[i].lo[k] + boxes[i].hi[k]), lo[k], hi[k])) << k;
+    for (int k = 0; k < 3; ++k)
+      code |= spread_bits(quantize21(0.5 * (boxes[i].lo[k] + boxes[i].hi[k]), lo[k], hi[k]) >> (21 - bits)) << k;
     keyed[i] = {code, i};
   }
   radix_sort_by_key(keyed);  // ties stay in index order

@@ -48,6 +48,9 @@ long peak_rss_kb() {
   return u.ru_maxrss;
 }
 
+// Best of this many runs on each side (the first runs pay for cold caches and page faults).
+const int kRepeats = std::getenv("BENCH_REPEATS") ? std::atoi(std::getenv("BENCH_REPEATS")) : 3;
+
 void compare(const char* name, const std::vector<TriangleMesh>& operands) {
   size_t input_triangles = 0;
   for (const TriangleMesh& m : operands) input_triangles += m.triangles.size();
@@ -59,13 +62,13 @@ void compare(const char* name, const std::vector<TriangleMesh>& operands) {
   EvaluateOptions options;
   options.clean_operands.assign(operands.size(), true);
   double t_ours = 1e9;
-  for (int rep = 0; rep < 3; ++rep)
+  for (int rep = 0; rep < kRepeats; ++rep)
     t_ours = std::min(t_ours, seconds([&] { ours = evaluate_boolean(operands, extract::union_of(), options, &stats); }));
   long rss_after = peak_rss_kb();
   // CGAL: chained binary unions, best of 3 as well.
   Mesh cgal;
   double t_cgal = 1e9;
-  for (int rep = 0; rep < 3; ++rep)
+  for (int rep = 0; rep < kRepeats; ++rep)
     t_cgal = std::min(t_cgal, seconds([&] {
       cgal = to_cgal(operands[0]);
       for (size_t i = 1; i < operands.size(); ++i) {
