@@ -72,19 +72,50 @@ using Cdt = ConstrainedDelaunay<TriangleGeometry>;
 // Compacts the CDT's vertices that the kept triangles use.
 void collect(const TriangleGeometry& geometry, const std::vector<Cdt::Tri>& tris, const std::vector<char>& keep,
              std::vector<WindingVector> jumps, RemeshOutput& out) {
-  std::unordered_map<int, uint32_t> compact;
+  std::vector<uint32_t> compact(geometry.size(), ~0u);
   for (size_t i = 0; i < tris.size(); ++i) {
     if (!keep[i]) continue;
     std::array<uint32_t, 3> tri_out;
     for (int k = 0; k < 3; ++k) {
-      auto [it, fresh] = compact.emplace(tris[i].v[k], uint32_t(out.vertices.size()));
-      if (fresh) out.vertices.push_back(geometry.key(tris[i].v[k]));
-      tri_out[k] = it->second;
+      uint32_t& c = compact[size_t(tris[i].v[k])];
+      if (c == ~0u) {
+        c = uint32_t(out.vertices.size());
+        out.vertices.push_back(geometry.key(tris[i].v[k]));
+      }
+      tri_out[k] = c;
     }
     out.triangles.push_back(tri_out);
     out.jumps.push_back(std::move(jumps[i]));
   }
 }
+
+// Key -> CDT vertex. Most re-triangulations hold a handful of points: a linear scan of a
+// small array beats hashing; large groups switch to a hash map.
+class VertexIndex {
+ public:
+  int* find(const PointKey& k) {
+    if (!map_.empty()) {
+      auto it = map_.find(k);
+      return it == map_.end() ? nullptr : &it->second;
+    }
+    for (auto& [key, v] : small_)
+      if (key == k) return &v;
+    return nullptr;
+  }
+  void insert(const PointKey& k, int v) {
+    if (map_.empty() && small_.size() < 32) {
+      small_.push_back({k, v});
+      return;
+    }
+    if (map_.empty())
+      for (const auto& [key, w] : small_) map_.emplace(key, w);
+    map_.emplace(k, v);
+  }
+
+ private:
+  std::vector<std::pair<PointKey, int>> small_;
+  std::unordered_map<PointKey, int, PointKeyHash> map_;
+};
 
 // Which input triangles of a group cover a CDT triangle: its centroid lies strictly inside
 // them (the group's edges are constraints, so a CDT triangle is inside or outside each).
@@ -175,12 +206,12 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
   const uint32_t plane = input.triangles.front();
   const bool group = input.triangles.size() > 1;
   TriangleGeometry geometry(soup, plane);
-  std::unordered_map<PointKey, int, PointKeyHash> vertex_of;  // key -> CDT vertex
+  VertexIndex vertex_of;
   std::optional<Cdt> cdt;
   if (!group) {
     // One triangle: the CDT starts from it, its edges constrained.
     const SoupTriangle& tri = soup.triangles[plane];
-    for (int k = 0; k < 3; ++k) vertex_of[vertex_key(tri.v[k])] = geometry.add_point(vertex_key(tri.v[k]));
+    for (int k = 0; k < 3; ++k) vertex_of.insert(vertex_key(tri.v[k]), geometry.add_point(vertex_key(tri.v[k])));
     for (int k = 0; k < 3; ++k) geometry.add_constraint({Support::Kind::Line, tri.v[(k + 1) % 3], tri.v[(k + 2) % 3]});
     cdt.emplace(geometry, 0, 1, 2, 0, 1, 2);
   } else {
@@ -198,10 +229,9 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
   }
 
   auto vertex_for = [&](const PointKey& key) {
-    auto it = vertex_of.find(key);
-    if (it != vertex_of.end()) return it->second;
+    if (int* known = vertex_of.find(key)) return *known;
     int v = cdt->insert_point(geometry.add_point(key));
-    vertex_of.emplace(key, v);
+    vertex_of.insert(key, v);
     return v;
   };
   if (group)
