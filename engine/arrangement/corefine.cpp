@@ -8,6 +8,12 @@
 #include <numeric>
 #include <set>
 #include <unordered_map>
+#include <chrono>
+#include <cstdio>
+static double g_t[8]; static int g_n;
+static auto g_clock = std::chrono::steady_clock::now();
+static void LAP(int i){ auto n=std::chrono::steady_clock::now(); g_t[i]+=std::chrono::duration<double>(n-g_clock).count(); g_clock=n; }
+struct Dump{~Dump(){ for(int i=0;i<8;++i) fprintf(stderr,"lap%d %.3f ms\n",i,1000*g_t[i]/g_n);} } g_dump;
 
 #include "engine/arrangement/box_intersection.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
@@ -117,9 +123,33 @@ bool along_group_edge(const Soup& soup, uint32_t self, uint32_t other, const Tri
 // Candidate pairs: one box tree per operand; operands whose bounds meet are traversed against
 // each other, and each operand against itself unless it is known clean.
 PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operands) {
+  ++g_n; LAP(7);
   std::vector<Box3> boxes = triangle_boxes(soup);
+  LAP(0);
+  auto clean = [&](uint32_t op) { return op < clean_operands.size() && clean_operands[op]; };
+  // Each operand's bounds; a clean operand's tree needs only its boxes that meet another's.
+  std::vector<Box3> operand_bounds(soup.operand_count, Box3{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}});
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t) {
+    Box3& b = operand_bounds[soup.triangles[t].operand];
+    for (int k = 0; k < 3; ++k) {
+      b.lo[k] = std::min(b.lo[k], boxes[t].lo[k]);
+      b.hi[k] = std::max(b.hi[k], boxes[t].hi[k]);
+    }
+  }
+  std::vector<std::vector<uint32_t>> neighbours(soup.operand_count);  // operands whose bounds meet
+  for (uint32_t i = 0; i < soup.operand_count; ++i)
+    for (uint32_t j = 0; j < soup.operand_count; ++j)
+      if (i != j && boxes_intersect(operand_bounds[i], operand_bounds[j])) neighbours[i].push_back(j);
+  auto needed = [&](uint32_t t) {
+    uint32_t op = soup.triangles[t].operand;
+    if (!clean(op)) return true;
+    for (uint32_t j : neighbours[op])
+      if (boxes_intersect(boxes[t], operand_bounds[j])) return true;
+    return false;
+  };
   std::vector<std::vector<uint32_t>> members(soup.operand_count);
-  for (uint32_t t = 0; t < soup.triangles.size(); ++t) members[soup.triangles[t].operand].push_back(t);
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t)
+    if (needed(t)) members[soup.triangles[t].operand].push_back(t);
   std::vector<BoxTree> trees;
   std::vector<uint32_t> operand_of_tree;
   std::vector<Box3> bounds;
@@ -132,8 +162,8 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
     operand_of_tree.push_back(op);
     bounds.push_back(trees.back().bounds());
   }
+  LAP(1);
   PairList tree_pairs = intersecting_pairs(bounds);
-  auto clean = [&](uint32_t op) { return op < clean_operands.size() && clean_operands[op]; };
   std::vector<std::pair<uint32_t, uint32_t>> tasks;  // (i, i): self; (i, j): i against j
   for (uint32_t i = 0; i < trees.size(); ++i)
     if (!clean(operand_of_tree[i])) tasks.push_back({i, i});
@@ -146,9 +176,11 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
     else
       trees[i].pairs_with(trees[j], lists.local());
   });
+  LAP(2);
   PairList all;
   for (PairList& l : lists) all.insert(all.end(), l.begin(), l.end());
   tbb::parallel_sort(all.begin(), all.end());
+  LAP(3);
   return all;
 }
 

@@ -52,6 +52,10 @@ EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces, uint32_t ver
 void check_closed(const EdgeFans& fans, const std::vector<ArrangementFace>& faces) {
   std::set<uint32_t> open;
   for (const EdgeFan& fan : fans.fans) {
+    if (fan.end - fan.begin == 2) {  // most edges: two faces, closed when their jumps cancel
+      const FanEntry &x = fans.entries[fan.begin], &y = fans.entries[fan.begin + 1];
+      if (faces[x.face].jump.cancels(faces[y.face].jump, x.forward == y.forward)) continue;
+    }
     WindingVector sum;
     for (uint32_t i = fan.begin; i < fan.end; ++i) {
       const FanEntry& e = fans.entries[i];

@@ -21,16 +21,17 @@ class LazyPoint {
   }
   // An auxiliary point that is not in the soup (e.g. a bounding triangle's corner).
   explicit LazyPoint(Vec3 free_point)
-      : key_(vertex_key(~0u)), soup_(nullptr), free_(free_point), box_(kernel::interval_point(free_point)) {}
+      : key_(vertex_key(~0u)), soup_(nullptr), box_(kernel::interval_point(free_point)) {}
 
   const PointKey& key() const { return key_; }
   bool in_soup() const { return soup_ != nullptr; }
   bool is_input() const { return key_.kind == PointKind::Vertex; }
-  Vec3 input() const { return soup_ ? soup_->point(key_.id[0]) : free_; }  // precondition: is_input()
+  // Precondition: is_input(). A free point is its own (exact) box.
+  Vec3 input() const { return soup_ ? soup_->point(key_.id[0]) : Vec3{box_.c[0].lo, box_.c[1].lo, box_.c[2].lo}; }
   const kernel::IntervalPoint3& box() const { return box_; }
   const kernel::ExactPoint3& exact() const {
     if (!exact_)
-      exact_ = std::make_unique<kernel::ExactPoint3>(soup_ ? exact_of(key_, *soup_) : kernel::exact_point(free_));
+      exact_ = std::make_unique<kernel::ExactPoint3>(soup_ ? exact_of(key_, *soup_) : kernel::exact_point(input()));
     return *exact_;
   }
 
@@ -46,7 +47,6 @@ class LazyPoint {
   }
   PointKey key_;
   const Soup* soup_;
-  Vec3 free_;
   kernel::IntervalPoint3 box_;
   mutable std::unique_ptr<kernel::ExactPoint3> exact_;
 };

@@ -40,8 +40,9 @@ std::vector<Patch> build_patches(std::vector<ArrangementFace>& faces, const Edge
   }
   for (uint32_t f = 0; f < faces.size(); ++f) {
     faces[f].patch = patch_of[f];
-    WindingVector j = faces[f].flipped ? faces[f].jump.negated() : faces[f].jump;
-    if (!(j == patches[patch_of[f]].jump)) throw ArrangementError("winding jump varies within a patch");
+    // jump (negated when flipped) equals the patch's: jump - patch == 0, or jump + patch.
+    if (!faces[f].jump.cancels(patches[patch_of[f]].jump, faces[f].flipped))
+      throw ArrangementError("winding jump varies within a patch");
   }
   return patches;
 }

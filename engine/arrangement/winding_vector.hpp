@@ -72,6 +72,15 @@ class WindingVector {
       entries_.insert(it, {operand, value});
     }
   }
+  // Whether a * this + b * other == 0 for the signs a, b: same_sign means a == b. (No copy.)
+  bool cancels(const WindingVector& other, bool same_sign) const {
+    if (entries_.size() != other.entries_.size()) return false;
+    for (size_t i = 0; i < entries_.size(); ++i)
+      if (entries_[i].first != other.entries_[i].first ||
+          entries_[i].second != (same_sign ? -other.entries_[i].second : other.entries_[i].second))
+        return false;
+    return true;
+  }
   WindingVector negated() const {
     WindingVector w = *this;
     for (Entry& e : w.entries_) e.second = -e.second;

@@ -115,6 +115,12 @@ int main(int argc, char** argv) {
     std::printf("best: arrangement %.4f (soup %.4f, corefine %.4f, faces %.4f, fans %.4f, patches %.4f, cells %.4f), "
                 "extract %.4f, merge %.4f, round %.4f\n",
                 best[0], best[4], best[5], best[6], best[7], best[8], best[9], best[1], best[2], best[3]);
+    EvaluateStats s;
+    evaluate_boolean(spheres, extract::union_of(), options, &s);
+    std::printf("candidate pairs %zu, intersecting %zu, remeshed triangles %zu, faces %zu, non-manifold edges %zu, "
+                "output triangles %zu\n",
+                s.arrangement.candidate_pairs, s.arrangement.intersecting_pairs, s.arrangement.remeshed_triangles,
+                s.arrangement.faces, s.arrangement.nonmanifold_edges, s.output_triangles);
     return 0;
   }
   // Two spheres of ~20k triangles each.
