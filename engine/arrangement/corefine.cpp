@@ -8,12 +8,6 @@
 #include <numeric>
 #include <set>
 #include <unordered_map>
-#include <chrono>
-#include <cstdio>
-static double g_t[8]; static int g_n;
-static auto g_clock = std::chrono::steady_clock::now();
-static void LAP(int i){ auto n=std::chrono::steady_clock::now(); g_t[i]+=std::chrono::duration<double>(n-g_clock).count(); g_clock=n; }
-struct Dump{~Dump(){ for(int i=0;i<8;++i) fprintf(stderr,"lap%d %.3f ms\n",i,1000*g_t[i]/g_n);} } g_dump;
 
 #include "engine/arrangement/box_intersection.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
@@ -123,9 +117,7 @@ bool along_group_edge(const Soup& soup, uint32_t self, uint32_t other, const Tri
 // Candidate pairs: one box tree per operand; operands whose bounds meet are traversed against
 // each other, and each operand against itself unless it is known clean.
 PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operands) {
-  ++g_n; LAP(7);
   std::vector<Box3> boxes = triangle_boxes(soup);
-  LAP(0);
   auto clean = [&](uint32_t op) { return op < clean_operands.size() && clean_operands[op]; };
   // Each operand's bounds; a clean operand's tree needs only its boxes that meet another's.
   std::vector<Box3> operand_bounds(soup.operand_count, Box3{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}});
@@ -162,7 +154,6 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
     operand_of_tree.push_back(op);
     bounds.push_back(trees.back().bounds());
   }
-  LAP(1);
   PairList tree_pairs = intersecting_pairs(bounds);
   std::vector<std::pair<uint32_t, uint32_t>> tasks;  // (i, i): self; (i, j): i against j
   for (uint32_t i = 0; i < trees.size(); ++i)
@@ -176,11 +167,9 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
     else
       trees[i].pairs_with(trees[j], lists.local());
   });
-  LAP(2);
   PairList all;
   for (PairList& l : lists) all.insert(all.end(), l.begin(), l.end());
   tbb::parallel_sort(all.begin(), all.end());
-  LAP(3);
   return all;
 }
 
