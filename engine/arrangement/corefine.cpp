@@ -129,12 +129,13 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
     }
   }
   std::vector<std::vector<uint32_t>> neighbours(soup.operand_count);  // operands whose bounds meet
-  for (uint32_t i = 0; i < soup.operand_count; ++i)
-    for (uint32_t j = 0; j < soup.operand_count; ++j)
-      if (i != j && boxes_intersect(operand_bounds[i], operand_bounds[j])) neighbours[i].push_back(j);
+  for (auto [i, j] : intersecting_pairs(operand_bounds)) {
+    neighbours[i].push_back(j);
+    neighbours[j].push_back(i);
+  }
   auto needed = [&](uint32_t t) {
     uint32_t op = soup.triangles[t].operand;
-    if (!clean(op)) return true;
+    if (!clean(op) || neighbours[op].size() > 8) return true;  // (many neighbours: not worth testing)
     for (uint32_t j : neighbours[op])
       if (boxes_intersect(boxes[t], operand_bounds[j])) return true;
     return false;
