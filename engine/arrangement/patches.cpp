@@ -1,48 +1,93 @@
 #include "engine/arrangement/patches.hpp"
 
+#include <numeric>
+
 namespace csgeval::arrangement {
 
-std::vector<Patch> build_patches(std::vector<ArrangementFace>& faces, const EdgeFans& fans) {
-  constexpr uint32_t kUnset = ~0u;
-  std::vector<Patch> patches;
-  std::vector<uint32_t> patch_of(faces.size(), kUnset);
-  std::vector<uint32_t> stack;
-  for (uint32_t seed = 0; seed < faces.size(); ++seed) {
-    if (patch_of[seed] != kUnset) continue;
-    uint32_t p = uint32_t(patches.size());
-    patches.push_back({});
-    patches[p].jump = faces[seed].jump;
-    patch_of[seed] = p;
-    faces[seed].flipped = false;
-    stack.push_back(seed);
-    while (!stack.empty()) {
-      uint32_t f = stack.back();
-      stack.pop_back();
-      patches[p].faces.push_back(f);
-      for (int k = 0; k < 3; ++k) {
-        const EdgeFan& fan = fans.fans[fans.face_fans[3 * f + k]];
-        if (fan.end - fan.begin != 2) continue;
-        const FanEntry& x = fans.entries[fan.begin];
-        const FanEntry& y = fans.entries[fan.begin + 1];
-        const FanEntry& mine = x.face == f ? x : y;
-        const FanEntry& other = x.face == f ? y : x;
-        // Consistent orientation runs the shared edge in opposite directions.
-        bool flip = faces[f].flipped ^ (mine.forward == other.forward);
-        if (patch_of[other.face] == kUnset) {
-          patch_of[other.face] = p;
-          faces[other.face].flipped = flip;
-          stack.push_back(other.face);
-        } else if (faces[other.face].flipped != flip) {
-          throw ArrangementError("non-orientable patch");
-        }
-      }
+namespace {
+
+// Disjoint sets of faces whose links carry a parity: whether a face is oriented opposite to
+// its parent. Roots are the smallest face of their set (union by index: deterministic), and
+// a sequential pass over the edges touches only these two small arrays, not the faces.
+class OrientedSets {
+ public:
+  explicit OrientedSets(size_t n) : parent_(n), parity_(n, 0) { std::iota(parent_.begin(), parent_.end(), 0u); }
+
+  // The root of x, and x's orientation relative to it; compresses the path.
+  uint32_t find(uint32_t x, uint8_t& parity) {
+    uint32_t r = x;
+    uint8_t p = 0;
+    while (parent_[r] != r) {
+      p ^= parity_[r];
+      r = parent_[r];
     }
+    for (uint32_t y = x, py = p; parent_[y] != y;) {
+      uint32_t next = parent_[y];
+      uint8_t pn = uint8_t(py ^ parity_[y]);
+      parent_[y] = r;
+      parity_[y] = uint8_t(py);
+      y = next;
+      py = pn;
+    }
+    parity = p;
+    return r;
   }
-  for (uint32_t f = 0; f < faces.size(); ++f) {
-    faces[f].patch = patch_of[f];
-    // jump (negated when flipped) equals the patch's: jump - patch == 0, or jump + patch.
-    if (!faces[f].jump.cancels(patches[patch_of[f]].jump, faces[f].flipped))
-      throw ArrangementError("winding jump varies within a patch");
+  // Joins a and b with b's orientation = a's xor `relative`; false when they are joined
+  // already with the other orientation (a non-orientable patch).
+  bool join(uint32_t a, uint32_t b, uint8_t relative) {
+    uint8_t pa, pb;
+    uint32_t ra = find(a, pa), rb = find(b, pb);
+    if (ra == rb) return (pa ^ pb) == relative;
+    uint8_t link = uint8_t(pa ^ pb ^ relative);
+    if (ra < rb) {
+      parent_[rb] = ra;
+      parity_[rb] = link;
+    } else {
+      parent_[ra] = rb;
+      parity_[ra] = link;
+    }
+    return true;
+  }
+
+ private:
+  std::vector<uint32_t> parent_;
+  std::vector<uint8_t> parity_;
+};
+
+}  // namespace
+
+std::vector<Patch> build_patches(std::vector<ArrangementFace>& faces, const EdgeFans& fans) {
+  const uint32_t n = uint32_t(faces.size());
+  OrientedSets sets(n);
+  for (const EdgeFan& fan : fans.fans) {
+    if (fan.end - fan.begin != 2) continue;
+    const FanEntry &x = fans.entries[fan.begin], &y = fans.entries[fan.begin + 1];
+    // Consistent orientation runs the shared edge in opposite directions.
+    if (!sets.join(x.face, y.face, x.forward == y.forward ? 1 : 0)) throw ArrangementError("non-orientable patch");
+  }
+  // Patches numbered by their smallest face, which keeps its orientation (as a flood fill
+  // from it would); faces listed in index order.
+  constexpr uint32_t kUnset = ~0u;
+  std::vector<uint32_t> patch_of_root(n, kUnset), count;
+  for (uint32_t f = 0; f < n; ++f) {
+    uint8_t parity;
+    uint32_t root = sets.find(f, parity);
+    if (patch_of_root[root] == kUnset) {
+      patch_of_root[root] = uint32_t(count.size());
+      count.push_back(0);
+    }
+    faces[f].patch = patch_of_root[root];
+    faces[f].flipped = parity != 0;
+    ++count[faces[f].patch];
+  }
+  std::vector<Patch> patches(count.size());
+  for (size_t p = 0; p < patches.size(); ++p) patches[p].faces.reserve(count[p]);
+  for (uint32_t f = 0; f < n; ++f) {
+    Patch& patch = patches[faces[f].patch];
+    if (patch.faces.empty()) patch.jump = faces[f].jump;  // the root: not flipped
+    patch.faces.push_back(f);
+    // The jump, negated when flipped, equals the patch's.
+    if (!faces[f].jump.cancels(patch.jump, faces[f].flipped)) throw ArrangementError("winding jump varies within a patch");
   }
   return patches;
 }
