@@ -70,15 +70,16 @@ struct VertexCentres {
   }
 };
 
-ApproximateVolume patch_volume(const Arrangement& arr, const Patch& p, const VertexCentres& vc) {
-  ApproximateVolume v;
-  for (uint32_t f : p.faces) {
-    const ArrangementFace& face = arr.faces[f];
+// Every patch's volume in one pass over the faces in index order (the faces' memory is read
+// once, in order; only the small vertex arrays are gathered).
+std::vector<ApproximateVolume> patch_volumes(const Arrangement& arr, const VertexCentres& vc) {
+  std::vector<ApproximateVolume> v(arr.patches.size());
+  for (const ArrangementFace& face : arr.faces) {
     const Vec3 &a = vc.c[face.v[0]], &b = vc.c[face.v[1]], &c = vc.c[face.v[2]];
     double m = std::max({vc.m[face.v[0]], vc.m[face.v[1]], vc.m[face.v[2]]});
     double w = std::max({vc.w[face.v[0]], vc.w[face.v[1]], vc.w[face.v[2]]});
     double det = dot(a, cross(b, c));
-    v.add(face.flipped ? -det : det, 16 * 0x1p-53 * m * m * m + 7 * m * m * w + 0x1p-1070);
+    v[face.patch].add(face.flipped ? -det : det, 16 * 0x1p-53 * m * m * m + 7 * m * m * w + 0x1p-1070);
   }
   return v;
 }
@@ -104,11 +105,11 @@ mpq_class exact_patch_volume(const Arrangement& arr, const Patch& p) {
 std::vector<uint32_t> outer_cells(const Arrangement& arr, uint32_t components) {
   Vec3 origin = arr.soup->vertices.empty() ? Vec3{} : arr.soup->vertices.front();
   std::vector<ApproximateVolume> cell_vol(arr.cells.size());
-  VertexCentres centres(arr, origin);
-  for (const Patch& patch : arr.patches) {
-    ApproximateVolume pv = patch_volume(arr, patch, centres);
-    cell_vol[patch.back_cell].add(pv.value, pv.bound());
-    cell_vol[patch.front_cell].add(-pv.value, pv.bound());
+  std::vector<ApproximateVolume> volumes = patch_volumes(arr, VertexCentres(arr, origin));
+  for (size_t p = 0; p < arr.patches.size(); ++p) {
+    const Patch& patch = arr.patches[p];
+    cell_vol[patch.back_cell].add(volumes[p].value, volumes[p].bound());
+    cell_vol[patch.front_cell].add(-volumes[p].value, volumes[p].bound());
   }
   std::vector<std::vector<uint32_t>> cells_of(components);
   for (uint32_t c = 0; c < arr.cells.size(); ++c) cells_of[arr.cells[c].component].push_back(c);
