@@ -116,6 +116,41 @@ inline int expansion_product(const double* e, int en, const double* f, int fn, d
   return hn;
 }
 
+// The same value in fewer components, still non-overlapping and increasing (Shewchuk's
+// COMPRESS): long products shrink to the few doubles their value needs. h needs en slots
+// and must not alias e.
+inline int compress(const double* e, int en, double* h) {
+  if (en == 0) return 0;
+  int bottom = en - 1;
+  double q = e[bottom];
+  for (int i = en - 2; i >= 0; --i) {
+    double s, err;
+    fast_two_sum(q, e[i], s, err);
+    if (err != 0) {
+      h[bottom--] = s;
+      q = err;
+    } else {
+      q = s;
+    }
+  }
+  int top = 0;
+  for (int i = bottom + 1; i < en; ++i) {
+    double s, err;
+    fast_two_sum(h[i], q, s, err);
+    if (err != 0) h[top++] = err;
+    q = s;
+  }
+  h[top++] = q;
+  return top;
+}
+
+// A double near the value (the components summed, smallest first).
+inline double estimate(const double* e, int en) {
+  double s = 0;
+  for (int i = 0; i < en; ++i) s += e[i];
+  return s;
+}
+
 inline void negate(double* e, int en) {
   for (int i = 0; i < en; ++i) e[i] = -e[i];
 }

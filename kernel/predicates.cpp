@@ -49,8 +49,9 @@ Sign orient2d_expansion(Vec2 a, Vec2 b, Vec2 c) {
   return expansion_sign(det, n);
 }
 
-// Shewchuk's form det[a-d; b-d; c-d], whose sign is the opposite of our orient3d.
-Sign orient3d_expansion(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+}  // namespace
+
+int orient3d_determinant(Vec3 a, Vec3 b, Vec3 c, Vec3 d, double* det) {
   double ad[3][2], bd[3][2], cd[3][2];
   int nad[3], nbd[3], ncd[3];
   for (int k = 0; k < 3; ++k) {
@@ -68,13 +69,21 @@ Sign orient3d_expansion(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
     int nm = expansion_sum(p1, n1, p2, n2, m);
     return expansion_product(m, nm, w, nw, out, scratch);
   };
-  double t1[64], t2[64], t3[64], s12[128], det[192];
+  double t1[64], t2[64], t3[64], s12[128];
+  s12[0] = 0;  // (GCC cannot see that an empty sum is never read)
   int n1 = term(bd, nbd, cd, ncd, ad[0], nad[0], t1);
   int n2 = term(cd, ncd, ad, nad, bd[0], nbd[0], t2);
   int n3 = term(ad, nad, bd, nbd, cd[0], ncd[0], t3);
   int n12 = expansion_sum(t1, n1, t2, n2, s12);
-  int n = expansion_sum(s12, n12, t3, n3, det);
-  return -expansion_sign(det, n);
+  return expansion_sum(s12, n12, t3, n3, det);
+}
+
+namespace {
+
+// Shewchuk's form det[a-d; b-d; c-d], whose sign is the opposite of our orient3d.
+Sign orient3d_expansion(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  double det[192];
+  return -expansion_sign(det, orient3d_determinant(a, b, c, d, det));
 }
 
 bool all_safe(std::initializer_list<double> values) {

@@ -21,6 +21,10 @@
 namespace csgeval::kernel {
 
 // --- input points (double coordinates), exact ---
+// det[a-d; b-d; c-d] (the opposite sign of orient3d) as an exact expansion of at most 192
+// components, largest last. Precondition: every coordinate expansion-safe.
+int orient3d_determinant(Vec3 a, Vec3 b, Vec3 c, Vec3 d, double* det);
+
 namespace detail {
 // The exact paths (expansions, or GMP outside the expansions' safe range).
 Sign orient2d_exact(Vec2 a, Vec2 b, Vec2 c);

@@ -1,5 +1,7 @@
 #include "engine/arrangement/lazy_point.hpp"
 
+#include "kernel/nearest_construction.hpp"
+
 namespace csgeval::arrangement {
 
 using kernel::Sign;
@@ -38,6 +40,18 @@ Sign lexicographic_compare(const LazyPoint& a, const LazyPoint& b) {
     if (*s != Sign::Zero) return *s;
   }
   return Sign::Zero;
+}
+
+Vec3 nearest_doubles(const LazyPoint& p) {
+  if (p.is_input()) return p.input();
+  const PointKey& k = p.key();
+  if (k.kind == PointKind::EdgePlane && !p.has_exact()) {  // (with it, GMP's division is cheaper)
+    const Soup& s = *p.soup();
+    if (std::optional<Vec3> r = kernel::segment_plane_nearest(s.point(k.id[0]), s.point(k.id[1]), s.corner(k.id[2], 0),
+                                                              s.corner(k.id[2], 1), s.corner(k.id[2], 2)))
+      return *r;
+  }
+  return kernel::nearest_double(p.exact());
 }
 
 }  // namespace csgeval::arrangement

@@ -25,10 +25,12 @@ class LazyPoint {
 
   const PointKey& key() const { return key_; }
   bool in_soup() const { return soup_ != nullptr; }
+  const Soup* soup() const { return soup_; }
   bool is_input() const { return key_.kind == PointKind::Vertex; }
   // Precondition: is_input(). A free point is its own (exact) box.
   Vec3 input() const { return soup_ ? soup_->point(key_.id[0]) : Vec3{box_.c[0].lo, box_.c[1].lo, box_.c[2].lo}; }
   const kernel::IntervalPoint3& box() const { return box_; }
+  bool has_exact() const { return exact_ != nullptr; }
   const kernel::ExactPoint3& exact() const {
     if (!exact_)
       exact_ = std::make_unique<kernel::ExactPoint3>(soup_ ? exact_of(key_, *soup_) : kernel::exact_point(input()));
@@ -58,5 +60,9 @@ kernel::Sign orient3d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c
 // Not perturbed: Zero when the four points are co-circular.
 kernel::Sign incircle(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const LazyPoint& d, int axis);
 kernel::Sign lexicographic_compare(const LazyPoint& a, const LazyPoint& b);
+
+// Each coordinate rounded to the nearest double: input vertices as they are, edge-plane
+// crossings through short expansions when those can tell, else from the exact point.
+Vec3 nearest_doubles(const LazyPoint& p);
 
 }  // namespace csgeval::arrangement

@@ -158,7 +158,7 @@ TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std:
       if (index[t[k]] == ~0u) {
         index[t[k]] = uint32_t(m.vertices.size());
         const arrangement::LazyPoint& p = arr.vertices[t[k]];
-        m.vertices.push_back(p.is_input() ? p.input() : kernel::nearest_double(p.exact()));
+        m.vertices.push_back(arrangement::nearest_doubles(p));
         moved.push_back(!p.is_input());
       }
       out[k] = index[t[k]];

@@ -63,7 +63,7 @@ void compare(const char* name, const std::vector<TriangleMesh>& operands) {
   options.clean_operands.assign(operands.size(), true);
   double t_ours = 1e9;
   for (int rep = 0; rep < kRepeats; ++rep)
-    t_ours = std::min(t_ours, seconds([&] { ours = evaluate_boolean(operands, extract::union_of(), options, &stats); }));
+    { double t = seconds([&] { ours = evaluate_boolean(operands, extract::union_of(), options, &stats); }); if (std::getenv("BENCH_TRACE")) std::printf("rep %.4f\n", t); t_ours = std::min(t_ours, t); }
   long rss_after = peak_rss_kb();
   // CGAL: chained binary unions, best of 3 as well.
   Mesh cgal;
