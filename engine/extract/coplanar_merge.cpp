@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <unordered_map>
 
 #include "engine/arrangement/cdt.hpp"
 #include "engine/arrangement/planar_oracle.hpp"
@@ -44,31 +42,45 @@ bool same_plane(const arrangement::Soup& soup, uint32_t p, uint32_t q) {
 // (a solid touching the face at that point) must stay.
 bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& region, uint32_t parent,
                    const std::vector<uint32_t>& uses, std::vector<Tri>& out) {
-  // Directed boundary edges: those whose reverse is not in the region.
-  std::unordered_map<uint64_t, int> directed;
+  // Regions are small: sorted vectors instead of maps. Directed edges of the region; the
+  // boundary ones are those whose reverse is not in it.
+  std::vector<uint64_t> directed;
   for (const Tri& t : region)
-    for (int k = 0; k < 3; ++k) ++directed[edge_key(t[k], t[(k + 1) % 3])];
+    for (int k = 0; k < 3; ++k) directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
+  std::sort(directed.begin(), directed.end());
+  auto has_edge = [&](uint32_t x, uint32_t y) { return std::binary_search(directed.begin(), directed.end(), edge_key(x, y)); };
   std::vector<std::pair<uint32_t, uint32_t>> boundary;
-  std::map<uint32_t, int> on_boundary;
+  std::vector<uint32_t> on_boundary;  // sorted, unique once complete
   for (const Tri& t : region)
     for (int k = 0; k < 3; ++k) {
       uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (directed.count(edge_key(b, a))) continue;
+      if (has_edge(b, a)) continue;
       boundary.push_back({a, b});
-      on_boundary[a] = on_boundary[b] = 0;
+      on_boundary.push_back(a);
+      on_boundary.push_back(b);
     }
-  std::map<uint32_t, uint32_t> region_uses;
-  for (const Tri& t : region)
-    for (uint32_t v : t) ++region_uses[v];
+  std::sort(on_boundary.begin(), on_boundary.end());
+  on_boundary.erase(std::unique(on_boundary.begin(), on_boundary.end()), on_boundary.end());
+  std::vector<uint32_t> corners;  // every corner of the region, with repeats, sorted
+  for (const Tri& t : region) corners.insert(corners.end(), t.begin(), t.end());
+  std::sort(corners.begin(), corners.end());
   bool interior = false;
-  for (auto [v, n] : region_uses) {
-    if (on_boundary.count(v)) continue;
-    if (n != uses[v])
-      on_boundary[v] = 0;  // kept: used outside the region too
-    else
-      interior = true;
+  std::vector<uint32_t> kept;  // interior vertices also used outside the region: they stay
+  for (size_t i = 0; i < corners.size();) {
+    size_t j = i;
+    while (j < corners.size() && corners[j] == corners[i]) ++j;
+    uint32_t v = corners[i];
+    if (!std::binary_search(on_boundary.begin(), on_boundary.end(), v)) {
+      if (j - i != uses[v])
+        kept.push_back(v);  // (a solid touching the face at that point)
+      else
+        interior = true;
+    }
+    i = j;
   }
   if (!interior) return false;
+  on_boundary.insert(on_boundary.end(), kept.begin(), kept.end());
+  std::sort(on_boundary.begin(), on_boundary.end());
 
   const arrangement::Soup& soup = *arr.soup;
   Vec3 a = soup.corner(parent, 0), b = soup.corner(parent, 1), c = soup.corner(parent, 2);
@@ -80,7 +92,7 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
   // A bounding triangle around the region's projection.
   int u = (axis + 1) % 3, v = (axis + 2) % 3;
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-  for (auto& [vertex, unused] : on_boundary) {
+  for (uint32_t vertex : on_boundary) {
     const auto& box = arr.vertices[vertex].box();
     lo[0] = std::min(lo[0], box.c[u].lo);
     hi[0] = std::max(hi[0], box.c[u].hi);
@@ -90,16 +102,18 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
   auto [s0, s1, s2] = oracle.add_bounding_triangle(lo, hi);
   using Cdt = arrangement::ConstrainedDelaunay<RegionOracle>;
   Cdt cdt(oracle, s0, s1, s2, Cdt::kNone, Cdt::kNone, Cdt::kNone);
-  std::map<uint32_t, int> local;
-  std::vector<uint32_t> global(3, ~0u);
-  for (auto& [vertex, unused] : on_boundary) {
+  std::vector<uint32_t> global(3, ~0u);  // CDT vertex -> arrangement vertex
+  for (uint32_t vertex : on_boundary) {
     int p = oracle.add(&arr.vertices[vertex]);
     global.push_back(vertex);
     int got = cdt.insert_point(p);
     if (got != p) return false;  // two boundary vertices coincide: impossible, keep the region
-    local[vertex] = p;
   }
-  for (auto [x, y] : boundary) cdt.insert_constraint(local[x], local[y], 0);
+  // CDT vertex 3 + i is on_boundary[i].
+  auto local = [&](uint32_t v) {
+    return 3 + int(std::lower_bound(on_boundary.begin(), on_boundary.end(), v) - on_boundary.begin());
+  };
+  for (auto [x, y] : boundary) cdt.insert_constraint(local(x), local(y), 0);
 
   // Inside: left of a directed boundary edge; spread across unconstrained edges.
   const auto& tris = cdt.triangles();
@@ -109,7 +123,7 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
     for (int k = 0; k < 3; ++k) {
       if (tris[i].c[k] == Cdt::kNone) continue;
       uint32_t x = global[tris[i].v[(k + 1) % 3]], y = global[tris[i].v[(k + 2) % 3]];
-      int verdict = directed.count(edge_key(x, y)) && !directed.count(edge_key(y, x)) ? 1 : 0;
+      int verdict = has_edge(x, y) && !has_edge(y, x) ? 1 : 0;
       if (inside[i] == -1) {
         inside[i] = verdict;
         stack.push_back(int(i));
