@@ -98,6 +98,7 @@ class Comparator {
 
   // sign(det(n1, n2, d)): > 0 when spoke 2 is counter-clockwise after spoke 1 (within pi).
   Sign turn(const Spoke& s1, const Spoke& s2) const {
+    if (s1.parent == s2.parent) return Sign::Zero;  // one plane: n x n = 0 (the usual pairs of a fan)
     const V3<Interval>& a = normals_.interval(s1.parent);
     const V3<Interval>& b = normals_.interval(s2.parent);
     Sign s = dot(cross(a, b), d_.interval()).certain_sign();
@@ -105,6 +106,7 @@ class Comparator {
     return s1.s * s2.s > 0 ? s : -s;
   }
   Sign alignment(const Spoke& s1, const Spoke& s2) const {
+    if (s1.parent == s2.parent) return s1.s * s2.s > 0 ? Sign::Positive : Sign::Negative;  // n . n > 0
     Sign s = dot(normals_.interval(s1.parent), normals_.interval(s2.parent)).certain_sign();
     if (s == Sign::Zero) s = sign_z(dot(normals_.exact(s1.parent), normals_.exact(s2.parent)));
     return s1.s * s2.s > 0 ? s : -s;

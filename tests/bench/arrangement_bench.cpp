@@ -104,9 +104,13 @@ int main(int argc, char** argv) {
     options.clean_operands.assign(spheres.size(), true);
     double best[10];
     std::fill(best, best + 10, 1e9);
-    for (int i = 0, n = std::atoi(argv[2]); i < n; ++i) {
+    double best_total = 1e9, sum_total = 0;
+    int n = std::atoi(argv[2]);
+    for (int i = 0; i < n; ++i) {
       EvaluateStats s;
-      evaluate_boolean(spheres, extract::union_of(), options, &s);
+      double total = seconds([&] { evaluate_boolean(spheres, extract::union_of(), options, &s); });
+      best_total = std::min(best_total, total);
+      sum_total += total;
       const auto& a = s.arrangement;
       double t[10] = {s.seconds_arrangement, s.seconds_extract, s.seconds_merge, s.seconds_round, a.seconds_soup,
                       a.seconds_corefine, a.seconds_faces, a.seconds_fans, a.seconds_patches, a.seconds_cells};
@@ -115,6 +119,7 @@ int main(int argc, char** argv) {
     std::printf("best: arrangement %.4f (soup %.4f, corefine %.4f, faces %.4f, fans %.4f, patches %.4f, cells %.4f), "
                 "extract %.4f, merge %.4f, round %.4f\n",
                 best[0], best[4], best[5], best[6], best[7], best[8], best[9], best[1], best[2], best[3]);
+    std::printf("whole union: best %.4f, mean %.4f\n", best_total, sum_total / std::max(n, 1));
     EvaluateStats s;
     evaluate_boolean(spheres, extract::union_of(), options, &s);
     std::printf("candidate pairs %zu, intersecting %zu, remeshed triangles %zu, faces %zu, non-manifold edges %zu, "
