@@ -1,8 +1,10 @@
 #include "engine/arrangement/soup.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <numeric>
 
+#include "engine/arrangement/radix_sort.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval::arrangement {
@@ -27,9 +29,23 @@ Soup make_soup(std::span<const TriangleMesh> operands) {
   std::vector<Vec3> all;
   for (const TriangleMesh& m : operands)
     for (Vec3 p : m.vertices) all.push_back(canonical(p));
+  // Lexicographic order: a radix sort on x (its bits mapped to an unsigned order), then each
+  // run of equal x by (y, z).
+  std::vector<std::pair<uint64_t, uint32_t>> keyed(all.size());
+  for (uint32_t i = 0; i < all.size(); ++i) {
+    uint64_t bits = std::bit_cast<uint64_t>(all[i].x);
+    keyed[i] = {bits >> 63 ? ~bits : bits | (1ull << 63), i};
+  }
+  radix_sort_by_key(keyed);
   std::vector<uint32_t> order(all.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return all[a] < all[b]; });
+  for (size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+  for (size_t i = 0; i < keyed.size();) {
+    size_t j = i + 1;
+    while (j < keyed.size() && keyed[j].first == keyed[i].first) ++j;
+    if (j - i > 1)
+      std::sort(order.begin() + i, order.begin() + j, [&](uint32_t a, uint32_t b) { return all[a] < all[b]; });
+    i = j;
+  }
   std::vector<uint32_t> global(all.size());
   for (size_t i = 0; i < order.size(); ++i) {
     if (i == 0 || all[order[i]] != all[order[i - 1]]) soup.vertices.push_back(all[order[i]]);
