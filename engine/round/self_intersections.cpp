@@ -39,12 +39,13 @@ bool separated_in_projection(const TriangleMesh& mesh, const Triangle& t, const 
   Vec3 n = cross(tp[1] - tp[0], tp[2] - tp[0]);
   int axis = std::fabs(n.x) >= std::fabs(n.y) ? (std::fabs(n.x) >= std::fabs(n.z) ? 0 : 2)
                                               : (std::fabs(n.y) >= std::fabs(n.z) ? 1 : 2);
-  if (kernel::orient2d(up[0], up[1], up[2], axis) == kernel::Sign::Zero) return false;
-  auto separates = [&](const Triangle& a, const Vec3* ap, const Triangle& b, const Vec3* bp) {
+  // Each triangle's orientation in the projection is the side of its third corner from every
+  // edge (cyclic order); degenerate projections are left to the 3D test.
+  kernel::Sign t_side = kernel::orient2d(tp[0], tp[1], tp[2], axis), u_side = kernel::orient2d(up[0], up[1], up[2], axis);
+  if (t_side == kernel::Sign::Zero || u_side == kernel::Sign::Zero) return false;
+  auto separates = [&](const Triangle& a, const Vec3* ap, kernel::Sign own, const Triangle& b, const Vec3* bp) {
     for (int e = 0; e < 3; ++e) {
-      int i = e, j = (e + 1) % 3, k = (e + 2) % 3;
-      kernel::Sign own = kernel::orient2d(ap[i], ap[j], ap[k], axis);
-      if (own == kernel::Sign::Zero) return false;  // degenerate in this projection
+      int i = e, j = (e + 1) % 3;
       bool ok = true;
       for (int c = 0; c < 3 && ok; ++c) {
         if (b[c] == a[i] || b[c] == a[j]) continue;  // the edge's own end
@@ -55,7 +56,7 @@ bool separated_in_projection(const TriangleMesh& mesh, const Triangle& t, const 
     }
     return false;
   };
-  return separates(t, tp, u, up) || separates(u, up, t, tp);
+  return separates(t, tp, t_side, u, up) || separates(u, up, u_side, t, tp);
 }
 
 // Candidate pairs of mesh triangles (i < j) whose boxes meet and that a projection does not
