@@ -29,6 +29,12 @@ TriangleMesh evaluate_boolean(std::span<const TriangleMesh> operands, const extr
     triangles = extract::merge_coplanar(arr, triangles, faces);
     stats.seconds_merge = seconds_since(t0);
   }
+  // Rounding reads only the vertices: the faces, patches and cells go first (rounding's
+  // allocations then reuse their memory instead of faulting in fresh pages).
+  arr.faces = {};
+  arr.patches = {};
+  arr.cells = {};
+  faces = {};
   t0 = std::chrono::steady_clock::now();
   TriangleMesh mesh = round::round_solid(arr, triangles, &stats.rounding);
   stats.seconds_round = seconds_since(t0);

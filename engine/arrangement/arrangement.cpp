@@ -26,13 +26,15 @@ Arrangement build(std::span<const TriangleMesh> operands, const std::vector<bool
   arr.soup = std::make_unique<Soup>(make_soup(operands));
   arr.stats.input_triangles = arr.soup->triangles.size();
   arr.stats.seconds_soup = lap(t);
-  Corefinement co = corefine(*arr.soup, clean_operands);
-  arr.stats.seconds_corefine = lap(t);
-  arr.stats.candidate_pairs = co.stats.candidate_pairs;
-  arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
-  arr.stats.remeshed_triangles = co.stats.remeshed_triangles;
-  arr.vertices = std::move(co.vertices);
-  arr.faces = merge_faces(co.faces, uint32_t(arr.vertices.size()));
+  {
+    Corefinement co = corefine(*arr.soup, clean_operands);
+    arr.stats.seconds_corefine = lap(t);
+    arr.stats.candidate_pairs = co.stats.candidate_pairs;
+    arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
+    arr.stats.remeshed_triangles = co.stats.remeshed_triangles;
+    arr.vertices = std::move(co.vertices);
+    arr.faces = merge_faces(co.faces, uint32_t(arr.vertices.size()));
+  }  // the co-refined faces go now: later phases reuse their memory
   arr.stats.faces = arr.faces.size();
   arr.stats.seconds_faces = lap(t);
   EdgeFans fans = build_edge_fans(arr.faces, uint32_t(arr.vertices.size()));

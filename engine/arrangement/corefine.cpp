@@ -230,6 +230,8 @@ Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands)
         uint32_t a = soup.triangles[t].v[k], b = soup.triangles[t].v[(k + 1) % 3];
         group_edges[g].insert({std::min(a, b), std::max(a, b)});
       }
+  std::vector<PointKey> keys;  // scratch, reused across pairs (no allocation per pair)
+  RemeshInput scratch_t, scratch_u;
   for (size_t i = 0; i < pairs.size(); ++i) {
     const TriangleIntersection& r = hits[i];
     if (r.points.empty()) continue;
@@ -240,18 +242,21 @@ Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands)
       result.stats.intersecting_pairs += 1;
       continue;
     }
-    std::vector<PointKey> keys;
+    keys.clear();
     for (const IntersectionPoint& ip : r.points) keys.push_back(key_of(soup, t, u, ip, r.coplanar));
     auto first = [](const IntersectionPoint& ip) { return ip.in_first; };
     auto second = [](const IntersectionPoint& ip) { return ip.in_second; };
-    RemeshInput scratch_t{{t}, {}, {}}, scratch_u{{u}, {}, {}};
+    for (RemeshInput* s : {&scratch_t, &scratch_u}) {
+      s->points.clear();
+      s->segments.clear();
+    }
     if (!along_group_edge(soup, t, u, r, group_edges, slot)) add_to(soup, u, r, keys, first, second, scratch_t);
     if (!along_group_edge(soup, u, t, r, group_edges, slot)) add_to(soup, t, r, keys, second, first, scratch_u);
     bool any = false;
-    for (auto* s : {&scratch_t, &scratch_u}) {
+    for (auto [s, self] : {std::pair{&scratch_t, t}, std::pair{&scratch_u, u}}) {
       if (s->points.empty() && s->segments.empty()) continue;
       any = true;
-      RemeshInput& in = input_for(s->triangles.front());
+      RemeshInput& in = input_for(self);
       in.points.insert(in.points.end(), s->points.begin(), s->points.end());
       in.segments.insert(in.segments.end(), s->segments.begin(), s->segments.end());
     }
