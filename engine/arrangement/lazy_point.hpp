@@ -17,7 +17,7 @@ namespace csgeval::arrangement {
 class LazyPoint {
  public:
   LazyPoint(const PointKey& key, const Soup& soup) : key_(key), soup_(&soup), box_(interval_of(key, soup)) {
-    if (!tight(box_)) box_ = kernel::interval_point(exact());  // near-degenerate construction
+    if (key.kind != PointKind::Vertex && !tight(box_)) box_ = kernel::interval_point(exact());  // near-degenerate
   }
   // An auxiliary point that is not in the soup (e.g. a bounding triangle's corner).
   explicit LazyPoint(Vec3 free_point)
