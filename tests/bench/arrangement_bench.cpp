@@ -6,13 +6,13 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
-#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -42,41 +42,60 @@ double seconds(F f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-long peak_rss_kb() {
-  rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss;
+// A /proc/self/status field in kB ("VmRSS", "VmHWM").
+long status_kb(const char* field) {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return 0;
+  char line[256];
+  long kb = 0;
+  size_t n = std::strlen(field);
+  while (std::fgets(line, sizeof line, f))
+    if (std::strncmp(line, field, n) == 0 && line[n] == ':') kb = std::atol(line + n + 1);
+  std::fclose(f);
+  return kb;
 }
 
-// Best of this many runs on each side (the first runs pay for cold caches and page faults).
-const int kRepeats = std::getenv("BENCH_REPEATS") ? std::atoi(std::getenv("BENCH_REPEATS")) : 3;
+// Resets the peak resident size to the current one (Linux: "5" to clear_refs), so that one
+// run's peak can be measured after others.
+void reset_peak_rss() {
+  if (std::FILE* f = std::fopen("/proc/self/clear_refs", "w")) {
+    std::fputs("5", f);
+    std::fclose(f);
+  }
+}
+
+// Best of this many runs on each side, the two sides alternating so that both see the same
+// machine; one untimed run of csgeval first measures its peak memory.
+const int kRepeats = std::getenv("BENCH_REPEATS") ? std::atoi(std::getenv("BENCH_REPEATS")) : 7;
 
 void compare(const char* name, const std::vector<TriangleMesh>& operands) {
   size_t input_triangles = 0;
   for (const TriangleMesh& m : operands) input_triangles += m.triangles.size();
-  // csgeval first (for the memory figure), best of 3.
-  long rss_before = peak_rss_kb();
-  TriangleMesh ours;
-  EvaluateStats stats;
   // Like CGAL's corefinement, trust that each input sphere is free of self-intersections.
   EvaluateOptions options;
   options.clean_operands.assign(operands.size(), true);
-  double t_ours = 1e9;
-  for (int rep = 0; rep < kRepeats; ++rep)
-    { double t = seconds([&] { ours = evaluate_boolean(operands, extract::union_of(), options, &stats); }); if (std::getenv("BENCH_TRACE")) std::printf("rep %.4f\n", t); t_ours = std::min(t_ours, t); }
-  long rss_after = peak_rss_kb();
-  // CGAL: chained binary unions, best of 3 as well.
+  TriangleMesh ours;
+  EvaluateStats stats;
+  auto run_ours = [&] { ours = evaluate_boolean(operands, extract::union_of(), options, &stats); };
+  // CGAL: chained binary unions.
   Mesh cgal;
-  double t_cgal = 1e9;
-  for (int rep = 0; rep < kRepeats; ++rep)
-    t_cgal = std::min(t_cgal, seconds([&] {
-      cgal = to_cgal(operands[0]);
-      for (size_t i = 1; i < operands.size(); ++i) {
-        Mesh next = to_cgal(operands[i]), out;
-        CGAL::Polygon_mesh_processing::corefine_and_compute_union(cgal, next, out);
-        cgal = std::move(out);
-      }
-    }));
+  auto run_cgal = [&] {
+    cgal = to_cgal(operands[0]);
+    for (size_t i = 1; i < operands.size(); ++i) {
+      Mesh next = to_cgal(operands[i]), out;
+      CGAL::Polygon_mesh_processing::corefine_and_compute_union(cgal, next, out);
+      cgal = std::move(out);
+    }
+  };
+  reset_peak_rss();
+  long rss_before = status_kb("VmRSS");
+  run_ours();
+  long rss_after = status_kb("VmHWM");
+  double t_ours = 1e9, t_cgal = 1e9;
+  for (int rep = 0; rep < kRepeats; ++rep) {
+    t_ours = std::min(t_ours, seconds(run_ours));
+    t_cgal = std::min(t_cgal, seconds(run_cgal));
+  }
   double v_cgal = CGAL::to_double(CGAL::Polygon_mesh_processing::volume(cgal));
   std::printf("%s: %zu input triangles\n", name, input_triangles);
   std::printf("  csgeval %.3f s (arrangement %.3f, extract %.3f, merge %.3f, round %.3f), %zu triangles, volume %.9g\n",
@@ -87,7 +106,7 @@ void compare(const char* name, const std::vector<TriangleMesh>& operands) {
               a.seconds_soup, a.seconds_corefine, a.seconds_faces, a.seconds_fans, a.seconds_patches, a.seconds_cells);
   std::printf("  CGAL corefine_and_compute_union (Epeck, chained) %.3f s, %zu faces, volume %.9g\n", t_cgal,
               size_t(cgal.number_of_faces()), v_cgal);
-  std::printf("  ratio CGAL / csgeval = %.2fx (target >= 3x)\n", t_cgal / t_ours);
+  std::printf("  ratio CGAL / csgeval = %.2fx (target >= 3x; best of %d each, alternating)\n", t_cgal / t_ours, kRepeats);
   std::printf("  csgeval peak memory growth %.1f MB = %.0f bytes per input triangle\n", (rss_after - rss_before) / 1024.0,
               (rss_after - rss_before) * 1024.0 / double(input_triangles));
 }
