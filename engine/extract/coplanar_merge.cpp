@@ -42,6 +42,19 @@ bool same_plane(const arrangement::Soup& soup, uint32_t p, uint32_t q) {
 // (a solid touching the face at that point) must stay.
 bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& region, uint32_t parent,
                    const std::vector<uint32_t>& uses, std::vector<Tri>& out) {
+  // Only a vertex whose every triangle is in the region can go: most regions (a face cut once)
+  // have none, and end here.
+  std::vector<uint32_t> corners;  // every corner of the region, with repeats, sorted
+  for (const Tri& t : region) corners.insert(corners.end(), t.begin(), t.end());
+  std::sort(corners.begin(), corners.end());
+  bool candidate = false;
+  for (size_t i = 0; i < corners.size() && !candidate;) {
+    size_t j = i;
+    while (j < corners.size() && corners[j] == corners[i]) ++j;
+    candidate = j - i == uses[corners[i]];
+    i = j;
+  }
+  if (!candidate) return false;
   // Regions are small: sorted vectors instead of maps. Directed edges of the region; the
   // boundary ones are those whose reverse is not in it.
   std::vector<uint64_t> directed;
@@ -61,9 +74,6 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
     }
   std::sort(on_boundary.begin(), on_boundary.end());
   on_boundary.erase(std::unique(on_boundary.begin(), on_boundary.end()), on_boundary.end());
-  std::vector<uint32_t> corners;  // every corner of the region, with repeats, sorted
-  for (const Tri& t : region) corners.insert(corners.end(), t.begin(), t.end());
-  std::sort(corners.begin(), corners.end());
   bool interior = false;
   std::vector<uint32_t> kept;  // interior vertices also used outside the region: they stay
   for (size_t i = 0; i < corners.size();) {
@@ -193,6 +203,8 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
   std::vector<char> seen(triangles.size(), 0);
   std::vector<Tri> out;
   out.reserve(triangles.size());
+  std::vector<uint32_t> region, stack;  // reused from region to region
+  std::vector<Tri> tris;
   for (uint32_t seed = 0; seed < triangles.size(); ++seed) {
     if (seen[seed]) continue;
     seen[seed] = 1;
@@ -200,7 +212,8 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
       out.push_back(triangles[seed]);
       continue;
     }
-    std::vector<uint32_t> region{seed}, stack{seed};
+    region.assign(1, seed);
+    stack.assign(1, seed);
     while (!stack.empty()) {
       uint32_t t = stack.back();
       stack.pop_back();
@@ -217,7 +230,7 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
         stack.push_back(n);
       }
     }
-    std::vector<Tri> tris;
+    tris.clear();
     for (uint32_t t : region) tris.push_back(triangles[t]);
     bool merged = tris.size() > 1 && retriangulate(arr, tris, parent(seed), uses, out);
     if (!merged) out.insert(out.end(), tris.begin(), tris.end());
