@@ -6,91 +6,160 @@
 #include <algorithm>
 #include <climits>
 #include <cstdint>
-#include <utility>
-
-// GCC 12 misreads boost's inline-buffer copies as overreads (-Wstringop-overread).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-overread"
-#include <boost/container/small_vector.hpp>
-#pragma GCC diagnostic pop
+#include <span>
+#include <vector>
 
 namespace csgeval::arrangement {
 
 class WindingVector {
  public:
-  using Entry = std::pair<uint32_t, int32_t>;  // (operand, value)
-  // Inline room for two operands: most faces and cells carry one or two, and an arrangement
-  // copies one vector per face, so they must not each cost a heap allocation.
-  using Entries = boost::container::small_vector<Entry, 2>;
+  struct Entry {  // (operand, value); trivial, so that it can live in the union below
+    uint32_t first;
+    int32_t second;
+    friend bool operator==(const Entry&, const Entry&) = default;
+    friend bool operator<(const Entry& a, const Entry& b) {
+      return a.first != b.first ? a.first < b.first : a.second < b.second;
+    }
+  };
 
   WindingVector() = default;
+  WindingVector(const WindingVector& o) { assign(o.data(), o.size_); }
+  WindingVector(WindingVector&& o) noexcept { take(o); }
+  WindingVector& operator=(const WindingVector& o) {
+    if (this != &o) assign(o.data(), o.size_);
+    return *this;
+  }
+  WindingVector& operator=(WindingVector&& o) noexcept {
+    if (this != &o) {
+      release();
+      take(o);
+    }
+    return *this;
+  }
+  ~WindingVector() { release(); }
+
   static WindingVector unit(uint32_t operand, int32_t value) {
     WindingVector w;
-    if (value != 0) w.entries_.push_back({operand, value});
+    if (value != 0) w.inline_[w.size_++] = {operand, value};
     return w;
   }
 
   int32_t operator[](uint32_t operand) const {
-    for (const Entry& e : entries_)
+    for (const Entry& e : entries())
       if (e.first == operand) return e.second;
     return 0;
   }
-  bool is_zero() const { return entries_.empty(); }
-  const Entries& entries() const { return entries_; }
+  bool is_zero() const { return size_ == 0; }
+  std::span<const Entry> entries() const { return {data(), size_}; }
 
   // *this + scale * other
   void add(const WindingVector& other, int32_t scale = 1) {
-    if (other.entries_.empty()) return;
-    if (other.entries_.size() == 1) {  // the common case: one operand, in place
-      add_entry(other.entries_[0].first, scale * other.entries_[0].second);
+    if (other.size_ == 0) return;
+    if (other.size_ == 1) {  // the common case: one operand, in place
+      add_entry(other.data()[0].first, scale * other.data()[0].second);
       return;
     }
-    Entries out;
-    out.reserve(entries_.size() + other.entries_.size());
-    size_t i = 0, j = 0;
-    while (i < entries_.size() || j < other.entries_.size()) {
-      if (j == other.entries_.size() || (i < entries_.size() && entries_[i].first < other.entries_[j].first)) {
-        out.push_back(entries_[i++]);
-      } else if (i == entries_.size() || other.entries_[j].first < entries_[i].first) {
-        out.push_back({other.entries_[j].first, scale * other.entries_[j].second});
+    std::vector<Entry> out;
+    out.reserve(size_ + other.size_);
+    const Entry *a = data(), *b = other.data();
+    uint32_t i = 0, j = 0;
+    while (i < size_ || j < other.size_) {
+      if (j == other.size_ || (i < size_ && a[i].first < b[j].first)) {
+        out.push_back(a[i++]);
+      } else if (i == size_ || b[j].first < a[i].first) {
+        if (scale != 0) out.push_back({b[j].first, scale * b[j].second});
         ++j;
       } else {
-        int32_t v = entries_[i].second + scale * other.entries_[j].second;
-        if (v != 0) out.push_back({entries_[i].first, v});
+        int32_t v = a[i].second + scale * b[j].second;
+        if (v != 0) out.push_back({a[i].first, v});
         ++i;
         ++j;
       }
     }
-    entries_ = std::move(out);
+    assign(out.data(), uint32_t(out.size()));
   }
   void add_entry(uint32_t operand, int32_t value) {
-    auto it = std::lower_bound(entries_.begin(), entries_.end(), Entry{operand, INT32_MIN});
-    if (it != entries_.end() && it->first == operand) {
+    Entry* d = data();
+    Entry* it = std::lower_bound(d, d + size_, Entry{operand, INT32_MIN});
+    if (it != d + size_ && it->first == operand) {
       it->second += value;
-      if (it->second == 0) entries_.erase(it);
+      if (it->second == 0) {
+        std::copy(it + 1, d + size_, it);
+        --size_;
+      }
     } else if (value != 0) {
-      entries_.insert(it, {operand, value});
+      size_t at = size_t(it - d);
+      reserve(size_ + 1);
+      d = data();
+      std::copy_backward(d + at, d + size_, d + size_ + 1);
+      d[at] = {operand, value};
+      ++size_;
     }
   }
   // Whether a * this + b * other == 0 for the signs a, b: same_sign means a == b. (No copy.)
   bool cancels(const WindingVector& other, bool same_sign) const {
-    if (entries_.size() != other.entries_.size()) return false;
-    for (size_t i = 0; i < entries_.size(); ++i)
-      if (entries_[i].first != other.entries_[i].first ||
-          entries_[i].second != (same_sign ? -other.entries_[i].second : other.entries_[i].second))
-        return false;
+    if (size_ != other.size_) return false;
+    const Entry *a = data(), *b = other.data();
+    for (uint32_t i = 0; i < size_; ++i)
+      if (a[i].first != b[i].first || a[i].second != (same_sign ? -b[i].second : b[i].second)) return false;
     return true;
   }
   WindingVector negated() const {
     WindingVector w = *this;
-    for (Entry& e : w.entries_) e.second = -e.second;
+    Entry* d = w.data();
+    for (uint32_t i = 0; i < w.size_; ++i) d[i].second = -d[i].second;
     return w;
   }
 
-  friend bool operator==(const WindingVector&, const WindingVector&) = default;
+  friend bool operator==(const WindingVector& a, const WindingVector& b) {
+    return a.size_ == b.size_ && std::equal(a.data(), a.data() + a.size_, b.data());
+  }
 
  private:
-  Entries entries_;
+  // Two entries inline (most faces and cells carry one or two operands, and an arrangement
+  // holds one vector per face: 24 bytes each, no heap); more on the heap.
+  static constexpr uint32_t kInline = 2;
+
+  const Entry* data() const { return capacity_ > kInline ? heap_ : inline_; }
+  Entry* data() { return capacity_ > kInline ? heap_ : inline_; }
+  void release() {
+    if (capacity_ > kInline) delete[] heap_;
+    capacity_ = kInline;
+    size_ = 0;
+  }
+  void take(WindingVector& o) {
+    size_ = o.size_;
+    capacity_ = o.capacity_;
+    if (capacity_ > kInline)
+      heap_ = o.heap_;
+    else
+      std::copy(o.inline_, o.inline_ + size_, inline_);
+    o.capacity_ = kInline;
+    o.size_ = 0;
+  }
+  void reserve(uint32_t n) {
+    if (n <= capacity_) return;
+    uint32_t cap = std::max(n, 2 * capacity_);
+    Entry* fresh = new Entry[cap];
+    std::copy(data(), data() + size_, fresh);
+    if (capacity_ > kInline) delete[] heap_;
+    heap_ = fresh;
+    capacity_ = cap;
+  }
+  void assign(const Entry* from, uint32_t n) {
+    if (n > capacity_) {
+      size_ = 0;  // nothing to keep
+      reserve(n);
+    }
+    std::copy(from, from + n, data());
+    size_ = n;
+  }
+
+  uint32_t size_ = 0, capacity_ = kInline;
+  union {
+    Entry inline_[kInline];
+    Entry* heap_;
+  };
 };
 
 }  // namespace csgeval::arrangement
