@@ -102,6 +102,21 @@ class Scaled {
     shift_ = -low;
   }
   V3<mpz_class> operator()(Vec3 p) const { return {to_int(p.x), to_int(p.y), to_int(p.z)}; }
+  // The scaled integer of v, in place.
+  void set(mpz_ptr out, double v) const {
+    if (v == 0) {
+      mpz_set_ui(out, 0);
+      return;
+    }
+    int k;
+    double f = std::frexp(v, &k);
+    mpz_set_d(out, std::ldexp(f, 53));  // exact integer
+    int64_t e = int64_t(k) - 53 + shift_;
+    if (e >= 0)
+      mpz_mul_2exp(out, out, mp_bitcnt_t(e));
+    else
+      mpz_tdiv_q_2exp(out, out, mp_bitcnt_t(-e));  // only trailing zeros go
+  }
   ExactPoint3 point(std::array<mpz_class, 4> h) const {
     mpz_mul_2exp(h[3].get_mpz_t(), h[3].get_mpz_t(), mp_bitcnt_t(shift_));
     return from_integers(std::move(h));
@@ -136,10 +151,56 @@ class Scaled {
 IntervalPoint3 segment_plane_interval(Vec3 p, Vec3 q, Vec3 a, Vec3 b, Vec3 c) {
   return to_cartesian(segment_plane<Interval>(p, q, a, b, c, make_interval));
 }
+// The same formula as segment_plane<mpz_class>, in place on per-thread scratch integers: every
+// exact constructed point of an arrangement comes through here, and the generic version's
+// temporaries cost an allocation each.
 ExactPoint3 segment_plane_exact(Vec3 p, Vec3 q, Vec3 a, Vec3 b, Vec3 c) {
   Vec3 all[5] = {p, q, a, b, c};
   Scaled z(all);
-  return z.point(segment_plane<mpz_class>(p, q, a, b, c, z));
+  thread_local struct Ints {
+    mpz_t P[3], D[3], A[3], U[3], V[3], N[3], num, den;
+    Ints() {
+      for (mpz_t* g : {P, D, A, U, V, N})
+        for (int k = 0; k < 3; ++k) mpz_init2(g[k], 256);
+      mpz_init2(num, 512);
+      mpz_init2(den, 512);
+    }
+    ~Ints() {
+      for (mpz_t* g : {P, D, A, U, V, N})
+        for (int k = 0; k < 3; ++k) mpz_clear(g[k]);
+      mpz_clear(num);
+      mpz_clear(den);
+    }
+  } s;
+  for (int k = 0; k < 3; ++k) {
+    z.set(s.P[k], p[k]);
+    z.set(s.D[k], q[k]);
+    mpz_sub(s.D[k], s.D[k], s.P[k]);  // d = q - p
+    z.set(s.A[k], a[k]);
+    z.set(s.U[k], b[k]);
+    mpz_sub(s.U[k], s.U[k], s.A[k]);  // u = b - a
+    z.set(s.V[k], c[k]);
+    mpz_sub(s.V[k], s.V[k], s.A[k]);  // v = c - a
+    mpz_sub(s.A[k], s.A[k], s.P[k]);  // a - p
+  }
+  for (int k = 0; k < 3; ++k) {  // n = u x v
+    int i = (k + 1) % 3, j = (k + 2) % 3;
+    mpz_mul(s.N[k], s.U[i], s.V[j]);
+    mpz_submul(s.N[k], s.U[j], s.V[i]);
+  }
+  mpz_mul(s.num, s.N[0], s.A[0]);  // num = n . (a - p), den = n . d
+  mpz_mul(s.den, s.N[0], s.D[0]);
+  for (int k = 1; k < 3; ++k) {
+    mpz_addmul(s.num, s.N[k], s.A[k]);
+    mpz_addmul(s.den, s.N[k], s.D[k]);
+  }
+  std::array<mpz_class, 4> h;  // X = p den + d num, W = den
+  for (int k = 0; k < 3; ++k) {
+    mpz_mul(h[k].get_mpz_t(), s.P[k], s.den);
+    mpz_addmul(h[k].get_mpz_t(), s.D[k], s.num);
+  }
+  mpz_set(h[3].get_mpz_t(), s.den);
+  return z.point(std::move(h));
 }
 
 IntervalPoint3 three_planes_interval(const Vec3 (&p1)[3], const Vec3 (&p2)[3], const Vec3 (&p3)[3]) {
