@@ -150,21 +150,21 @@ TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std:
                      std::vector<char>& moved, RoundStats& stats) {
   TriangleMesh m;
   moved.clear();
-  std::vector<uint32_t> index(arr.vertices.size(), ~0u);
-  m.triangles.reserve(triangles.size());
-  for (const auto& t : triangles) {
-    Triangle out;
-    for (int k = 0; k < 3; ++k) {
-      if (index[t[k]] == ~0u) {
-        index[t[k]] = uint32_t(m.vertices.size());
-        const arrangement::LazyPoint& p = arr.vertices[t[k]];
-        m.vertices.push_back(arrangement::nearest_doubles(p));
-        moved.push_back(!p.is_input());
-      }
-      out[k] = index[t[k]];
-    }
-    m.triangles.push_back(out);
+  // The vertices used, numbered in the arrangement's order: one pass through its vertex
+  // table in memory order instead of a jump per first use.
+  constexpr uint32_t kUnused = ~0u, kUsed = ~1u;
+  std::vector<uint32_t> index(arr.vertices.size(), kUnused);
+  for (const auto& t : triangles)
+    for (uint32_t v : t) index[v] = kUsed;
+  for (uint32_t v = 0; v < index.size(); ++v) {
+    if (index[v] != kUsed) continue;
+    index[v] = uint32_t(m.vertices.size());
+    const arrangement::LazyPoint& p = arr.vertices[v];
+    m.vertices.push_back(arrangement::nearest_doubles(p));
+    moved.push_back(!p.is_input());
   }
+  m.triangles.reserve(triangles.size());
+  for (const auto& t : triangles) m.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
   clean(m, moved, stats);
   return m;
 }
