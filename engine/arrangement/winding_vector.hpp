@@ -104,12 +104,6 @@ class WindingVector {
       if (a[i].first != b[i].first || a[i].second != (same_sign ? -b[i].second : b[i].second)) return false;
     return true;
   }
-  WindingVector negated() const {
-    WindingVector w = *this;
-    Entry* d = w.data();
-    for (uint32_t i = 0; i < w.size_; ++i) d[i].second = -d[i].second;
-    return w;
-  }
 
   friend bool operator==(const WindingVector& a, const WindingVector& b) {
     return a.size_ == b.size_ && std::equal(a.data(), a.data() + a.size_, b.data());

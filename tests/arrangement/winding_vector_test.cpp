@@ -75,8 +75,9 @@ TEST(WindingVector, MatchesAMapUnderRandomOperations) {
           std::swap(ra, rb);
           break;
         }
-        case 5: {  // negation and cancellation tests
-          WindingVector n = a.negated();
+        case 5: {  // negation (a sum scaled by -1) and cancellation tests
+          WindingVector n;
+          n.add(a, -1);
           Reference rn;
           for (auto [k, v] : ra) rn[k] = -v;
           expect_equal(n, rn);
