@@ -53,6 +53,13 @@ inline Sign orient2d(Vec3 a, Vec3 b, Vec3 c, int axis) {
   return orient2d(Vec2{a[u], a[v]}, Vec2{b[u], b[v]}, Vec2{c[u], c[v]});
 }
 
+// Exactly collinear (or repeated): zero orientation in all three coordinate projections.
+inline bool collinear(Vec3 a, Vec3 b, Vec3 c) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (orient2d(a, b, c, axis) != Sign::Zero) return false;
+  return true;
+}
+
 inline Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   double adx = a.x - d.x, ady = a.y - d.y, adz = a.z - d.z;
   double bdx = b.x - d.x, bdy = b.y - d.y, bdz = b.z - d.z;

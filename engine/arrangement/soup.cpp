@@ -14,12 +14,6 @@ namespace {
 // -0.0 and 0.0 are the same point.
 Vec3 canonical(Vec3 p) { return {p.x + 0.0, p.y + 0.0, p.z + 0.0}; }
 
-bool collinear(Vec3 a, Vec3 b, Vec3 c) {
-  using kernel::Sign;
-  return kernel::orient2d(a, b, c, 0) == Sign::Zero && kernel::orient2d(a, b, c, 1) == Sign::Zero &&
-         kernel::orient2d(a, b, c, 2) == Sign::Zero;
-}
-
 }  // namespace
 
 Soup make_soup(std::span<const TriangleMesh> operands) {
@@ -58,7 +52,7 @@ Soup make_soup(std::span<const TriangleMesh> operands) {
       const Triangle& t = m.triangles[ti];
       std::array<uint32_t, 3> v{global[base + t[0]], global[base + t[1]], global[base + t[2]]};
       if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;
-      if (collinear(soup.vertices[v[0]], soup.vertices[v[1]], soup.vertices[v[2]])) continue;
+      if (kernel::collinear(soup.vertices[v[0]], soup.vertices[v[1]], soup.vertices[v[2]])) continue;
       soup.triangles.push_back({v, op, ti});
     }
     base += m.vertices.size();

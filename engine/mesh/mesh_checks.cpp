@@ -51,9 +51,7 @@ size_t count_degenerate_triangles(const TriangleMesh& mesh) {
       continue;
     }
     Vec3 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
-    bool flat = true;
-    for (int axis = 0; axis < 3 && flat; ++axis) flat = kernel::orient2d(a, b, c, axis) == kernel::Sign::Zero;
-    n += flat;
+    n += kernel::collinear(a, b, c);
   }
   return n;
 }

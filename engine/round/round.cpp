@@ -16,12 +16,6 @@ using kernel::Sign;
 
 namespace {
 
-bool collinear(Vec3 a, Vec3 b, Vec3 c) {
-  for (int axis = 0; axis < 3; ++axis)
-    if (kernel::orient2d(a, b, c, axis) != Sign::Zero) return false;
-  return true;
-}
-
 // For collinear distinct a, b, c: is c strictly between a and b?
 bool between(Vec3 a, Vec3 b, Vec3 c) {
   for (int k = 0; k < 3; ++k)
@@ -97,7 +91,7 @@ void flip_flat_triangles(TriangleMesh& m, std::vector<char>& moved, RoundStats& 
   // Only triangles with a moved vertex can have become flat.
   auto flat = [&](const Triangle& t) {
     if (!moved[t[0]] && !moved[t[1]] && !moved[t[2]]) return false;
-    return collinear(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
+    return kernel::collinear(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
   };
   if (std::none_of(m.triangles.begin(), m.triangles.end(), flat)) return;
   for (int round = 0; round < 64; ++round) {
@@ -111,7 +105,7 @@ void flip_flat_triangles(TriangleMesh& m, std::vector<char>& moved, RoundStats& 
       if (dead[t]) continue;
       Triangle tri = m.triangles[t];
       Vec3 p[3] = {m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]};
-      if (!collinear(p[0], p[1], p[2])) continue;
+      if (!kernel::collinear(p[0], p[1], p[2])) continue;
       // Rotate so that the middle vertex is last: tri = (a, b, c), c between a and b.
       int mid = between(p[1], p[2], p[0]) ? 0 : between(p[2], p[0], p[1]) ? 1 : 2;
       uint32_t a = tri[(mid + 1) % 3], b = tri[(mid + 2) % 3], c = tri[mid];
