@@ -132,15 +132,7 @@ class Scaled {
   }
   mpz_class to_int(double v) const {
     mpz_class r;
-    if (v == 0) return r;
-    int k;
-    double f = std::frexp(v, &k);
-    r = std::ldexp(f, 53);  // exact integer
-    int64_t e = int64_t(k) - 53 + shift_;
-    if (e >= 0)
-      mpz_mul_2exp(r.get_mpz_t(), r.get_mpz_t(), mp_bitcnt_t(e));
-    else
-      mpz_tdiv_q_2exp(r.get_mpz_t(), r.get_mpz_t(), mp_bitcnt_t(-e));  // only trailing zeros go
+    set(r.get_mpz_t(), v);
     return r;
   }
   int64_t shift_ = 0;
