@@ -128,8 +128,9 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
       b.hi[k] = std::max(b.hi[k], boxes[t].hi[k]);
     }
   }
-  std::vector<std::vector<uint32_t>> neighbours(soup.operand_count);  // operands whose bounds meet
-  for (auto [i, j] : intersecting_pairs(operand_bounds)) {
+  const PairList operand_pairs = intersecting_pairs(operand_bounds);  // operands whose bounds meet
+  std::vector<std::vector<uint32_t>> neighbours(soup.operand_count);
+  for (auto [i, j] : operand_pairs) {
     neighbours[i].push_back(j);
     neighbours[j].push_back(i);
   }
@@ -144,22 +145,20 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
   for (uint32_t t = 0; t < soup.triangles.size(); ++t)
     if (needed(t)) members[soup.triangles[t].operand].push_back(t);
   std::vector<BoxTree> trees;
-  std::vector<uint32_t> operand_of_tree;
-  std::vector<Box3> bounds;
+  std::vector<uint32_t> tree_of(soup.operand_count, ~0u);
+  std::vector<std::pair<uint32_t, uint32_t>> tasks;  // (i, i): self; (i, j): i against j
   for (uint32_t op = 0; op < members.size(); ++op) {
     if (members[op].empty()) continue;
     std::vector<Box3> b;
     b.reserve(members[op].size());
     for (uint32_t t : members[op]) b.push_back(boxes[t]);
+    tree_of[op] = uint32_t(trees.size());
+    if (!clean(op)) tasks.push_back({tree_of[op], tree_of[op]});
     trees.emplace_back(b, members[op]);
-    operand_of_tree.push_back(op);
-    bounds.push_back(trees.back().bounds());
   }
-  PairList tree_pairs = intersecting_pairs(bounds);
-  std::vector<std::pair<uint32_t, uint32_t>> tasks;  // (i, i): self; (i, j): i against j
-  for (uint32_t i = 0; i < trees.size(); ++i)
-    if (!clean(operand_of_tree[i])) tasks.push_back({i, i});
-  tasks.insert(tasks.end(), tree_pairs.begin(), tree_pairs.end());
+  // Trees of operands whose bounds meet (a traversal stops at once when the trees' do not).
+  for (auto [i, j] : operand_pairs)
+    if (tree_of[i] != ~0u && tree_of[j] != ~0u) tasks.push_back({tree_of[i], tree_of[j]});
   tbb::enumerable_thread_specific<PairList> lists;
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t k) {
     auto [i, j] = tasks[k];
