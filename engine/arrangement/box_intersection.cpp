@@ -138,28 +138,6 @@ void BoxTree::pairs_with(const BoxTree& other, PairList& out, bool ordered) cons
   if (!empty() && !other.empty()) traverse_other(other, 1, 0, order_.size(), 1, 0, other.order_.size(), out, ordered);
 }
 
-void BoxTree::query(const Box3& box, std::vector<uint32_t>& out) const {
-  if (empty()) return;
-  struct Range {
-    size_t n, b, e;
-  };
-  Range stack[64];
-  int top = 0;
-  stack[top++] = {1, 0, order_.size()};
-  while (top > 0) {
-    Range r = stack[--top];
-    if (!boxes_intersect(nodes_[r.n], box)) continue;
-    if (is_leaf(r.b, r.e)) {
-      for (size_t i = r.b; i < r.e; ++i)
-        if (boxes_intersect(boxes_[i], box)) out.push_back(order_[i]);
-      continue;
-    }
-    size_t m = r.b + (r.e - r.b) / 2;
-    stack[top++] = {2 * r.n + 1, m, r.e};
-    stack[top++] = {2 * r.n, r.b, m};
-  }
-}
-
 PairList intersecting_pairs(std::span<const Box3> boxes) {
   if (boxes.size() < 2) return {};
   std::vector<uint32_t> ids(boxes.size());

@@ -32,8 +32,6 @@ class BoxTree {
   // Every intersecting pair (box of this tree, box of `other`), as (smaller id, larger id),
   // or with `ordered` as (id in this tree, id in `other`).
   void pairs_with(const BoxTree& other, PairList& out, bool ordered = false) const;
-  // Appends the ids of this tree's boxes that intersect `box`.
-  void query(const Box3& box, std::vector<uint32_t>& out) const;
 
  private:
   static constexpr size_t kLeaf = 8;  // slots per leaf: fewer nodes, brute force inside

@@ -61,7 +61,7 @@ bool separated_in_projection(const TriangleMesh& mesh, const Triangle& t, const 
 
 // Candidate pairs of mesh triangles (i < j) whose boxes meet and that a projection does not
 // separate: all of them, or those where a triangle has a moved vertex (a tree of the few
-// moved ones traversed against a tree of all).
+// moved ones traversed against a tree of the triangles within their bounds).
 PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* moved) {
   std::vector<Box3> boxes(mesh.triangles.size());
   for (uint32_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(mesh, mesh.triangles[t]);

@@ -1,6 +1,6 @@
 // The broad phase against brute force: every pair of closed boxes that meet (touching faces,
 // equal boxes and flat boxes included), none that do not, each once, for every tree size
-// around the leaf size and for self pairs, pairs between trees, and single queries.
+// around the leaf size and for self pairs and pairs between trees (both reporting orders).
 #include "engine/arrangement/box_intersection.hpp"
 
 #include <gtest/gtest.h>
@@ -49,7 +49,7 @@ TEST(BoxTree, SelfPairsAreExactlyTheMeetingPairs) {
   }
 }
 
-TEST(BoxTree, PairsBetweenTreesAndQueries) {
+TEST(BoxTree, PairsBetweenTrees) {
   std::mt19937 rng(6);
   for (auto [n, m] : std::vector<std::pair<size_t, size_t>>{{1, 1}, {3, 40}, {9, 8}, {300, 50}, {700, 900}}) {
     std::vector<Box3> a = random_boxes(n, rng), b = random_boxes(m, rng);
@@ -62,14 +62,11 @@ TEST(BoxTree, PairsBetweenTreesAndQueries) {
     PairList got;
     ta.pairs_with(tb, got);
     EXPECT_EQ(sorted(got), expected) << n << " x " << m;
-    for (uint32_t j = 0; j < m; ++j) {
-      std::vector<uint32_t> hits, want;
-      ta.query(b[j], hits);
-      for (uint32_t i = 0; i < n; ++i)
-        if (boxes_intersect(a[i], b[j])) want.push_back(ia[i]);
-      std::sort(hits.begin(), hits.end());
-      ASSERT_EQ(hits, want);
-    }
+    // Ordered: (id in the traversing tree, id in the other), here the larger id first.
+    PairList ordered, want;
+    tb.pairs_with(ta, ordered, /*ordered=*/true);
+    for (auto [i, j] : expected) want.push_back({j, i});
+    EXPECT_EQ(sorted(ordered), sorted(want)) << m << " x " << n << " ordered";
   }
 }
 
