@@ -1,9 +1,17 @@
 // meshdiff: DESIGN.md's comparison of a result with a reference, as one JSON object on stdout.
 //   meshdiff RESULT REFERENCE   figures of both, differences, "match"; exit 0 match, 1 differs
 //   meshdiff FILE               figures of one mesh; exit 0 when it is a valid solid, 1 if not
+//   meshdiff --face-distances OUT RESULT REFERENCE
+//                               also writes OUT: for RESULT, then REFERENCE, a little-endian
+//                               uint64 triangle count, then per triangle 10 float64 (its three
+//                               vertices' x y z, its distance to the other surface); the
+//                               regression report colours faces by it
 // Exit 2 on bad usage or an unreadable file.
+#include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,12 +47,42 @@ JsonObject figures_json(const csgeval::tools::MeshFigures& f) {
   return o;
 }
 
-constexpr const char* kUsage = "usage: meshdiff RESULT [REFERENCE]  (STL, OFF, OBJ, AMF, 3MF)\n";
+constexpr const char* kUsage =
+    "usage: meshdiff [--face-distances OUT] RESULT [REFERENCE]  (STL, OFF, OBJ, AMF, 3MF)\n";
+
+// One mesh's triangles with their distances, in the layout the usage line above describes
+// (x86-64 and ARM64 are little-endian; the reader is thingicsg's report).
+void write_face_distances(std::ofstream& out, const csgeval::TriangleMesh& m, const std::vector<double>& d) {
+  const uint64_t count = m.triangles.size();
+  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  for (size_t i = 0; i < m.triangles.size(); ++i) {
+    double record[10];
+    for (int k = 0; k < 3; ++k) {
+      const csgeval::Vec3& v = m.vertices[m.triangles[i][k]];
+      record[3 * k] = v.x, record[3 * k + 1] = v.y, record[3 * k + 2] = v.z;
+    }
+    record[9] = d[i];
+    out.write(reinterpret_cast<const char*>(record), sizeof record);
+  }
+}
+
+void write_face_distances(const std::string& path, const csgeval::TriangleMesh& a, const csgeval::TriangleMesh& b) {
+  std::ofstream out(path, std::ios::binary);
+  write_face_distances(out, a, csgeval::tools::face_distances(a, b));
+  write_face_distances(out, b, csgeval::tools::face_distances(b, a));
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> files(argv + 1, argv + argc);
+  std::string distances;
+  if (files.size() >= 2 && files[0] == "--face-distances") {
+    distances = files[1];
+    files.erase(files.begin(), files.begin() + 2);
+    if (files.size() != 2) files.clear();  // it needs both meshes
+  }
   if (files.size() == 1 && (files[0] == "--help" || files[0] == "-h")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -62,6 +100,7 @@ int main(int argc, char** argv) {
     }
     const csgeval::TriangleMesh b = csgeval::io::read_mesh(files[1]);
     const csgeval::tools::Comparison c = csgeval::tools::compare_meshes(a, b);
+    if (!distances.empty()) write_face_distances(distances, a, b);
     std::string differences = "[";
     for (const std::string& d : c.differences) differences += (differences.size() > 1 ? ", " : "") + JsonObject::quoted(d);
     differences += "]";

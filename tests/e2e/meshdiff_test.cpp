@@ -2,6 +2,8 @@
 // are known.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/e2e/meshes.hpp"
 #include "tools/meshdiff/metrics.hpp"
 
@@ -67,6 +69,26 @@ TEST(Meshdiff, ComparisonMeasuresTheDistance) {
   const Comparison bigger = compare_meshes(box({0, 0, 0}, {1, 1, 1.01}), a);
   EXPECT_NEAR(bigger.volume_rel, 0.01, 1e-12);
   EXPECT_NEAR(bigger.hausdorff, 0.01, 1e-12);
+}
+
+TEST(Meshdiff, FaceDistancesLocateWhereTheSurfacesPart) {
+  // A taller box against the unit box: the unit box's top lies inside, 0.5 below the taller
+  // top (the midpoint of its diagonal is 0.5 from every face); its bottom and sides lie on the
+  // taller box's surface.
+  const TriangleMesh tall = box({0, 0, 0}, {1, 1, 1.5}), unit = box({0, 0, 0}, {1, 1, 1});
+  const std::vector<double> d = face_distances(unit, tall);
+  ASSERT_EQ(d.size(), unit.triangles.size());
+  size_t on_surface = 0;
+  for (size_t i = 0; i < d.size(); ++i) {
+    const bool top = unit.vertices[unit.triangles[i][0]].z == 1 && unit.vertices[unit.triangles[i][1]].z == 1 &&
+                     unit.vertices[unit.triangles[i][2]].z == 1;
+    EXPECT_NEAR(d[i], top ? 0.5 : 0.0, 1e-12) << "triangle " << i;
+    on_surface += !top;
+  }
+  EXPECT_EQ(on_surface, 10u);
+  // The other way: every taller triangle reaching z = 1.5 is 0.5 from the unit box somewhere.
+  for (double x : face_distances(tall, unit)) EXPECT_TRUE(std::fabs(x) < 1e-12 || std::fabs(x - 0.5) < 1e-12) << x;
+  EXPECT_EQ(face_distances(unit, TriangleMesh{}), std::vector<double>(12, INFINITY));
 }
 
 }  // namespace

@@ -83,26 +83,38 @@ std::vector<K::Point_3> samples_of(const TriangleMesh& a) {
   return s;
 }
 
+// The distance from a point to a surface (AABB trees over its triangles and segments).
+class Nearest {
+ public:
+  explicit Nearest(const Surface& b) {
+    if (!b.triangles.empty()) {
+      triangles_.emplace(b.triangles.begin(), b.triangles.end());
+      triangles_->accelerate_distance_queries();
+    }
+    if (!b.segments.empty()) {
+      segments_.emplace(b.segments.begin(), b.segments.end());
+      segments_->accelerate_distance_queries();
+    }
+  }
+  bool empty() const { return !triangles_ && !segments_; }
+  double squared_distance(const K::Point_3& p) const {
+    double d = triangles_ ? triangles_->squared_distance(p) : INFINITY;
+    if (segments_) d = std::min(d, segments_->squared_distance(p));
+    return d;
+  }
+
+ private:
+  std::optional<Tree> triangles_;
+  std::optional<SegmentTree> segments_;
+};
+
 double one_sided(const TriangleMesh& a, const Surface& b, size_t& count) {
-  if (b.triangles.empty() && b.segments.empty()) return a.empty() ? 0 : INFINITY;
-  std::optional<Tree> tree;
-  std::optional<SegmentTree> segments;
-  if (!b.triangles.empty()) {
-    tree.emplace(b.triangles.begin(), b.triangles.end());
-    tree->accelerate_distance_queries();
-  }
-  if (!b.segments.empty()) {
-    segments.emplace(b.segments.begin(), b.segments.end());
-    segments->accelerate_distance_queries();
-  }
+  const Nearest nearest(b);
+  if (nearest.empty()) return a.empty() ? 0 : INFINITY;
   double worst = 0;
   const std::vector<K::Point_3> s = samples_of(a);
   count += s.size();
-  for (const K::Point_3& p : s) {
-    double d = tree ? tree->squared_distance(p) : INFINITY;
-    if (segments) d = std::min(d, segments->squared_distance(p));
-    worst = std::max(worst, d);
-  }
+  for (const K::Point_3& p : s) worst = std::max(worst, nearest.squared_distance(p));
   return std::sqrt(worst);
 }
 
@@ -114,6 +126,28 @@ double hausdorff_distance(const TriangleMesh& a, const TriangleMesh& b, size_t* 
   const double ba = one_sided(b, surface_of(a), count);
   if (samples) *samples = count;
   return std::max(ab, ba);
+}
+
+}  // namespace csgeval::tools
+
+namespace csgeval::tools {
+
+std::vector<double> face_distances(const TriangleMesh& a, const TriangleMesh& b) {
+  const Nearest nearest(surface_of(b));
+  std::vector<double> out;
+  out.reserve(a.triangles.size());
+  for (const Triangle& t : a.triangles) {
+    if (nearest.empty()) {
+      out.push_back(INFINITY);
+      continue;
+    }
+    const Vec3 &p = a.vertices[t[0]], &q = a.vertices[t[1]], &r = a.vertices[t[2]];
+    double worst = 0;
+    for (const Vec3& x : {p, q, r, 0.5 * (p + q), 0.5 * (q + r), 0.5 * (r + p), (1.0 / 3) * (p + q + r)})
+      worst = std::max(worst, nearest.squared_distance(point(x)));
+    out.push_back(std::sqrt(worst));
+  }
+  return out;
 }
 
 }  // namespace csgeval::tools

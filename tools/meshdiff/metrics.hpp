@@ -55,4 +55,8 @@ Comparison compare_meshes(const TriangleMesh& result, const TriangleMesh& refere
 // of the exact distance; `samples` receives the count.
 double hausdorff_distance(const TriangleMesh& a, const TriangleMesh& b, size_t* samples = nullptr);
 
+// For each triangle of `a`, the largest distance of its vertices, edge midpoints and centroid to
+// the surface of `b` (infinity when `b` is empty): where the two surfaces part.
+std::vector<double> face_distances(const TriangleMesh& a, const TriangleMesh& b);
+
 }  // namespace csgeval::tools
