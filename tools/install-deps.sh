@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs csgeval's build and test dependencies from Debian 12's packages.
+# Installs csgeval's build and test dependencies from Debian 12's packages, then the Python
+# packages of thingicsg/requirements.txt (the regression runner's Dask support) with pip.
 # Idempotent: packages already present are skipped, and nothing is run when all are present.
+# xvfb: OpenSCAD draws report.html's pictures through GLX only; chromium: the page's test.
 set -euo pipefail
 
 packages=(
@@ -9,18 +11,43 @@ packages=(
   libpolyclipping-dev libfreetype-dev libharfbuzz-dev libfontconfig-dev lib3mf-dev libzip-dev
   fonts-liberation2 fonts-liberation fonts-dejavu-core
   clang libclang-rt-14-dev
-  openscad python3
+  openscad python3 python3-pip
+  xvfb chromium
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
-
-echo "install-deps: installing ${missing[*]}" >&2
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# Python packages, for the python3 on PATH (the one CMake finds for the tests), unless each
+# pinned version is there already. Debian's own python3 is "externally managed" (PEP 668): as
+# root the packages go to /usr/local, as a user to ~/.local, both beside Debian's, which is what
+# --break-system-packages allows.
+requirements="$(dirname "$0")/../thingicsg/requirements.txt"
+if ! python3 - "$requirements" <<'EOF'
+import importlib.metadata as metadata, sys
+def installed(name, version):
+    try:
+        return metadata.version(name) == version
+    except metadata.PackageNotFoundError:
+        return False
+pins = [line.split("#")[0].strip().split("==") for line in open(sys.argv[1])]
+sys.exit(0 if all(installed(*p) for p in pins if p != [""]) else 1)
+EOF
+then
+  echo "install-deps: pip installing the pins of thingicsg/requirements.txt" >&2
+  pip_flags=(--quiet --disable-pip-version-check --root-user-action=ignore -r "$requirements")
+  python3 -c 'import os, sys, sysconfig; sys.exit(not os.path.exists(os.path.join(sysconfig.get_path("stdlib"), "EXTERNALLY-MANAGED")))' \
+    && pip_flags+=(--break-system-packages)
+  [ "$(id -u)" -eq 0 ] || pip_flags+=(--user)
+  python3 -m pip install "${pip_flags[@]}"
+fi

@@ -25,8 +25,10 @@ if(Python3_Interpreter_FOUND)
             --csgeval $<TARGET_FILE:csgeval> --meshdiff $<TARGET_FILE:meshdiff>)
   # The same models written as binary STL: float32 coordinates, still valid solids that match.
   add_test(NAME thingicsg_fast_binstl
-    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/thingicsg/run --subset fast --jobs 2 --timeout 120 --format binstl
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/thingicsg/run --subset fast --jobs 2 --timeout 120 --format binstl --no-images
             --corpus ${CSGEVAL_CORPUS_DIR} --report ${CMAKE_CURRENT_BINARY_DIR}/thingicsg-fast-binstl
             --csgeval $<TARGET_FILE:csgeval> --meshdiff $<TARGET_FILE:meshdiff>)
   set_tests_properties(thingicsg_fast thingicsg_fast_binstl PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS corpus)
+  # Its report (report.json, report.html) is the baseline of tests/thingicsg's Dask and page tests.
+  set_tests_properties(thingicsg_fast PROPERTIES FIXTURES_SETUP thingicsg_fast_report)
 endif()

@@ -1,5 +1,4 @@
-"""A model's status (DESIGN.md, "How a result is judged") and the regression check against
-thingicsg/expected.json.
+"""A model's status (DESIGN.md, "How a result is judged"); gate.py decides what fails a run.
 
 Statuses, best first: match (agrees with the reference within DESIGN.md's tolerances) or valid
 (no reference: the output is a valid solid); differs (with the metrics that differ);
@@ -16,6 +15,7 @@ import subprocess
 TOLERANCE = {"volume": 1e-6, "area": 1e-6, "bbox": 1e-6, "hausdorff": 1e-5}
 # OpenSCAD's SVG keeps 6 significant digits: areas agree to about 1e-6 at best.
 TOLERANCE_2D = 1e-5
+WITH_REFERENCE = ("ok", "empty", "2d")  # the manifest's reference statuses that come with a result
 RANK = {"match": 5, "valid": 5, "differs": 4, "unsupported": 3, "error": 2, "timeout": 1, "invalid": 0, "crash": 0}
 
 
@@ -60,6 +60,7 @@ def compare_3d(row, model, corpus, out, tool, timeout):
         "triangles": [ours["triangles"], ref["triangles"]],
     }
     row["metrics"] = m
+    row["bbox"] = ours["bbox"]
     row["valid_output"] = ours["valid"]
     if not ours["valid"]:
         row.update(status="invalid", note=invalid_note(ours))
@@ -93,16 +94,30 @@ def invalid_note(fig):
     return "invalid output: " + ", ".join(parts)
 
 
-def svg_area(path):
-    """Signed area of OpenSCAD-style SVG paths ("M x,y L x,y ... z"); y is flipped, so negate."""
+def svg_paths(path):
+    """The closed paths of an OpenSCAD-style SVG ("M x,y L x,y ... z") as point lists, y as in
+    the SVG (OpenSCAD negates it on export)."""
     text = path.read_text()
+    return [[tuple(map(float, p.split(","))) for p in re.findall(r"-?[\d.eE+-]+,-?[\d.eE+-]+", sub)]
+            for d in re.findall(r'd="([^"]*)"', text) for sub in re.findall(r"M([^z]*)z", d)]
+
+
+def svg_area(path):
+    """Signed area of the SVG's paths; y is flipped, so negate."""
     total = 0.0
-    for d in re.findall(r'd="([^"]*)"', text):
-        for sub in re.findall(r"M([^z]*)z", d):
-            pts = [tuple(map(float, p.split(","))) for p in re.findall(r"-?[\d.eE+-]+,-?[\d.eE+-]+", sub)]
-            total += sum(pts[i][0] * pts[(i + 1) % len(pts)][1] - pts[(i + 1) % len(pts)][0] * pts[i][1]
-                         for i in range(len(pts))) / 2
+    for pts in svg_paths(path):
+        total += sum(pts[i][0] * pts[(i + 1) % len(pts)][1] - pts[(i + 1) % len(pts)][0] * pts[i][1]
+                     for i in range(len(pts))) / 2
     return -total
+
+
+def svg_box(path):
+    """The bounding box of the SVG's paths in the model's coordinates (z = 0), None if empty."""
+    pts = [p for path_points in svg_paths(path) for p in path_points]
+    if not pts:
+        return None
+    xs, ys = [p[0] for p in pts], [-p[1] for p in pts]
+    return [[min(xs), min(ys), 0.0], [max(xs), max(ys), 0.0]]
 
 
 def judge(row, model, corpus, out, exit_code, tool, timeout):
@@ -130,8 +145,11 @@ def judge(row, model, corpus, out, exit_code, tool, timeout):
         if ref["status"] == "2d":
             ours, theirs = svg_area(out), svg_area(corpus / ref["mesh"])
             row["metrics"] = {"area_rel": relative(ours, theirs)}
+            row["bbox"] = svg_box(out)
             ok = row["metrics"]["area_rel"] <= TOLERANCE_2D
             row.update(status="match" if ok else "differs", note="" if ok else "differs: 2D area")
+            if not ok:
+                row["differs"] = ["area"]
             return
         if ref["status"] == "ok":
             compare_3d(row, model, corpus, out, tool, timeout)
@@ -139,6 +157,7 @@ def judge(row, model, corpus, out, exit_code, tool, timeout):
         # No reference (OpenSCAD timed out or crashed): the output must be a valid solid.
         fig = meshdiff(tool, [out], timeout)
         row["valid_output"] = fig["valid"]
+        row["bbox"] = fig["bbox"]
         row["metrics"] = {"volume": fig["volume"], "area": fig["area"], "components": fig["components"],
                           "euler": fig["euler"], "triangles": fig["triangles"]}
         if fig["valid"]:
@@ -149,26 +168,3 @@ def judge(row, model, corpus, out, exit_code, tool, timeout):
         row.update(status="error", note="meshdiff did not finish")
     except (RuntimeError, OSError, ValueError, KeyError) as e:
         row.update(status="error", note=f"comparison failed: {e}")
-
-
-def regressions(rows, expected):
-    """Rows that fall below their expected status (a missing entry expects match / valid), and
-    every invalid output or crash. Improvements are noted on the row, not failures."""
-    failures = []
-    for row in rows:
-        status = row["status"]
-        if status == "skipped":
-            continue
-        want = expected.get(row["model"], {}).get("status")
-        if want == "skipped":
-            continue
-        if want is None:
-            want = "match" if row["ref_status"] in ("ok", "empty", "2d") else "valid"
-        row["expected"] = want
-        if status in ("invalid", "crash"):
-            failures.append(f"{row['model']}: {status} ({row.get('note', '')})")
-        elif RANK.get(status, 0) < RANK.get(want, 0):
-            failures.append(f"{row['model']}: {status}, expected {want} ({row.get('note', '')})")
-        elif RANK.get(status, 0) > RANK.get(want, 0):
-            row["improved"] = f"{want} -> {status}"
-    return failures

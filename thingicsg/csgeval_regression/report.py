@@ -6,7 +6,20 @@ import json
 import time
 from collections import Counter
 
-WITH_REFERENCE = ("ok", "empty", "2d")
+from .judge import WITH_REFERENCE
+
+
+# What of a row depends on when, where and with how many threads it ran: csgeval's time, and of
+# its statistics all but the result's figures (its own timings, the input's path, and the
+# arrangement's internal counters, which depend on the thread count).
+RESULT_STATS = ("dimension", "vertices", "triangles", "volume", "area")
+
+
+def comparable(row):
+    """A row without what may differ between two runs of the same build on the same inputs."""
+    out = {k: v for k, v in row.items() if k not in ("csgeval_seconds", "stats")}
+    out["stats"] = {k: v for k, v in row.get("stats", {}).items() if k in RESULT_STATS}
+    return out
 
 
 def summarize(rows, failures):
@@ -74,13 +87,24 @@ def pair(p):
     return str(p[0]) if p[0] == p[1] else f"{p[0]} vs {p[1]}"
 
 
+def where(args):
+    if args.scheduler:
+        return f"Dask scheduler {args.scheduler} ({args.inputs} inputs)"
+    return f"{args.jobs} job(s)"
+
+
+def run_line(args):
+    source = f"library `{args.corpus}`" if args.library else f"subset `{args.subset}`"
+    return f"{source}, {where(args)}, timeout {args.timeout:g} s, output `{args.format}`."
+
+
 def write(folder, rows, summary, failures, args):
     meta = {"date": time.strftime("%Y-%m-%d %H:%M:%S"), "subset": args.subset, "jobs": args.jobs,
+            "scheduler": args.scheduler, "library": bool(args.library),
             "timeout": args.timeout, "corpus": str(args.corpus), "format": args.format}
     (folder / "report.json").write_text(json.dumps({"run": meta, "summary": summary, "models": rows}, indent=1))
-    out = ["# ThingiCSG report", "",
-           f"{meta['date']}, subset `{args.subset}`, {args.jobs} job(s), timeout {args.timeout:g} s, "
-           f"output `{args.format}`.", "", "```", summary_text(summary), "```", ""]
+    out = ["# ThingiCSG report", "", f"{meta['date']}, {run_line(args)} Pictures: report.html.", "",
+           "```", summary_text(summary), "```", ""]
     if failures:
         out += ["## Failures", ""] + [f"- {f}" for f in failures] + [""]
     out += ["## Slowest (csgeval)", "", "| model | csgeval s | OpenSCAD s |", "|---|---:|---:|"]
