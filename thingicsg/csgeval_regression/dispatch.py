@@ -58,7 +58,11 @@ def run_dask(jobs, settings, scheduler, on_result, connect_timeout=30):
     from distributed.scheduler import KilledWorker
 
     run = uuid.uuid4().hex[:8]
-    with Client(scheduler, timeout=connect_timeout) as client:
+    try:
+        client = Client(scheduler, timeout=connect_timeout)
+    except OSError as e:
+        raise SystemExit(f"run: cannot reach the Dask scheduler at {scheduler}: {e}")
+    with client:
         ship_package(client)
         futures = {client.submit(evaluate.evaluate, job, settings, key=f"thingicsg-{run}-{job['model']['csg']}",
                                  pure=False): job for job in jobs}

@@ -134,7 +134,7 @@ def pictures(row, ours, reference, ref, work, settings):
     try:
         return render.pictures(row, ours, reference, (row.get("bbox"), ref.get("bbox")), folder,
                                settings["meshdiff"], settings["openscad"])
-    except (RuntimeError, OSError, ValueError, subprocess.SubprocessError) as e:  # never the row's status
+    except Exception as e:  # a picture that cannot be made never changes the model's status
         row["image_notes"] = [f"no pictures: {type(e).__name__}: {e}"]
         return {}
     finally:

@@ -12,6 +12,8 @@ import math
 import re
 import subprocess
 
+from . import children
+
 TOLERANCE = {"volume": 1e-6, "area": 1e-6, "bbox": 1e-6, "hausdorff": 1e-5}
 # OpenSCAD's SVG keeps 6 significant digits: areas agree to about 1e-6 at best.
 TOLERANCE_2D = 1e-5
@@ -20,7 +22,7 @@ RANK = {"match": 5, "valid": 5, "differs": 4, "unsupported": 3, "error": 2, "tim
 
 
 def meshdiff(tool, files, timeout):
-    proc = subprocess.run([tool, *map(str, files)], capture_output=True, text=True, timeout=timeout)
+    proc = children.run([tool, *map(str, files)], timeout, capture_output=True, text=True)
     if proc.returncode not in (0, 1):
         raise RuntimeError("meshdiff: " + proc.stderr.strip())
     return json.loads(proc.stdout)

@@ -88,7 +88,7 @@ def make_reference(src, folder, key, openscad, timeout, meshdiff):
     if proc.returncode != 0:
         return {"status": f"error-rc{proc.returncode}", "seconds": seconds,
                 "message": (proc.stderr.strip().splitlines() or [""])[-1]}
-    fig = json.loads(subprocess.run([meshdiff, str(mesh)], capture_output=True, text=True, timeout=timeout).stdout)
+    fig = json.loads(children.run([meshdiff, str(mesh)], timeout, capture_output=True, text=True).stdout)
     return {"status": "ok", "seconds": seconds, "precision": "3mf-float32", "mesh": str(mesh),
             "volume": fig["volume"], "area": fig["area"], "bbox": fig["bbox"], "components": fig["components"],
             "euler": fig["euler"], "triangles": fig["triangles"], "vertices": fig["vertices"]}

@@ -213,7 +213,7 @@ def pictures(row, ours, reference, boxes, folder, meshdiff, openscad):
         if row.get("status") == "differs" and ours is not None and reference is not None:
             scene = diff_scene(row, ours, reference, boxes[1] or box, two_d, folder, meshdiff)
             if scene is None:
-                notes.append("no diff picture (too many triangles)")
+                notes.append("no diff picture (too many triangles, or meshdiff failed)")
             else:
                 png = draw(scene, folder / "diff.png", view, display, openscad)
                 if png is None:
@@ -235,8 +235,8 @@ def diff_scene(row, ours, reference, reference_box, two_d, folder, meshdiff):
     if max(triangles) > MAX_TRIANGLES:
         return None
     distances = folder / "faces.bin"
-    children.run([meshdiff, "--face-distances", str(distances), str(ours), str(reference)], TIMEOUT,
-                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    if not distances.exists():
+    proc = children.run([meshdiff, "--face-distances", str(distances), str(ours), str(reference)], TIMEOUT,
+                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if proc.returncode not in (0, 1) or not distances.exists():  # 1: the meshes differ
         return None
     return distance_scene(distances, math.dist(*reference_box) or 1.0, folder)

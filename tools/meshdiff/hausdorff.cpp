@@ -83,9 +83,11 @@ std::vector<K::Point_3> samples_of(const TriangleMesh& a) {
   return s;
 }
 
-// The distance from a point to a surface (AABB trees over its triangles and segments).
+// The distance from a point to a surface (AABB trees over its triangles and segments, which
+// point into the surface: it must outlive this).
 class Nearest {
  public:
+  explicit Nearest(Surface&&) = delete;
   explicit Nearest(const Surface& b) {
     if (!b.triangles.empty()) {
       triangles_.emplace(b.triangles.begin(), b.triangles.end());
@@ -133,7 +135,8 @@ double hausdorff_distance(const TriangleMesh& a, const TriangleMesh& b, size_t* 
 namespace csgeval::tools {
 
 std::vector<double> face_distances(const TriangleMesh& a, const TriangleMesh& b) {
-  const Nearest nearest(surface_of(b));
+  const Surface surface = surface_of(b);
+  const Nearest nearest(surface);
   std::vector<double> out;
   out.reserve(a.triangles.size());
   for (const Triangle& t : a.triangles) {
