@@ -22,10 +22,12 @@ from . import children, judge
 SIZE = 320
 TIMEOUT = 120.0
 # A face within the Hausdorff tolerance of the other surface (DESIGN.md: 1e-5 of the
-# reference's diagonal) is where the surfaces agree; beyond it, three bands of distance.
-BANDS = [(1e-5, "[0.82, 0.82, 0.82]"), (1e-4, "[1.0, 0.85, 0.1]"), (1e-3, "[1.0, 0.5, 0.0]"),
+# reference's diagonal) is where the surfaces agree, drawn translucent so that the surface only
+# the reference has shows through (inside csgeval's solid, as a self-intersecting reference's
+# inner faces are); beyond it, three opaque bands of distance.
+BANDS = [(1e-5, "[0.82, 0.82, 0.82, 0.3]"), (1e-4, "[1.0, 0.85, 0.1]"), (1e-3, "[1.0, 0.5, 0.0]"),
          (math.inf, "[0.85, 0.0, 0.0]")]
-ONLY_REFERENCE = "[0.1, 0.35, 1.0, 0.45]"
+ONLY_REFERENCE = "[0.1, 0.35, 1.0, 0.8]"
 LEGEND = [("within 1e-5 of the diagonal", "#d1d1d1"), ("to 1e-4", "#ffd91a"), ("to 1e-3", "#ff8000"),
           ("farther", "#d90000"), ("only OpenSCAD's surface", "#5a82ff")]
 # Past this many triangles a mesh is not drawn (OpenSCAD takes tens of seconds to import it, and
@@ -73,12 +75,13 @@ def union_box(*boxes):
 
 def camera(box, two_d):
     """An eye point looking at the box's centre from OpenSCAD's default direction (from above
-    for 2D), far enough that the box fits OpenSCAD's 22.5 degree field of view."""
+    for 2D), far enough that the box's bounding sphere fits OpenSCAD's 22.5 degree field of
+    view (with a 5 % margin)."""
     centre = [(box[0][i] + box[1][i]) / 2 for i in range(3)]
     diagonal = math.dist(box[0], box[1]) or 1.0
     direction = VIEW_2D if two_d else VIEW_3D
     length = math.sqrt(sum(d * d for d in direction))
-    distance = 0.42 * diagonal / math.tan(math.radians(11.25))
+    distance = 0.525 * diagonal / math.sin(math.radians(11.25))
     eye = [centre[i] + distance * direction[i] / length for i in range(3)]
     return "--camera=" + ",".join(f"{x:.9g}" for x in eye + centre)
 
@@ -168,21 +171,23 @@ def write_stl(path, records, indices):
 
 
 def distance_scene(distances_file, diagonal, folder):
-    """The diff picture's scene: csgeval's faces by band, OpenSCAD's far faces in blue."""
+    """The diff picture's scene: OpenSCAD's far faces in blue, csgeval's faces by band, the
+    translucent agreeing band last (OpenSCAD draws in this order, depth-tested: what is drawn
+    first shows through what is translucent over it)."""
     ours, theirs = read_face_distances(distances_file)
     scene = []
-    bands = [[] for _ in BANDS]
-    for i in range(len(ours) // 10):
-        d = ours[10 * i + 9] / diagonal
-        bands[next(k for k, (limit, _) in enumerate(BANDS) if d <= limit)].append(i)
-    for k, indices in enumerate(bands):
-        if indices:
-            write_stl(folder / f"band{k}.stl", ours, indices)
-            scene.append(f"color({BANDS[k][1]}) import({quoted(folder / f'band{k}.stl')});")
     far = [i for i in range(len(theirs) // 10) if theirs[10 * i + 9] / diagonal > BANDS[0][0]]
     if far:
         write_stl(folder / "reference_only.stl", theirs, far)
         scene.append(f"color({ONLY_REFERENCE}) import({quoted(folder / 'reference_only.stl')});")
+    bands = [[] for _ in BANDS]
+    for i in range(len(ours) // 10):
+        d = ours[10 * i + 9] / diagonal
+        bands[next(k for k, (limit, _) in enumerate(BANDS) if d <= limit)].append(i)
+    for k in reversed(range(len(BANDS))):
+        if bands[k]:
+            write_stl(folder / f"band{k}.stl", ours, bands[k])
+            scene.append(f"color({BANDS[k][1]}) import({quoted(folder / f'band{k}.stl')});")
     return "\n".join(scene) + "\n"
 
 
