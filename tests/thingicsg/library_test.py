@@ -33,9 +33,19 @@ exec {csgeval} "$@"
 """
 
 
+def setUpModule():
+    Library.make()
+
+
+def tearDownModule():
+    if hasattr(Library, "tmp"):
+        Library.tmp.cleanup()
+
+
 class Library(unittest.TestCase):
     @classmethod
-    def setUpClass(cls):
+    def make(cls):
+        """The library, and its local run (shared by both classes: the module's fixture)."""
         support.tools()
         if shutil.which("openscad") is None:
             raise unittest.SkipTest("no openscad (the references are made by it)")
@@ -50,10 +60,6 @@ class Library(unittest.TestCase):
         cls.csgeval.chmod(cls.csgeval.stat().st_mode | stat.S_IXUSR)
         cls.local = cls.run_on(root / "local", "--jobs", "2", "--only", "^(?!kill_worker)")
         cls.cached = sorted(cls.cache.iterdir())  # before another test's run adds kill_worker's
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
 
     @classmethod
     def run_on(cls, report, *args):
@@ -89,22 +95,43 @@ class Library(unittest.TestCase):
         self.assertEqual({e: e.stat().st_mtime_ns for e in self.cached}, made)
         self.assertEqual(rows["parts/bracket.scad"]["status"], "match")
 
-    def test_on_dask_the_same_rows_and_a_worker_killing_model_is_a_crash(self):
+
+
+class OnDask(unittest.TestCase):
+    """The same library on a LocalCluster of 2 worker processes, in two runs: the models that
+    do not kill workers (a worker that dies takes the tasks it holds down with it, which would
+    count a failure against them too), then the one that does."""
+
+    @classmethod
+    def setUpClass(cls):
         cluster_modules()
         import dask
         from distributed import LocalCluster
 
         # One death per task before the scheduler gives up on it (the default is 3).
-        with dask.config.set({"distributed.scheduler.allowed-failures": 1}), \
-                LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                             dashboard_address="127.0.0.1:0") as cluster:
-            proc, rows = self.run_on(Path(self.tmp.name) / "dask", "--scheduler", cluster.scheduler_address)
+        with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
+            cls.cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                       dashboard_address="127.0.0.1:0")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.cluster.close()
+
+    def run_on_dask(self, name, only):
+        return Library.run_on(Path(Library.tmp.name) / name, "--scheduler", self.cluster.scheduler_address,
+                              "--only", only)
+
+    def test_the_same_rows_as_locally_a_csgeval_crash_included(self):
+        proc, rows = self.run_on_dask("dask", "^(?!kill_worker)")
         self.assertEqual(proc.returncode, 1, proc.stdout[-2000:])
-        killer = rows.pop("kill_worker.csg")
-        self.assertEqual(killer["status"], "crash")
-        self.assertIn("every Dask worker that ran it died", killer["note"])
         self.assertEqual({m: comparable(r) for m, r in rows.items()},
-                         {m: comparable(r) for m, r in self.local[1].items()})
+                         {m: comparable(r) for m, r in Library.local[1].items()})
+
+    def test_a_model_that_kills_every_worker_it_runs_on_is_a_crash_row(self):
+        proc, rows = self.run_on_dask("dask-killer", "^kill_worker")
+        self.assertEqual(proc.returncode, 1, proc.stdout[-2000:])
+        self.assertEqual(rows["kill_worker.csg"]["status"], "crash")
+        self.assertIn("every Dask worker that ran it died", rows["kill_worker.csg"]["note"])
 
 
 if __name__ == "__main__":
