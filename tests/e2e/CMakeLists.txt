@@ -17,6 +17,11 @@ target_sources(e2e_tests PRIVATE expected_test.cpp)
 # The ThingiCSG fast subset (models whose OpenSCAD reference took <= 2 s): every model at or above
 # its status in thingicsg/expected.json, every written file a valid solid. Skipped (exit 77) when
 # the corpus is absent.
+# Debian's python3 (tools/install-deps.sh installs it), not another one that is first on PATH: what
+# the tests run is what a fresh machine has (tools/check-deps.py checks it).
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME thingicsg_fast
