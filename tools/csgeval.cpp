@@ -1,9 +1,11 @@
 // csgeval: the command line over the library (engine/compile/evaluate_model.hpp, engine/io).
-// Reads a .csg (or, through openscad, a .scad) file, evaluates it, writes the solid.
+// Reads a .csg (or, through openscad, a .scad) file, evaluates it, writes the solid to each
+// output; the outputs it does not make are handed to openscad. OpenSCAD 2021.01's command line.
 // Exit status: 0 success, 1 error (message on stderr), 2 bad usage.
 #include <pthread.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -11,6 +13,7 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <tbb/global_control.h>
@@ -24,10 +27,14 @@
 #include "engine/version.hpp"
 #include "parser/diagnostics.hpp"
 #include "parser/parse.hpp"
+#include "tools/cli/build_info.hpp"
 #include "tools/cli/command_line.hpp"
+#include "tools/cli/dependencies.hpp"
+#include "tools/cli/model_input.hpp"
+#include "tools/cli/openscad_outputs.hpp"
 #include "tools/cli/progress.hpp"
-#include "tools/cli/scad_input.hpp"
 #include "tools/cli/stats_json.hpp"
+#include "tools/cli/subprocess.hpp"
 
 namespace {
 
@@ -38,11 +45,13 @@ namespace io = csgeval::io;
 
 constexpr int kSuccess = 0, kFailure = 1, kBadUsage = 2;
 
-// The temporary output file, for the signal handler: a killed run leaves no partial file.
-char g_temporary[4096];
+// The temporary output files, for the signal handler: a killed run leaves no partial file.
+constexpr int kMaxTemporaries = 64;
+char g_temporaries[kMaxTemporaries][4096];
 
 extern "C" void remove_temporary_and_die(int sig) {
-  if (g_temporary[0]) unlink(g_temporary);
+  for (auto& t : g_temporaries)
+    if (t[0]) unlink(t);
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -57,17 +66,67 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // OpenSCAD's checkAndExport: the format's dimension must be the result's, and it must not be empty.
-void check_exportable(const csgeval::compile::Model& model, const CommandLine& cl) {
+void check_exportable(const csgeval::compile::Model& model, const std::string& input, io::Format format) {
   const bool empty = model.dimension == Dimension::kNone ||
                      (model.dimension == Dimension::k3 && model.mesh.empty()) ||
                      (model.dimension == Dimension::k2 && model.polygon.empty());
-  if (empty) throw Error(cl.input + ": the top level object is empty");
-  if (!cl.format) return;
-  if (io::is_2d(*cl.format) && model.dimension != Dimension::k2)
-    throw Error(cl.input + ": the top level object is not a 2D object; " + std::string(io::format_name(*cl.format)) +
+  if (empty) throw Error(input + ": the top level object is empty");
+  if (io::is_2d(format) && model.dimension != Dimension::k2)
+    throw Error(input + ": the top level object is not a 2D object; " + std::string(io::format_name(format)) +
                 " needs a 2D result");
-  if (!io::is_2d(*cl.format) && model.dimension != Dimension::k3)
-    throw Error(cl.input + ": the top level object is not a 3D object; write a 2D result as .svg or .dxf");
+  if (!io::is_2d(format) && model.dimension != Dimension::k3)
+    throw Error(input + ": the top level object is not a 3D object; write a 2D result as .svg or .dxf");
+}
+
+// --hardwarnings: the first warning of csgeval's stage ends the run (openscad's stage already
+// stopped at its own).
+void stop_at_a_warning(const CommandLine& cl, const csgeval::Warnings& warnings, const std::string& input) {
+  if (cl.hardwarnings && !warnings.messages().empty())
+    throw Error(input + ": a warning, and --hardwarnings stops at the first warning");
+}
+
+struct Written {
+  std::vector<std::unique_ptr<io::OutputFile>> files;  // one per output csgeval makes, in order
+};
+
+// Every output csgeval makes, opened before the work so that an unwritable one fails first.
+Written open_outputs(const CommandLine& cl) {
+  Written w;
+  for (const csgeval::tools::Output& o : cl.outputs) {
+    if (!o.format) continue;
+    if (w.files.size() == kMaxTemporaries) throw Error("more than 64 outputs");
+    w.files.push_back(std::make_unique<io::OutputFile>(o.file));
+    std::strncpy(g_temporaries[w.files.size() - 1], w.files.back()->temporary().c_str(), 4095);
+  }
+  return w;
+}
+
+void write_output(const csgeval::compile::Model& model, const csgeval::tools::Output& o, io::OutputFile& file,
+                  const CommandLine& cl, csgeval::tools::Progress& progress, csgeval::tools::RunTimes& times) {
+  progress.phase("rounding to the output's precision");
+  const auto t0 = std::chrono::steady_clock::now();
+  const csgeval::TriangleMesh mesh = model.dimension == Dimension::k3
+                                         ? io::make_representable(model.mesh, io::precision_of(*o.format))
+                                         : csgeval::TriangleMesh{};
+  times.representable += seconds_since(t0);
+  io::FaceColors colors;
+  if (cl.colors && model.dimension == Dimension::k3) {
+    progress.phase("face colors");
+    for (const auto& c : csgeval::compile::face_colors(mesh, model.compiled)) colors.push_back(c);
+  }
+  progress.phase("writing");
+  file.commit([&](std::ostream& out) {
+    if (model.dimension == Dimension::k2) io::write_polygon(model.polygon, *o.format, out);
+    else io::write_mesh(mesh, *o.format, out, cl.colors ? &colors : nullptr);
+  });
+}
+
+// -d: the last output (OpenSCAD writes the file once per output, the last one remains) depends
+// on every file the model read; written, as OpenSCAD does, before the geometry is evaluated.
+void write_dependencies(const CommandLine& cl, const csgeval::tools::ModelInput& model) {
+  if (!cl.deps_file) return;
+  const std::string& last = cl.outputs.back().file;
+  csgeval::tools::write_dependency_file(*cl.deps_file, last == "-" ? "<stdout>" : last, model.dependencies);
 }
 
 int run(const CommandLine& cl, csgeval::Warnings& warnings) {
@@ -79,61 +138,58 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
     print_to_stdout(std::string(csgeval::version_string()) + "\n");
     return kSuccess;
   }
+  if (cl.info) {
+    print_to_stdout(csgeval::tools::build_info());
+    return kSuccess;
+  }
+  const bool makes_any = cl.stats || cl.dump_ast ||
+                         std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return bool(o.format); });
+  if (cl.animate || !makes_any) return csgeval::tools::run_all_with_openscad(cl) == 0 ? kSuccess : kFailure;
+
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<tbb::global_control> threads;
   if (cl.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(cl.threads));
   csgeval::tools::Progress progress(!cl.quiet);
   csgeval::tools::RunTimes times;
+  csgeval::tools::TemporaryFolder scratch;
   progress.phase("reading");
-  const csgeval::parser::Ast ast = csgeval::tools::is_scad_file(cl.input) ? csgeval::tools::parse_scad(cl.input)
-                                                                          : csgeval::parser::parse_file(cl.input);
+  const csgeval::tools::ModelInput input = csgeval::tools::read_model(cl, scratch.path);
   times.parse = seconds_since(t0);
-  if (cl.dump_ast) print_to_stdout(csgeval::parser::to_csg(ast));
-  if (!cl.output && !cl.stats) return kSuccess;
+  if (cl.dump_ast) print_to_stdout(csgeval::parser::to_csg(input.ast));
+  if (cl.outputs.empty() && !cl.stats) return kSuccess;
+  write_dependencies(cl, input);
 
-  std::optional<io::OutputFile> out;
-  if (cl.output) {
-    out.emplace(*cl.output);  // an unwritable output fails now, before the work
-    std::strncpy(g_temporary, out->temporary().c_str(), sizeof g_temporary - 1);
-  }
+  Written written = open_outputs(cl);
   csgeval::compile::ModelOptions options;
   options.geometry.snap_to_grid = !cl.no_snap;
+  options.geometry.missing_import_is_error = cl.strict;
   options.on_phase = [&progress](const std::string& what) { progress.phase(what); };
   csgeval::compile::ModelStats stats;
-  std::filesystem::path folder = std::filesystem::path(cl.input).parent_path();
-  if (folder.empty()) folder = ".";
-  csgeval::compile::Model model = csgeval::compile::evaluate_model(ast, folder, warnings, options, &stats);
-  check_exportable(model, cl);
+  csgeval::compile::Model model = csgeval::compile::evaluate_model(input.ast, input.folder, warnings, options, &stats);
+  stop_at_a_warning(cl, warnings, input.name);
 
-  if (out) {
-    auto t = std::chrono::steady_clock::now();
-    progress.phase("rounding to the output's precision");
-    const csgeval::TriangleMesh mesh =
-        model.dimension == Dimension::k3 ? io::make_representable(model.mesh, io::precision_of(*cl.format))
-                                         : csgeval::TriangleMesh{};
-    times.representable = seconds_since(t);
-    t = std::chrono::steady_clock::now();
-    io::FaceColors colors;
-    if (cl.colors && model.dimension == Dimension::k3) {
-      progress.phase("face colors");
-      for (const auto& c : csgeval::compile::face_colors(mesh, model.compiled)) colors.push_back(c);
-    }
-    progress.phase("writing");
-    out->commit([&](std::ostream& o) {
-      if (model.dimension == Dimension::k2) io::write_polygon(model.polygon, *cl.format, o);
-      else io::write_mesh(mesh, *cl.format, o, cl.colors ? &colors : nullptr);
-    });
-    g_temporary[0] = 0;
-    times.write = seconds_since(t);
+  const auto t = std::chrono::steady_clock::now();
+  size_t k = 0;
+  for (const csgeval::tools::Output& o : cl.outputs) {
+    if (!o.format) continue;
+    check_exportable(model, input.name, *o.format);
+    write_output(model, o, *written.files[k], cl, progress, times);
+    g_temporaries[k++][0] = 0;
   }
+  times.write = seconds_since(t) - times.representable;
+  int status = kSuccess;
+  for (const csgeval::tools::Output& o : cl.outputs)
+    if (!o.format && csgeval::tools::make_with_openscad(cl, o, input.stdin_copy, false) != 0) status = kFailure;
   times.total = seconds_since(t0);
   if (cl.stats) {
     const std::string line =
-        csgeval::tools::stats_json(cl.input, model, stats, times, warnings.messages().size()) + "\n";
-    if (cl.output && *cl.output == "-") std::fputs(line.c_str(), stderr);
+        csgeval::tools::stats_json(input.name, model, stats, times, warnings.messages().size()) + "\n";
+    const bool result_on_stdout =
+        std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return o.file == "-"; });
+    if (result_on_stdout) std::fputs(line.c_str(), stderr);
     else print_to_stdout(line);
   }
-  return kSuccess;
+  return status;
 }
 
 struct Job {
@@ -173,10 +229,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "csgeval: %s\nTry 'csgeval --help'.\n", e.message.c_str());
     return kBadUsage;
   }
+  if (!cl.quiet)
+    for (const std::string& n : cl.notices) std::fprintf(stderr, "%s\n", n.c_str());
   csgeval::Warnings warnings;
   auto print_warnings = [&] {
-    if (!cl.quiet)
-      for (const std::string& w : warnings.messages()) std::fprintf(stderr, "%s\n", w.c_str());
+    if (cl.quiet) return;
+    // --hardwarnings stops at the first warning: the later ones are not printed.
+    const size_t n = cl.hardwarnings ? std::min<size_t>(1, warnings.messages().size()) : warnings.messages().size();
+    for (size_t i = 0; i < n; ++i) std::fprintf(stderr, "%s\n", warnings.messages()[i].c_str());
   };
   return run_with_large_stack([&]() -> int {
     try {

@@ -9,7 +9,7 @@ csgeval_add_gtest(e2e_tests
     io_test.cpp
     meshdiff_test.cpp
   LIBS csgeval_engine csgeval_meshdiff)
-target_sources(e2e_tests PRIVATE cli_test.cpp)
+target_sources(e2e_tests PRIVATE cli_test.cpp cli_openscad_test.cpp)
 target_compile_definitions(e2e_tests PRIVATE CSGEVAL_CLI_PATH="$<TARGET_FILE:csgeval>")
 add_dependencies(e2e_tests csgeval)
 target_sources(e2e_tests PRIVATE expected_test.cpp)
@@ -35,3 +35,10 @@ if(Python3_Interpreter_FOUND)
             --csgeval $<TARGET_FILE:csgeval> --meshdiff $<TARGET_FILE:meshdiff>)
   set_tests_properties(thingicsg_fast thingicsg_fast_binstl PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS corpus)
 endif()
+
+# A Makefile project built with openscad and with tools/openscad-csgeval as `openscad`: the same
+# files, geometry, dependency files, and make sees them up to date.
+add_test(NAME make_project_with_wrapper
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_project_test.sh $<TARGET_FILE:meshdiff> ${PROJECT_SOURCE_DIR})
+set_tests_properties(make_project_with_wrapper PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+  ENVIRONMENT "CSGEVAL=$<TARGET_FILE:csgeval>")

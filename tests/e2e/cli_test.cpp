@@ -157,7 +157,7 @@ TEST_F(CsgevalCli, ScadInputNeedsOpenSCAD) {
   // Without openscad on PATH: a clear error, and nothing written.
   const Outcome r = run_command("PATH=/nonexistent '" + kCli + "' m.scad -o out.stl", dir_.path());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("m.scad: reading a .scad file needs OpenSCAD 2021.01 ('openscad' on PATH)"), std::string::npos)
+  EXPECT_NE(r.err.find("m.scad: reading a .scad file needs OpenSCAD 2021.01 ('openscad' on PATH, --openscad PATH or OPENSCAD=PATH)"), std::string::npos)
       << r.err;
   EXPECT_EQ(files_in(dir_.path()), std::vector<std::string>{"m.scad"});
   if (!have_openscad()) GTEST_SKIP() << "openscad is not on PATH";

@@ -80,7 +80,7 @@ TEST_F(Cli, Version) {
 TEST_F(Cli, BadUsage) {
   file("m.csg", "cube();");
   for (std::string args : {"", "m.csg", "--frobnicate m.csg -o out.stl", "m.csg -o", "m.csg n.csg -o out.stl",
-                           "m.csg -o a.stl -o b.stl", "m.csg --output="}) {
+                           "m.csg -o - -o - --export-format off", "m.csg --output="}) {
     Outcome r = run(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_TRUE(r.err.starts_with("csgeval: ")) << args << ": " << r.err;

@@ -1,5 +1,6 @@
-// csgeval's command line, in OpenSCAD's conventions where they overlap (-o, --export-format and
-// its names, "-" for stdout).
+// csgeval's command line: OpenSCAD 2021.01's (as `openscad --help` lists it, parsed as its
+// boost::program_options parser does: `-o F`, `-oF`, `--o F`, `--o=F`, any order) plus csgeval's
+// own options.
 #pragma once
 
 #include <optional>
@@ -11,13 +12,36 @@
 
 namespace csgeval::tools {
 
+// One -o: the file ("-" is stdout) and, when csgeval writes that format itself, the format;
+// nullopt for the formats only openscad makes (png, echo, csg, ast, term, pdf, nef3, nefdbg).
+struct Output {
+  std::string file;
+  std::optional<io::Format> format;
+  std::string openscad_format;  // OpenSCAD's name of the format ("png"), "" when unknown
+};
+
 struct CommandLine {
-  bool help = false, version = false, dump_ast = false;
+  bool help = false, version = false, info = false, dump_ast = false;
   bool stats = false, quiet = false, binary = false, no_snap = false, colors = false;
-  int threads = 0;  // 0 = every core
-  std::string input;
-  std::optional<std::string> output;
-  std::optional<io::Format> format;  // from --export-format, else from the output's extension
+  bool hardwarnings = false;  // exit 1 at the first warning (openscad's, then csgeval's)
+  bool strict = false;        // OpenSCAD's soft failures (a warning, the node empty) are errors
+  int threads = 0;            // 0 = every core
+  std::string input;          // "-" is stdin
+  std::vector<Output> outputs;
+  std::optional<std::string> export_format;  // --export-format, as given
+  std::vector<std::string> defines;          // -D var=val, in order
+  std::string parameter_file, parameter_set;  // -p, -P
+  std::optional<std::string> deps_file, make_command;  // -d, -m
+  bool animate = false;  // --animate N: openscad makes the frames, the whole run is handed to it
+  // The OpenSCAD options as given (everything but -o, the input and csgeval's own options), to
+  // hand to openscad for the outputs it makes and for the .scad conversion.
+  struct OpenscadOption {
+    std::string name;  // "D", "camera", "render"
+    std::optional<std::string> value;
+  };
+  std::vector<OpenscadOption> openscad_options;
+  std::vector<std::string> notices;  // OpenSCAD's DEPRECATED messages about the options used
+  std::string openscad;  // --openscad PATH (else $OPENSCAD, else `openscad` on PATH)
 };
 
 // Bad usage: the CLI prints it with a pointer to --help and exits 2.
@@ -29,5 +53,9 @@ extern const char* const kHelp;
 
 // Throws UsageError.
 CommandLine parse_command_line(const std::vector<std::string_view>& args);
+
+// The OpenSCAD options as arguments ("-D" "w=3", "--render=cgal"), leaving out those named in
+// `except`.
+std::vector<std::string> openscad_arguments(const CommandLine& cl, const std::vector<std::string_view>& except);
 
 }  // namespace csgeval::tools

@@ -1,22 +1,18 @@
 #include "tools/cli/scad_input.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <vector>
 
 #include "parser/diagnostics.hpp"
 #include "parser/parse.hpp"
-
-extern char** environ;
+#include "tools/cli/dependencies.hpp"
+#include "tools/cli/openscad_messages.hpp"
+#include "tools/cli/subprocess.hpp"
 
 namespace csgeval::tools {
 
@@ -31,29 +27,15 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-// The last `n` lines of a program's output, for an error message.
-std::string tail(const std::string& text, size_t n) {
-  size_t pos = text.size();
-  while (pos > 0 && (text[pos - 1] == '\n' || text[pos - 1] == '\r')) --pos;
-  const size_t end = pos;
-  for (size_t lines = 0; pos > 0 && lines < n; --pos)
-    if (text[pos - 1] == '\n' && ++lines == n) break;
-  return text.substr(pos, end - pos);
+// The options that change what openscad's .csg holds (or stop it), as the user gave them.
+std::vector<std::string> conversion_options(const CommandLine& cl) {
+  std::vector<std::string> keep = {"D", "p", "P", "m", "check-parameters", "check-parameter-ranges", "enable",
+                                   "hardwarnings", "debug"};
+  std::vector<std::string_view> except;
+  for (const CommandLine::OpenscadOption& o : cl.openscad_options)
+    if (std::find(keep.begin(), keep.end(), o.name) == keep.end()) except.push_back(o.name);
+  return openscad_arguments(cl, except);
 }
-
-// A private temporary folder, removed when done.
-struct TemporaryFolder {
-  TemporaryFolder() {
-    std::string pattern = (fs::temp_directory_path() / "csgeval-scad-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw Error("cannot create a temporary folder for openscad's output");
-    path = pattern;
-  }
-  ~TemporaryFolder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  fs::path path;
-};
 
 }  // namespace
 
@@ -63,50 +45,37 @@ bool is_scad_file(const std::string& path) {
   return ext == ".scad";
 }
 
-std::string find_on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return "";
-  std::stringstream dirs(path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
-    if (access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate.string();
-  }
-  return "";
+std::string openscad_program(const CommandLine& cl) {
+  return find_on_path(cl.openscad.empty() ? std::string("openscad") : cl.openscad);
 }
 
-parser::Ast parse_scad(const std::string& path) {
-  if (access(path.c_str(), R_OK) != 0) return parser::parse_file(path);  // its message for a missing file
-  const std::string openscad = find_on_path("openscad");
-  if (openscad.empty())
-    throw Error(path + ": reading a .scad file needs OpenSCAD 2021.01 ('openscad' on PATH) to convert it to .csg; "
-                       "openscad was not found (install it, or convert with `openscad -o MODEL.csg MODEL.scad`)");
-  TemporaryFolder tmp;
-  const std::string csg = (tmp.path / "model.csg").string();
-  const std::string log = (tmp.path / "openscad.log").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<std::string> args = {openscad, "-o", csg, path};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, openscad.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw Error(path + ": cannot run '" + openscad + "'");
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+ScadModel read_through_openscad(const CommandLine& cl, const std::string& input, const std::string& stdin_file,
+                                const std::string& display_name) {
+  if (input != "-" && access(input.c_str(), R_OK) != 0) {
+    (void)parser::parse_file(input);  // its message for a missing or unreadable file
   }
-  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(csg);
-  if (!ok)
-    throw Error(path + ": openscad could not convert it to .csg (" +
-                (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status)) : std::string("killed")) +
-                "):\n" + tail(read_text(log), 5));
-  parser::Ast ast = parser::parse(read_text(csg), path);
-  return ast;
+  const std::string openscad = openscad_program(cl);
+  if (openscad.empty() || access(openscad.c_str(), X_OK) != 0)
+    throw Error(display_name + ": reading a .scad file needs OpenSCAD 2021.01 ('openscad' on PATH, --openscad PATH "
+                               "or OPENSCAD=PATH) to convert it to .csg; openscad was not found (install it, or "
+                               "convert with `openscad -o MODEL.csg MODEL.scad`)");
+  TemporaryFolder tmp;
+  const std::string csg = tmp.path + "/model.csg", deps = tmp.path + "/model.deps";
+  Subprocess p;
+  p.argv = {openscad};
+  for (std::string& a : conversion_options(cl)) p.argv.push_back(std::move(a));
+  for (const std::string& a : {std::string("-o"), csg, std::string("-d"), deps, input}) p.argv.push_back(a);
+  if (input == "-") p.stdin_file = stdin_file;
+  OpenscadMessages messages(cl.quiet);
+  p.on_output_line = [&messages](const std::string& line) { messages.line(line); };
+  const int status = run(p);
+  if (cl.hardwarnings && messages.saw_warning())
+    throw Error(display_name + ": openscad warned, and --hardwarnings stops at the first warning");
+  if (status != 0 || !fs::exists(csg))
+    throw Error(display_name + ": openscad could not convert it to .csg (exit status " + std::to_string(status) +
+                "; its messages are above)");
+  ScadModel model{parser::parse(read_text(csg), display_name + " (converted .csg)"), read_dependency_list(deps)};
+  return model;
 }
 
 }  // namespace csgeval::tools
