@@ -40,6 +40,13 @@ class Warnings {
     messages_.push_back("WARNING: " + format_diagnostic(file, where, message));
   }
   void add(const std::string& message) { messages_.push_back("WARNING: " + message); }
+  // OpenSCAD's ERROR messages after which it goes on (an unusable point, an unknown file format):
+  // printed as "ERROR: ...", and not a warning for --hardwarnings.
+  void add_error(const std::string& file, parser::SourceLocation where, const std::string& message) {
+    messages_.push_back("ERROR: " + format_diagnostic(file, where, message));
+  }
+  // OpenSCAD's DEPRECATED messages (no location, as it prints them).
+  void add_deprecated(const std::string& message) { messages_.push_back("DEPRECATED: " + message); }
   const std::vector<std::string>& messages() const { return messages_; }
 
  private:

@@ -153,7 +153,7 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   csgeval::tools::RunTimes times;
   csgeval::tools::TemporaryFolder scratch;
   progress.phase("reading");
-  const csgeval::tools::ModelInput input = csgeval::tools::read_model(cl, scratch.path);
+  const csgeval::tools::ModelInput input = csgeval::tools::read_model(cl, scratch.path, warnings);
   times.parse = seconds_since(t0);
   if (cl.dump_ast) print_to_stdout(csgeval::parser::to_csg(input.ast));
   if (cl.outputs.empty() && !cl.stats) return kSuccess;
@@ -162,7 +162,9 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   Written written = open_outputs(cl);
   csgeval::compile::ModelOptions options;
   options.geometry.snap_to_grid = !cl.no_snap;
-  options.geometry.missing_import_is_error = cl.strict;
+  options.geometry.strict = cl.strict || cl.hardwarnings;
+  // OpenSCAD's range warnings: for a .scad, openscad printed them while converting it.
+  options.geometry.range_check = cl.check_parameter_ranges && !input.through_openscad;
   options.on_phase = [&progress](const std::string& what) { progress.phase(what); };
   csgeval::compile::ModelStats stats;
   csgeval::compile::Model model = csgeval::compile::evaluate_model(input.ast, input.folder, warnings, options, &stats);

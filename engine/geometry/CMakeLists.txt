@@ -12,6 +12,7 @@ target_sources(csgeval_engine PRIVATE
   degree_trig.cpp
   evaluate_2d.cpp
   evaluate_3d.cpp
+  extrusion_file.cpp
   font_lookup.cpp
   fragments.cpp
   glyph_outline.cpp
@@ -37,6 +38,7 @@ target_sources(csgeval_engine PRIVATE
   text_layout.cpp
   transform.cpp
   triangulate.cpp
+  unknown_variables.cpp
 )
 target_link_libraries(csgeval_engine PRIVATE CGAL::CGAL PkgConfig::PC_POLYCLIPPING
                                              PkgConfig::PC_GMPXX PkgConfig::PC_GMP Eigen3::Eigen)

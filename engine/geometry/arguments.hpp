@@ -41,6 +41,11 @@ class Arguments {
   // An Error "name(): message" at the argument's location (or the node's when absent).
   Error error(std::string_view name, const std::string& message) const;
   void warn(const std::string& message) const { ctx_.warn(node_, message); }
+  void deprecated(const std::string& message) const { ctx_.warnings.add_deprecated(message); }
+  // Context::soft_failure at the argument's location.
+  void soft_failure(std::string_view name, const std::string& message, bool error_group = false) const {
+    ctx_.soft_failure(where(name), message, error_group);
+  }
 
  private:
   struct Bound {

@@ -16,9 +16,13 @@ namespace csgeval::geometry {
 struct Options {
   // OpenSCAD 2021.01 snaps every boolean operand to a 2^-20 grid; off = exact input coordinates.
   bool snap_to_grid = true;
-  // OpenSCAD warns about a missing import file and carries on with nothing; csgeval stops with an
-  // error naming the file and the line, unless this is false (then it warns as OpenSCAD does).
-  bool missing_import_is_error = true;
+  // Where OpenSCAD 2021.01 prints a WARNING or an ERROR and goes on (a missing import file, an
+  // argument it cannot use: the node empty or defaulted), csgeval does the same unless strict,
+  // when it stops with that message as an error (--strict, --hardwarnings).
+  bool strict = false;
+  // --check-parameter-ranges=true: OpenSCAD's range warnings ("sphere(r=-1)"), off by default
+  // as OpenSCAD::rangeCheck is.
+  bool range_check = false;
 };
 
 struct Context {
@@ -40,6 +44,13 @@ struct Context {
   }
   void warn(const parser::Node& node, const std::string& message) const {
     warnings.add(file, node.location, message);
+  }
+  // OpenSCAD's soft failure: its WARNING (or, with `error_group`, its ERROR that does not stop
+  // the run), after which the caller carries on as OpenSCAD does; an Error when strict.
+  void soft_failure(parser::SourceLocation where, const std::string& message, bool error_group = false) const {
+    if (options.strict) throw error(where, message);
+    if (error_group) warnings.add_error(file, where, message);
+    else warnings.add(file, where, message);
   }
 };
 

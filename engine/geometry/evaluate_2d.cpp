@@ -30,11 +30,12 @@ Polygon2d square(const Node& node, const Context& ctx) {
   const Arguments a(node, ctx, {"size", "center"});
   double x = 1, y = 1;
   if (const Value* size = a.get("size"); size && !size->is_undef()) {
-    if (size->is_number()) x = y = size->number();
-    else if (!get_vec2(*size, x, y))
+    const bool number = size->is_number();
+    if (number) x = y = size->number();
+    if (!number && !get_vec2(*size, x, y))
       a.warn("Unable to convert square(size=" + to_echo_string(*size) + ", ...) parameter to a number or a vec2 of numbers");
-    if (!(x > 0 && y > 0) || !std::isfinite(x) || !std::isfinite(y))
-      a.warn("square(size=" + to_echo_string(*size) + ", ...): sizes must be positive and finite; the square is empty (as in OpenSCAD)");
+    else if (ctx.options.range_check && (!(x > 0 && y > 0) || !std::isfinite(x) || !std::isfinite(y)))
+      a.warn("square(size=" + to_echo_string(*size) + ", ...)");  // OpenSCAD's whole range warning
   }
   return mesh_square(x, y, a.boolean("center", false));
 }
@@ -50,7 +51,7 @@ Polygon2d circle(const Node& node, const Context& ctx) {
   } else if (rv) {
     r = *rv;
   }
-  if (!(r > 0) || !std::isfinite(r)) a.warn("circle(r=" + to_echo_string(Value(r)) + "): the radius must be positive and finite; the circle is empty (as in OpenSCAD)");
+  if (ctx.options.range_check && (!(r > 0) || !std::isfinite(r))) a.warn("circle(r=" + to_echo_string(Value(r)) + ")");
   return mesh_circle(r, a.resolution());
 }
 
@@ -68,7 +69,7 @@ Polygon2d import_2d(const Node& node, const Context& ctx) {
       if (const Value* org = a.get("origin"); org && !org->is_undef()) {
         double x = 0, y = 0;
         if (get_vec2(*org, x, y) && std::isfinite(x) && std::isfinite(y)) o.origin_x = x, o.origin_y = y;
-        else a.warn("import(..., origin=" + to_echo_string(*org) + ") could not be converted");
+        else a.warn("linear_extrude(..., origin=" + to_echo_string(*org) + ") could not be converted");  // import.cc's words
       }
       o.scale = a.number("scale", 0);
       if (o.scale <= 0) o.scale = 1;
@@ -85,10 +86,12 @@ Polygon2d import_2d(const Node& node, const Context& ctx) {
     p.convexity = std::max(1, int(a.number("convexity", 1)));
     return leaf(std::move(p));
   } catch (const MissingFile&) {
-    missing_file(a, ctx, *path);
+    if (ext == ".dxf") ctx.soft_failure(a.where("file"), "Can't open DXF file '" + absolute_name(*path) + "'.");  // dxfdata.cc
+    else missing_file(a, ctx, *path);
     return {};
   } catch (const ImportFailure& e) {
-    throw a.error("file", std::string(e.what()) + " (importing '" + path->string() + "')");
+    import_failed(a, ctx, *path, e.what());
+    return {};
   }
 }
 

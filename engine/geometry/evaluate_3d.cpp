@@ -31,11 +31,13 @@ PolySet cube(const Node& node, const Context& ctx) {
   const Arguments a(node, ctx, {"size", "center"});
   double x = 1, y = 1, z = 1;
   if (const Value* size = a.get("size"); size && !size->is_undef()) {
-    if (size->is_number()) x = y = z = size->number();
-    else if (!get_vec3(*size, x, y, z))
+    const bool number = size->is_number();
+    if (number) x = y = z = size->number();
+    if (!number && !get_vec3(*size, x, y, z))
       a.warn("Unable to convert cube(size=" + to_echo_string(*size) + ", ...) parameter to a number or a vec3 of numbers");
-    if (!(x > 0 && y > 0 && z > 0) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-      a.warn("cube(size=" + to_echo_string(*size) + ", ...): sizes must be positive and finite; the cube is empty (as in OpenSCAD)");
+    else if (ctx.options.range_check &&
+             (!(x > 0 && y > 0 && z > 0) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)))
+      a.warn("cube(size=" + to_echo_string(*size) + ", ...)");  // OpenSCAD's whole range warning
   }
   return mesh_cube(x, y, z, a.boolean("center", false));
 }
@@ -43,7 +45,7 @@ PolySet cube(const Node& node, const Context& ctx) {
 PolySet sphere(const Node& node, const Context& ctx) {
   const Arguments a(node, ctx, {"r"});
   const double r = radius(a, "d", "r").value_or(1);
-  if (!(r > 0) || !std::isfinite(r)) a.warn("sphere(r=" + to_echo_string(Value(r)) + "): the radius must be positive and finite; the sphere is empty (as in OpenSCAD)");
+  if (ctx.options.range_check && (!(r > 0) || !std::isfinite(r))) a.warn("sphere(r=" + to_echo_string(Value(r)) + ")");
   return mesh_sphere(r, a.resolution());
 }
 
@@ -58,9 +60,11 @@ PolySet cylinder(const Node& node, const Context& ctx) {
   if (r) r1 = r2 = *r;
   if (r1v) r1 = *r1v;
   if (r2v) r2 = *r2v;
-  if (!(h > 0) || !std::isfinite(h)) a.warn("cylinder(h=" + to_echo_string(Value(h)) + ", ...): the height must be positive and finite; the cylinder is empty (as in OpenSCAD)");
-  if (r1 < 0 || r2 < 0 || (r1 == 0 && r2 == 0) || !std::isfinite(r1) || !std::isfinite(r2) || std::isnan(r1) || std::isnan(r2))
-    a.warn("cylinder(r1=" + to_echo_string(Value(r1)) + ", r2=" + to_echo_string(Value(r2)) + ", ...): radii must be >= 0, finite, not both 0; the cylinder is empty (as in OpenSCAD)");
+  if (ctx.options.range_check) {  // OpenSCAD's range warnings, off by default
+    if (!(h > 0) || !std::isfinite(h)) a.warn("cylinder(h=" + to_echo_string(Value(h)) + ", ...)");
+    if (r1 < 0 || r2 < 0 || (r1 == 0 && r2 == 0) || !std::isfinite(r1) || !std::isfinite(r2))
+      a.warn("cylinder(r1=" + to_echo_string(Value(r1)) + ", r2=" + to_echo_string(Value(r2)) + ", ...)");
+  }
   return mesh_cylinder(h, r1, r2, a.boolean("center", false), a.resolution());
 }
 
@@ -75,11 +79,11 @@ PolySet import_3d(const Node& node, const Context& ctx) {
     else if (ext == ".off") ps = import_off(*path);
     else if (ext == ".amf") ps = import_amf(*path);
     else if (ext == ".3mf") ps = import_3mf(*path);
-    else throw a.error("file", "Unsupported file format while trying to import file '" + path->string() + "'");
+    else return unsupported_format(a, ctx), PolySet{};
   } catch (const MissingFile& e) {
     return missing_file(a, ctx, *path), PolySet{};
   } catch (const ImportFailure& e) {
-    throw a.error("file", std::string(e.what()) + " (importing '" + path->string() + "')");
+    return import_failed(a, ctx, *path, e.what()), PolySet{};
   }
   ps.convexity = std::max(1, int(a.number("convexity", 1)));
   return ps;
@@ -87,21 +91,21 @@ PolySet import_3d(const Node& node, const Context& ctx) {
 
 PolySet surface(const Node& node, const Context& ctx) {
   const Arguments a(node, ctx, {"file", "center", "convexity"});
-  const auto path = import_path(a, ctx);
+  const auto path = surface_path(a, ctx);
   if (!path) return PolySet{};
   try {
     return import_surface(*path, a.boolean("center", false), a.boolean("invert", false),
                           std::max(1, int(a.number("convexity", 1))));
   } catch (const MissingFile& e) {
-    return missing_file(a, ctx, *path), PolySet{};
+    // surface.cc's words for a file it cannot open
+    return ctx.soft_failure(a.where("file"), "The file '" + absolute_name(*path) + "' couldn't be opened."), PolySet{};
   } catch (const ImportFailure& e) {
-    throw a.error("file", std::string(e.what()) + " (reading '" + path->string() + "')");
+    return import_failed(a, ctx, *path, e.what()), PolySet{};
   }
 }
 
 PolySet linear_extrude_node(const Node& node, const Context& ctx) {
   const Arguments a(node, ctx, {"file", "layer", "height", "origin", "scale", "center", "twist", "slices"});
-  if (a.defined("file")) throw a.error("file", "linear_extrude(file=...) is not supported; use a child import()");
   LinearExtrude p;
   p.res = a.resolution();
   // height: the named value, else a first positional number.
@@ -115,7 +119,8 @@ PolySet linear_extrude_node(const Node& node, const Context& ctx) {
   if (const Value* s = a.get("scale"); s && !s->is_undef()) {
     double sx = 1, sy = 1;
     if (s->is_number() && std::isfinite(s->number())) sx = sy = s->number();
-    else if (!get_vec2(*s, sx, sy, true)) a.warn("linear_extrude(..., scale=" + to_echo_string(*s) + ") could not be converted");
+    else if (!get_vec2(*s, sx, sy, true) && a.defined("origin"))  // linearextrude.cc warns only then
+      a.warn("linear_extrude(..., scale=" + to_echo_string(*s) + ") could not be converted");
     p.scale_x = sx, p.scale_y = sy;
   }
   p.center = a.boolean("center", false);
@@ -125,26 +130,31 @@ PolySet linear_extrude_node(const Node& node, const Context& ctx) {
   p.scale_y = std::max(p.scale_y, 0.0);
   if (auto s = a.maybe_number("slices"); s && std::isfinite(*s)) p.slices = std::max(0, int(*s));
   if (auto t = a.maybe_number("twist"); t && std::isfinite(*t)) p.twist = *t;
-  if (p.height == 0) a.warn("linear_extrude(): height is not positive; the result is empty (as in OpenSCAD)");
-  const auto child = union_2d_children(node, ctx);
+  // A DXF file= is read with the extrusion's x scale as its scale (GeometryEvaluator), and the
+  // children are then not used.
+  auto child = extrusion_file_2d(a, ctx, p.scale_x);
+  if (!child) child = union_2d_children(node, ctx);
   if (!child) return PolySet{};
   return linear_extrude(*child, p);
 }
 
 PolySet rotate_extrude_node(const Node& node, const Context& ctx) {
-  const Arguments a(node, ctx, {"file", "layer", "convexity", "origin", "scale"});
-  if (a.defined("file")) throw a.error("file", "rotate_extrude(file=...) is not supported; use a child import()");
+  const Arguments a(node, ctx, {"file", "layer", "origin", "scale"});  // rotateextrude.cc's order
   RotateExtrude p;
   p.res = a.resolution();
   p.convexity = int(a.number("convexity", 0));
   if (p.convexity <= 0) p.convexity = 2;
   if (auto an = a.maybe_number("angle"); an && std::isfinite(*an)) p.angle = *an;
   if (p.angle <= -360 || p.angle > 360) p.angle = 360;
-  const auto child = union_2d_children(node, ctx);
+  double scale = a.number("scale", 1);
+  if (scale <= 0) scale = 1;
+  auto child = extrusion_file_2d(a, ctx, scale);
+  if (!child) child = union_2d_children(node, ctx);
   if (!child) return PolySet{};
   PolySet ps;
   std::string error;
-  if (!rotate_extrude(*child, p, ps, error)) throw ctx.error(node, "rotate_extrude(): " + error);
+  // GeometryEvaluator: its ERROR, and the extrusion is empty.
+  if (!rotate_extrude(*child, p, ps, error)) return ctx.soft_failure(node.location, error, true), PolySet{};
   return ps;
 }
 
@@ -186,8 +196,7 @@ Matrix4 multmatrix_of(const Node& node, const Context& ctx) {
   Matrix4 m = kIdentity;
   const Value* v = a.get("m");
   if (!v || !v->is_vector()) {
-    if (v && !v->is_undef()) throw a.error("m", "'m' must be a 4x4 matrix, got " + to_echo_string(*v));
-    return m;
+    return m;  // transform.cc: anything but a matrix leaves the identity, silently
   }
   const auto& rows = v->vector();
   for (size_t r = 0; r < std::min<size_t>(rows.size(), 4); ++r) {

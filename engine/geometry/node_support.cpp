@@ -121,17 +121,36 @@ std::optional<Polygon2d> union_2d_children(const Node& node, const Context& ctx)
   return clip(kids.ptrs, ClipOp::kUnion);
 }
 
-std::optional<std::filesystem::path> import_path(const Arguments& a, const Context& ctx) {
+namespace {
+
+// The `file` argument (import() also takes the deprecated `filename`) as the .csg names it.
+std::string file_argument(const Arguments& a) {
   auto file = a.maybe_string("file");
   if (!file) file = a.maybe_string("filename");
-  if (!file || file->empty()) {
-    if (ctx.options.missing_import_is_error) throw a.error("file", "no file given");
-    a.warn("no file given; the result is empty");
-    return std::nullopt;
-  }
-  std::filesystem::path p(*file);
+  return file.value_or("");
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> import_path(const Arguments& a, const Context& ctx) {
+  const std::string file = file_argument(a);
+  // import.cc: no file name has no extension, so no format: its ERROR, and nothing imported.
+  if (file.empty()) return unsupported_format(a, ctx), std::nullopt;
+  std::filesystem::path p(file);
   if (p.is_relative()) p = ctx.folder / p;
   return p;
+}
+
+std::optional<std::filesystem::path> surface_path(const Arguments& a, const Context& ctx) {
+  const std::string file = file_argument(a);
+  if (file.empty()) return ctx.soft_failure(a.where("file"), "The file '' couldn't be opened."), std::nullopt;
+  std::filesystem::path p(file);
+  if (p.is_relative()) p = ctx.folder / p;
+  return p;
+}
+
+std::string absolute_name(const std::filesystem::path& p) {
+  return std::filesystem::absolute(p).lexically_normal().string();
 }
 
 std::string lower_extension(const std::filesystem::path& p) {
@@ -141,10 +160,19 @@ std::string lower_extension(const std::filesystem::path& p) {
 }
 
 void missing_file(const Arguments& a, const Context& ctx, const std::filesystem::path& p) {
-  const std::string line = std::to_string(a.node().location.line);
-  if (ctx.options.missing_import_is_error)
-    throw a.error("file", "Can't open import file '" + p.string() + "' (" + a.node().name + "() at line " + line + ")");
-  a.warn("Can't open import file '" + p.string() + "', " + a.node().name + "() at line " + line);
+  ctx.soft_failure(a.where("file"), "Can't open import file '" + absolute_name(p) + "', " + a.node().name +
+                                        "() at line " + std::to_string(a.node().location.line));
+}
+
+void unsupported_format(const Arguments& a, const Context& ctx) {
+  ctx.soft_failure(a.where("file"),
+                   "Unsupported file format while trying to import file '\"" + file_argument(a) + "\"', " +
+                       a.node().name + "() at line " + std::to_string(a.node().location.line),
+                   true);
+}
+
+void import_failed(const Arguments& a, const Context& ctx, const std::filesystem::path& p, const std::string& why) {
+  ctx.soft_failure(a.where("file"), why + " (importing '" + absolute_name(p) + "'); nothing imported");
 }
 
 void read_resize(const Arguments& a, double* newsize, bool* autosize, int dims) {

@@ -36,12 +36,24 @@ Children2d children_2d(const parser::Node& node, const Context& ctx);
 // The 2D children's union as applyToChildren2D(UNION): nullopt when there are none.
 std::optional<Polygon2d> union_2d_children(const parser::Node& node, const Context& ctx);
 
-// The `file` argument resolved against the .csg folder; nullopt (after a warning) when absent.
+// The `file` argument resolved against the .csg folder; nullopt (after OpenSCAD's "Unsupported
+// file format" ERROR, or "The file '' couldn't be opened." for surface) when there is none.
 std::optional<std::filesystem::path> import_path(const Arguments& a, const Context& ctx);
+std::optional<std::filesystem::path> surface_path(const Arguments& a, const Context& ctx);
+// A file's name as OpenSCAD's lookup_file makes it for messages: absolute.
+std::string absolute_name(const std::filesystem::path& p);
 std::string lower_extension(const std::filesystem::path& p);
-// A file that cannot be opened: an Error naming file and line, or OpenSCAD's warning when
-// Options::missing_import_is_error is off.
+// OpenSCAD 2021.01's soft failures of import(), each its message and then nothing imported (an
+// Error when Options::strict): a file that cannot be opened, an unknown extension, and a file
+// that cannot be read.
 void missing_file(const Arguments& a, const Context& ctx, const std::filesystem::path& p);
+void unsupported_format(const Arguments& a, const Context& ctx);
+void import_failed(const Arguments& a, const Context& ctx, const std::filesystem::path& p, const std::string& why);
+
+// linear_extrude(file=...) / rotate_extrude(file=...): the DXF's sanitized outline, read with
+// `scale`; nullopt when `file` is not a string (the children are the source). Missing or bad
+// files are soft failures (an empty outline).
+std::optional<Polygon2d> extrusion_file_2d(const Arguments& a, const Context& ctx, double scale);
 
 // resize(newsize, auto): numbers from a vector (missing ones 0), auto as a bool or a vector.
 void read_resize(const Arguments& a, double* newsize, bool* autosize, int dims);

@@ -10,8 +10,10 @@ namespace csgeval::geometry {
 using parser::Value;
 
 // Faces are clockwise seen from outside in the input; insert_vertex reverses each to the
-// PolySet's counter-clockwise. An index out of range is skipped with a warning; a point that is
-// not 2 or 3 finite numbers is an error.
+// PolySet's counter-clockwise. As primitives.cc: `points` and `faces` that are not lists are
+// empty lists (Value::toVector), a face that is not a list has no points, an index out of range
+// is skipped with a warning, and a point that is not 2 or 3 finite numbers is OpenSCAD's ERROR
+// that ends the polyhedron with the faces read so far.
 PolySet mesh_polyhedron(const Arguments& args) {
   PolySet p;
   p.convexity = std::max(1, int(args.number("convexity", 1)));
@@ -19,25 +21,18 @@ PolySet mesh_polyhedron(const Arguments& args) {
   const Value* faces = args.get("faces");
   if (!faces || faces->is_undef()) {
     faces = args.get("triangles");
-    if (faces && !faces->is_undef()) args.warn("polyhedron(triangles=[]) will be removed in future releases. Use polyhedron(faces=[]) instead.");
+    if (faces && !faces->is_undef()) args.deprecated("polyhedron(triangles=[]) will be removed in future releases. Use polyhedron(faces=[]) instead.");
   }
-  if (!points || !points->is_vector()) {
-    if (points && !points->is_undef()) throw args.error("points", "'points' must be a list of points, got " + to_echo_string(*points));
-    return p;
-  }
-  if (!faces || !faces->is_vector()) {
-    if (faces && !faces->is_undef()) throw args.error("faces", "'faces' must be a list of index lists, got " + to_echo_string(*faces));
-    return p;
-  }
-  const auto& pts = points->vector();
+  if (!faces || !faces->is_vector()) return p;
+  static const Value::Vector kNone;
+  const auto& pts = points && points->is_vector() ? points->vector() : kNone;
   std::vector<Vec3> coords(pts.size());
   std::vector<char> checked(pts.size(), 0);
   size_t face_i = 0;
   for (const Value& face : faces->vector()) {
     p.begin_polygon();
-    if (!face.is_vector()) throw args.error("faces", "faces[" + std::to_string(face_i) + "] = " + to_echo_string(face) + " is not a list of point indices");
     size_t fp_i = 0;
-    for (const Value& idx_v : face.vector()) {
+    for (const Value& idx_v : face.is_vector() ? face.vector() : kNone) {
       const double d = idx_v.is_number() ? idx_v.number() : 0;  // Value::toDouble
       const bool in_range = d >= 0 && d < double(pts.size());
       if (!in_range) {
@@ -47,9 +42,11 @@ PolySet mesh_polyhedron(const Arguments& args) {
         const size_t pt_i = size_t(d);
         if (!checked[pt_i]) {
           double x, y, z;
-          if (!get_vec3_default_z(pts[pt_i], x, y, z, 0.0) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-            throw args.error("points", "Unable to convert points[" + std::to_string(pt_i) + "] = " + to_echo_string(pts[pt_i]) +
-                                           " to a vec3 of numbers");
+          if (!get_vec3_default_z(pts[pt_i], x, y, z, 0.0) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+            args.soft_failure("points", "Unable to convert points[" + std::to_string(pt_i) + "] = " + to_echo_string(pts[pt_i]) +
+                                            " to a vec3 of numbers", true);
+            return p;  // with the faces so far, the current one partial, as primitives.cc
+          }
           coords[pt_i] = {x, y, z};
           checked[pt_i] = 1;
         }
@@ -57,8 +54,6 @@ PolySet mesh_polyhedron(const Arguments& args) {
       }
       ++fp_i;
     }
-    if (p.polygon(p.polygon_count() - 1).size() < 3)
-      args.warn("faces[" + std::to_string(face_i) + "] has fewer than 3 points; OpenSCAD drops it");
     ++face_i;
   }
   return p;
@@ -76,14 +71,14 @@ Polygon2d mesh_polygon(const Arguments& args) {
     size_t i = 0;
     for (const Value& v : points->vector()) {
       double x, y;
-      if (!get_vec2(v, x, y) || std::isinf(x) || std::isinf(y))
-        throw args.error("points", "Unable to convert points[" + std::to_string(i) + "] = " + to_echo_string(v) + " to a vec2 of numbers");
+      if (!get_vec2(v, x, y) || std::isinf(x) || std::isinf(y)) {
+        args.soft_failure("points", "Unable to convert points[" + std::to_string(i) + "] = " + to_echo_string(v) + " to a vec2 of numbers", true);
+        return p;  // primitives.cc returns the empty polygon
+      }
       outline.push_back({x, y});
       ++i;
     }
-  } else if (points && !points->is_undef()) {
-    throw args.error("points", "'points' must be a list of 2D points, got " + to_echo_string(*points));
-  }
+  }  // anything but a list is an empty list (Value::toVector)
   const bool no_paths = !paths || !paths->is_vector() || paths->vector().empty();
   if (no_paths) {
     if (outline.size() > 2) p.outlines.push_back({outline, true});

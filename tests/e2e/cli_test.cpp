@@ -146,10 +146,13 @@ TEST_F(CsgevalCli, UnwritableOutput) {
 TEST_F(CsgevalCli, UnsupportedNode) {
   file("u.csg", "union() {\n\tcube();\n\troof(method = \"straight\") square();\n}\n");
   expect_failure("u.csg -o out.stl", "csgeval: u.csg:3:2: roof(): unsupported node", {"u.csg"});
-  // A case the geometry does not support yet: a PNG heightmap.
+  // A file that cannot be read is OpenSCAD's soft failure: a warning, and the rest is rendered.
   file("h.png", std::string("\x89PNG\r\n\x1a\n", 8));
   file("p.csg", "union() {\n\tcube();\n\tsurface(file = \"h.png\");\n}\n");
-  expect_failure("p.csg -o out.stl", "p.csg:3:10: surface(): PNG heightmaps are not supported yet", {"h.png", "p.csg", "u.csg"});
+  const Outcome r = run("p.csg -o out.stl");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.err.find("WARNING: p.csg:3:10: "), std::string::npos) << r.err;
+  expect_failure("--strict p.csg -o strict.stl", "p.csg:3:10: ", {"h.png", "out.stl", "p.csg", "u.csg"});
 }
 
 TEST_F(CsgevalCli, ScadInputNeedsOpenSCAD) {

@@ -26,6 +26,12 @@ TEST(BadInput, NonPositiveAndNanSizesGiveEmptyGeometry) {
   expect_both_empty(h, call("cylinder", {arg("h", num(-1)), arg("r1", num(1)), arg("r2", num(1))}));
   expect_both_empty(h, call("cylinder", {arg("h", num(1)), arg("r1", num(0)), arg("r2", num(0))}));
   expect_both_empty(h, call("linear_extrude", {arg("height", num(0))}, {call("square", {arg("size", num(1))})}));
+  // OpenSCAD is silent about them unless --check-parameter-ranges=true; so is csgeval.
+  EXPECT_TRUE(h.warnings.messages().empty()) << h.warnings.messages()[0];
+  h.ctx.options.range_check = true;
+  EXPECT_TRUE(evaluate_polyset(call("cube", {arg("size", num(-1))}), h.ctx).empty());
+  EXPECT_TRUE(evaluate_polyset(call("sphere", {arg("r", num(0))}), h.ctx).empty());
+  EXPECT_TRUE(evaluate_polyset(call("cylinder", {arg("h", num(-1)), arg("r1", num(1)), arg("r2", num(1))}), h.ctx).empty());
   EXPECT_TRUE(h.warned("cube(size=-1, ...)"));
   EXPECT_TRUE(h.warned("sphere(r=0)"));
   EXPECT_TRUE(h.warned("cylinder(h=-1, ...)"));
@@ -66,7 +72,7 @@ TEST(BadInput, PolyhedronFaceWithFewerThanThreePoints) {
   // OpenSCAD drops the two-point face ("PolySet has degenerate polygons") and keeps the solid.
   const Node n = tetra({{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}, {0, 1}});
   EXPECT_SAME_VERTICES(h, n);
-  EXPECT_TRUE(h.warned("faces[4] has fewer than 3 points"));
+  EXPECT_TRUE(h.warnings.messages().empty());  // silently, as OpenSCAD
 }
 
 TEST(BadInput, OpenPolyhedronIsKeptAndFlagged) {
@@ -82,13 +88,18 @@ TEST(BadInput, PolyhedronPointNotANumber) {
   Harness h;
   const Node n = call("polyhedron", {arg("points", list({vec({0, 0, 0}), list({num(1), str("a"), num(0)}), vec({0, 1, 0})})),
                                      arg("faces", list({vec({0, 1, 2})}))});
+  // OpenSCAD's ERROR, and the polyhedron ends there (here: before its first face is complete).
+  const std::string message = "test.csg:1:1: Unable to convert points[1] = [1, \"a\", 0] to a vec3 of numbers";
+  const PolySet ps = evaluate_polyset(n, h.ctx);
+  EXPECT_EQ(ps.points.size(), 1u);
+  ASSERT_EQ(h.warnings.messages().size(), 1u);
+  EXPECT_EQ(h.warnings.messages()[0], "ERROR: " + message);
+  h.ctx.options.strict = true;
   try {
     evaluate_polyset(n, h.ctx);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("test.csg:1:1: polyhedron(): Unable to convert points[1] = [1, \"a\", 0] to a vec3 of numbers"),
-              std::string::npos)
-        << e.what();
+    EXPECT_EQ(std::string(e.what()), message);
   }
 }
 
@@ -97,30 +108,34 @@ TEST(BadInput, MissingImportFileNamesTheFileAndTheLine) {
   Node n = call("import", {arg("file", str("no_such_file.stl"))});
   n.location = {7, 3};
   n.arguments[0].location = {7, 10};
+  // OpenSCAD only warns and renders nothing; so does csgeval, and strict makes it an error.
+  EXPECT_TRUE(evaluate_polyset(n, h.ctx).empty());
+  EXPECT_TRUE(h.warned("test.csg:7:10: Can't open import file '" + (std::filesystem::absolute(h.folder) / "no_such_file.stl").lexically_normal().string() +
+                       "', import() at line 7"))
+      << h.warnings.messages()[0];
+  h.ctx.options.strict = true;
   try {
     evaluate_polyset(n, h.ctx);
     FAIL() << "expected an error";
   } catch (const Error& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("test.csg:7:10: import(): Can't open import file"), std::string::npos) << what;
-    EXPECT_NE(what.find("no_such_file.stl"), std::string::npos) << what;
-    EXPECT_NE(what.find("line 7"), std::string::npos) << what;
+    EXPECT_NE(what.find("test.csg:7:10: Can't open import file"), std::string::npos) << what;
+    EXPECT_NE(what.find("no_such_file.stl', import() at line 7"), std::string::npos) << what;
   }
-  // OpenSCAD itself only warns and renders nothing; with the option off, so do we.
-  h.ctx.options.missing_import_is_error = false;
-  EXPECT_TRUE(evaluate_polyset(n, h.ctx).empty());
-  EXPECT_TRUE(h.warned("Can't open import file"));
   std::string log;
   EXPECT_TRUE(h.reference(call("import", {arg("file", str((h.folder / "no_such_file.stl").string()))}), &log).empty());
   EXPECT_NE(log.find("Can't open import file"), std::string::npos) << log;
 }
 
-TEST(BadInput, CorruptStlIsAnError) {
+TEST(BadInput, CorruptStlIsASoftFailure) {
   Harness h;
   const auto file = h.folder / "corrupt.stl";
   std::ofstream(file) << "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 zero\n   vertex 1 0 0\n   vertex 0 1 0\n"
                          "  endloop\n endfacet\nendsolid x\n";
   const Node n = call("import", {arg("file", str(file.string()))});
+  EXPECT_TRUE(evaluate_polyset(n, h.ctx).empty());
+  EXPECT_TRUE(h.warned("STL line 4, can't parse vertex line 'vertex 0 0 zero'"));
+  h.ctx.options.strict = true;
   try {
     evaluate_polyset(n, h.ctx);
     FAIL() << "expected an error";
@@ -139,6 +154,11 @@ TEST(BadInput, RotateExtrudeProfileCrossingTheAxis) {
   Harness h;
   const Node n = call("rotate_extrude", {arg("angle", num(360)), arg("$fn", num(8))},
                       {call("square", {arg("size", vec({2, 1})), arg("center", boolean(true))})});
+  // OpenSCAD's ERROR and an empty extrusion; an error when strict.
+  const std::string expected = "all points for rotate_extrude() must have the same X coordinate sign (range is -1.00 -> 1.00)";
+  EXPECT_TRUE(evaluate_polyset(n, h.ctx).empty());
+  EXPECT_EQ(h.warnings.messages(), std::vector<std::string>{"ERROR: test.csg:1:1: " + expected});
+  h.ctx.options.strict = true;
   std::string message;
   try {
     evaluate_polyset(n, h.ctx);
@@ -146,7 +166,6 @@ TEST(BadInput, RotateExtrudeProfileCrossingTheAxis) {
   } catch (const Error& e) {
     message = e.message();
   }
-  const std::string expected = "all points for rotate_extrude() must have the same X coordinate sign (range is -1.00 -> 1.00)";
   EXPECT_NE(message.find(expected), std::string::npos) << message;
   std::string log;
   EXPECT_TRUE(h.reference(n, &log).empty());

@@ -139,7 +139,10 @@ void take(CommandLine& cl, const Spec& spec, const std::optional<std::string>& v
   else if (n == "P") set_once(cl.parameter_set, v, n);
   else if (n == "d") set_once(cl.deps_file.emplace(cl.deps_file.value_or("")), v, n);
   else if (n == "m") set_once(cl.make_command.emplace(cl.make_command.value_or("")), v, n);
-  else if (n == "check-parameters" || n == "check-parameter-ranges") check_flag_value(std::string(n), v);
+  else if (n == "check-parameters" || n == "check-parameter-ranges") {
+    check_flag_value(std::string(n), v);
+    if (n == "check-parameter-ranges") cl.check_parameter_ranges = v == "true";
+  }
   else if (n == "animate") cl.animate = positive_number(v, "--animate") > 0;
 }
 

@@ -24,6 +24,7 @@ struct CommandLine {
   bool help = false, version = false, info = false, dump_ast = false;
   bool stats = false, quiet = false, binary = false, no_snap = false, colors = false;
   bool hardwarnings = false;  // exit 1 at the first warning (openscad's, then csgeval's)
+  bool check_parameter_ranges = false;  // --check-parameter-ranges=true
   bool strict = false;        // OpenSCAD's soft failures (a warning, the node empty) are errors
   int threads = 0;            // 0 = every core
   std::string input;          // "-" is stdin

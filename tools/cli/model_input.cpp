@@ -4,6 +4,7 @@
 #include <iostream>
 #include <iterator>
 
+#include "engine/geometry/unknown_variables.hpp"
 #include "parser/diagnostics.hpp"
 #include "parser/parse.hpp"
 #include "tools/cli/dependencies.hpp"
@@ -35,7 +36,7 @@ bool needs_openscad(const CommandLine& cl) {
 
 }  // namespace
 
-ModelInput read_model(const CommandLine& cl, const std::string& scratch) {
+ModelInput read_model(const CommandLine& cl, const std::string& scratch, Warnings& warnings) {
   ModelInput m;
   const bool from_stdin = cl.input == "-";
   m.name = from_stdin ? "<stdin>" : cl.input;
@@ -52,6 +53,7 @@ ModelInput read_model(const CommandLine& cl, const std::string& scratch) {
       through_openscad = true;
     }
   }
+  m.through_openscad = through_openscad;
   if (through_openscad) {
     ScadModel scad = read_through_openscad(cl, cl.input, m.stdin_copy, m.name);
     m.ast = std::move(scad.ast);
@@ -59,6 +61,8 @@ ModelInput read_model(const CommandLine& cl, const std::string& scratch) {
     return m;
   }
   if (!from_stdin) m.ast = parser::parse_file(cl.input);
+  // As OpenSCAD reads a .csg: `inf` and `nan` are unknown variables.
+  geometry::undefine_unknown_variables(m.ast, warnings);
   // OpenSCAD's dependencies of a .csg input: the file itself (unless stdin), then what it imports.
   if (!from_stdin) m.dependencies.push_back(cl.input);
   const std::vector<std::string> read = files_read_by(m.ast, m.folder);

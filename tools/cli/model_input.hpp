@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "parser/ast.hpp"
+#include "parser/diagnostics.hpp"
 #include "tools/cli/command_line.hpp"
 
 namespace csgeval::tools {
@@ -19,9 +20,11 @@ struct ModelInput {
   std::filesystem::path folder;   // imports are relative to it
   std::vector<std::string> dependencies;  // the model and every file it reads
   std::string stdin_copy;         // where stdin was saved ("" unless the input is "-")
+  bool through_openscad = false;  // converted by the openscad front end
 };
 
-// `scratch` is a folder for stdin's copy. Throws csgeval::Error.
-ModelInput read_model(const CommandLine& cl, const std::string& scratch);
+// `scratch` is a folder for stdin's copy; warnings about reading the model go to `warnings`.
+// Throws csgeval::Error.
+ModelInput read_model(const CommandLine& cl, const std::string& scratch, Warnings& warnings);
 
 }  // namespace csgeval::tools
