@@ -47,6 +47,21 @@ TEST(DxfVsOpenscad, CorpusLayersOriginsAndScales) {
   EXPECT_BOTH_REJECT(h, extrude(import_node(slot)));
 }
 
+// The deprecated file= of the extrusions (OpenSCAD's example009.scad uses both): the DXF read
+// with the extrusion's scale, which linear_extrude also applies to the top (GeometryEvaluator).
+TEST(DxfVsOpenscad, ExtrusionsReadTheirFile) {
+  REQUIRE_CORPUS();
+  Harness h;
+  const std::string f = (kCorpus / "OpenSCAD" / "example009.dxf").string();
+  EXPECT_SAME_VERTICES(h, call("linear_extrude", {arg("file", str(f)), arg("layer", str("body")), arg("height", num(22)),
+                                                  arg("center", boolean(true)), arg("convexity", num(10)), arg("twist", num(-2))}));
+  EXPECT_SAME_VERTICES(h, call("linear_extrude", {arg("file", str(f)), arg("layer", str("fan_top")), arg("height", num(5)),
+                                                  arg("scale", num(0.5)), arg("origin", vec({0, 0}))}));
+  EXPECT_SAME_VERTICES(h, call("rotate_extrude", {arg("file", str(f)), arg("layer", str("fan_side")), arg("origin", vec({0, -40})),
+                                                  arg("convexity", num(10)), arg("$fn", num(16))}));
+  EXPECT_TRUE(h.warned("Support for reading files in linear_extrude will be removed"));
+}
+
 TEST(StlVsOpenscad, CorpusFiles) {
   REQUIRE_CORPUS();
   Harness h;
