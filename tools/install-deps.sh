@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config ccache
   libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev libgtest-dev
-  libpolyclipping-dev libfreetype-dev libharfbuzz-dev libfontconfig-dev lib3mf-dev libzip-dev
+  libpolyclipping-dev libpng-dev libfreetype-dev libharfbuzz-dev libfontconfig-dev lib3mf-dev libzip-dev
   fonts-liberation2 fonts-liberation fonts-dejavu-core fontconfig
   clang libclang-rt-14-dev
   openscad python3

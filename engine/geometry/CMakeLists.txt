@@ -34,6 +34,7 @@ target_sources(csgeval_engine PRIVATE
   sphere.cpp
   square_circle.cpp
   surface.cpp
+  surface_png.cpp
   text.cpp
   text_layout.cpp
   transform.cpp
@@ -48,3 +49,8 @@ target_link_libraries(csgeval_engine PRIVATE Freetype::Freetype PkgConfig::PC_HA
 # libzip.so.4); the shared library itself is all that is needed.
 target_include_directories(csgeval_engine PRIVATE ${PC_LIB3MF_INCLUDE_DIRS})
 target_link_libraries(csgeval_engine PRIVATE ${pkgcfg_lib_PC_LIB3MF_3MF})
+# surface()'s PNG heightmaps (OpenSCAD 2021.01 decodes them with lodepng; libpng decodes the same
+# pixels with its expand/strip-16 transformations).
+find_package(PNG QUIET)
+csgeval_require(PNG_FOUND libpng-dev "libpng")
+target_link_libraries(csgeval_engine PRIVATE PNG::PNG)

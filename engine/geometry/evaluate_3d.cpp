@@ -100,7 +100,7 @@ PolySet surface(const Node& node, const Context& ctx) {
     // surface.cc's words for a file it cannot open
     return ctx.soft_failure(a.where("file"), "The file '" + absolute_name(*path) + "' couldn't be opened."), PolySet{};
   } catch (const ImportFailure& e) {
-    return import_failed(a, ctx, *path, e.what()), PolySet{};
+    return ctx.soft_failure(a.where("file"), e.what()), PolySet{};  // its words name the file
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +33,10 @@ PolySet import_3mf(const std::filesystem::path& file);
 
 // surface(): a .dat heightmap (rows of numbers, '#' comments) or PNG is not read here.
 PolySet import_surface(const std::filesystem::path& file, bool center, bool invert, int convexity);
+// A PNG's signature; the heights of its pixels as surface() reads them, by (row from the
+// bottom, column) (throws ImportFailure "Can't read PNG image 'NAME'").
+bool is_png(const std::string& bytes);
+std::map<std::pair<int, int>, double> png_heightmap(const std::string& bytes, bool invert, const std::string& name);
 
 struct DxfOptions {
   std::string layer;  // "" = all layers

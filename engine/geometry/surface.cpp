@@ -1,7 +1,8 @@
-// surface() from a .dat heightmap as OpenSCAD 2021.01's surface.cc: four triangles per cell
-// around the cell's mean height, side walls down to min - 1, one bottom polygon.
+// surface() from a .dat or PNG heightmap as OpenSCAD 2021.01's surface.cc: four triangles per
+// cell around the cell's mean height, side walls down to min - 1, one bottom polygon.
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -9,17 +10,11 @@
 
 namespace csgeval::geometry {
 
-PolySet import_surface(const std::filesystem::path& file, bool center, bool /*invert: PNG only*/, int convexity) {
-  std::ifstream stream(file);
-  if (!stream.good()) throw MissingFile("Can't open DAT file '" + file.string() + "'");
-  {
-    char sig[8] = {};
-    stream.read(sig, 8);
-    if (stream.gcount() == 8 && static_cast<unsigned char>(sig[0]) == 0x89 && sig[1] == 'P' && sig[2] == 'N' && sig[3] == 'G')
-      throw ImportFailure("PNG heightmaps are not supported yet");
-    stream.clear();
-    stream.seekg(0);
-  }
+namespace {
+
+// read_dat: rows of numbers, '#' comment lines skipped.
+std::map<std::pair<int, int>, double> dat_heightmap(const std::string& bytes, const std::string& name) {
+  std::istringstream stream(bytes);
   std::map<std::pair<int, int>, double> data;
   int lines = 0;
   std::string line;
@@ -40,7 +35,8 @@ PolySet import_surface(const std::filesystem::path& file, bool center, bool /*in
       num.imbue(std::locale::classic());
       double v;
       if (!(num >> v) || num.peek() != std::char_traits<char>::eof()) {
-        if (!stream.eof()) throw ImportFailure("Illegal value '" + tok + "' in line " + std::to_string(lines + 1));
+        if (!stream.eof())
+          throw ImportFailure("Illegal value in '" + name + "': '" + tok + "' in line " + std::to_string(lines + 1));
         stop = true;
         break;
       }
@@ -48,6 +44,17 @@ PolySet import_surface(const std::filesystem::path& file, bool center, bool /*in
     }
     lines++;
   }
+  return data;
+}
+
+}  // namespace
+
+PolySet import_surface(const std::filesystem::path& file, bool center, bool invert, int convexity) {
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream.good()) throw MissingFile("Can't open DAT file '" + file.string() + "'");
+  const std::string bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  const std::string name = std::filesystem::absolute(file).lexically_normal().string();
+  std::map<std::pair<int, int>, double> data = is_png(bytes) ? png_heightmap(bytes, invert, name) : dat_heightmap(bytes, name);
   PolySet p;
   p.convexity = convexity;
   int rows = 0, columns = 0;

@@ -62,6 +62,22 @@ TEST(DxfVsOpenscad, ExtrusionsReadTheirFile) {
   EXPECT_TRUE(h.warned("Support for reading files in linear_extrude will be removed"));
 }
 
+// PNG heightmaps (tests/geometry/data, written by hand): 8-bit gray with a gAMA chunk (ignored,
+// as lodepng ignores it), RGB, a 2-bit palette, 16-bit gray (high bytes), each plain and inverted.
+TEST(SurfaceVsOpenscad, PngHeightmaps) {
+  Harness h;
+  const std::string d = std::string(CSGEVAL_SOURCE_DIR) + "/tests/geometry/data/";
+  for (const char* f : {"gray8.png", "rgb8.png", "palette2.png", "gray16.png"})
+    for (bool invert : {false, true}) {
+      SCOPED_TRACE(std::string(f) + (invert ? " inverted" : ""));
+      EXPECT_SAME_VERTICES(h, call("surface", {arg("file", str(d + f)), arg("center", boolean(true)), arg("invert", boolean(invert))}));
+    }
+  // A PNG signature before garbage: OpenSCAD's warning, nothing.
+  std::ofstream(h.folder / "bad.png") << std::string("\x89PNG\r\n\x1a\n", 8) << "not an image";
+  EXPECT_TRUE(evaluate_polyset(call("surface", {arg("file", str((h.folder / "bad.png").string()))}), h.ctx).empty());
+  EXPECT_TRUE(h.warned("Can't read PNG image '"));
+}
+
 TEST(StlVsOpenscad, CorpusFiles) {
   REQUIRE_CORPUS();
   Harness h;
