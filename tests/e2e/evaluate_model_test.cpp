@@ -207,7 +207,14 @@ INSTANTIATE_TEST_SUITE_P(
         "sphere($fn = 8, r = 0.3); } multmatrix([[1, 0, 0, 0.7], [0, 1, 0, 0.7], [0, 0, 1, 0.5], [0, 0, 0, 1]]) "
         "cube(size = 1.3); }",
         "minkowski(convexity = 0) { minkowski(convexity = 0) { union() { cube(size = [2, 1, 1]); cube(size = [1, 2, 1]); } "
-        "sphere($fn = 8, r = 0.3); } cube(size = 0.25); }"));
+        "sphere($fn = 8, r = 0.3); } cube(size = 0.25); }",
+        // a solid with a cavity: the cavity shrinks by the other operand (CGAL's decomposition of
+        // the Nef keeps it), and a second cavity inside an island in the first
+        "minkowski(convexity = 0) { difference() { cube(size = [4, 4, 4], center = true); cube(size = [2, 2, 2], center = true); } "
+        "cube(size = [0.5, 0.5, 0.5], center = true); }",
+        "minkowski(convexity = 0) { union() { difference() { cube(size = [6, 6, 6], center = true); cube(size = [4, 4, 4], "
+        "center = true); } difference() { cube(size = [2, 2, 2], center = true); cube(size = [1, 1, 1], center = true); } } "
+        "sphere($fn = 6, r = 0.2); }"));
 
 }  // namespace
 }  // namespace csgeval::e2e
