@@ -81,7 +81,8 @@ void check_exportable(const csgeval::compile::Model& model, const std::string& i
 // --hardwarnings: the first warning of csgeval's stage ends the run (openscad's stage already
 // stopped at its own).
 void stop_at_a_warning(const CommandLine& cl, const csgeval::Warnings& warnings, const std::string& input) {
-  if (cl.hardwarnings && !warnings.messages().empty())
+  if (cl.hardwarnings && std::any_of(warnings.messages().begin(), warnings.messages().end(),
+                                     [](const std::string& m) { return m.starts_with("WARNING: "); }))
     throw Error(input + ": a warning, and --hardwarnings stops at the first warning");
 }
 
@@ -162,7 +163,7 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   Written written = open_outputs(cl);
   csgeval::compile::ModelOptions options;
   options.geometry.snap_to_grid = !cl.no_snap;
-  options.geometry.strict = cl.strict || cl.hardwarnings;
+  options.geometry.strict = cl.strict;  // --hardwarnings stops after evaluation, at a WARNING only
   // OpenSCAD's range warnings: for a .scad, openscad printed them while converting it.
   options.geometry.range_check = cl.check_parameter_ranges && !input.through_openscad;
   options.on_phase = [&progress](const std::string& what) { progress.phase(what); };
@@ -235,10 +236,13 @@ int main(int argc, char** argv) {
     for (const std::string& n : cl.notices) std::fprintf(stderr, "%s\n", n.c_str());
   csgeval::Warnings warnings;
   auto print_warnings = [&] {
-    if (cl.quiet) return;
-    // --hardwarnings stops at the first warning: the later ones are not printed.
-    const size_t n = cl.hardwarnings ? std::min<size_t>(1, warnings.messages().size()) : warnings.messages().size();
-    for (size_t i = 0; i < n; ++i) std::fprintf(stderr, "%s\n", warnings.messages()[i].c_str());
+    // -q prints only the ERROR messages, as OpenSCAD's; --hardwarnings stops at the first
+    // warning: the later messages are not printed.
+    for (const std::string& m : warnings.messages()) {
+      const bool warning = m.starts_with("WARNING: ");
+      if (!cl.quiet || m.starts_with("ERROR: ")) std::fprintf(stderr, "%s\n", m.c_str());
+      if (warning && cl.hardwarnings) break;
+    }
   };
   return run_with_large_stack([&]() -> int {
     try {

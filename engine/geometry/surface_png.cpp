@@ -27,11 +27,13 @@ extern "C" void read_from_memory(png_structp png, png_bytep out, png_size_t n) {
   r->at += n;
 }
 
+// libpng's messages stay quiet: a failure becomes OpenSCAD's one warning.
 extern "C" void ignore_warning(png_structp, png_const_charp) {}
+extern "C" void fail_quietly(png_structp png, png_const_charp) { png_longjmp(png, 1); }
 
 // The 8-bit RGBA pixels, row by row from the top; false when libpng cannot decode the image.
 bool decode_rgba8(const std::string& bytes, std::vector<unsigned char>& rgba, unsigned& width, unsigned& height) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, ignore_warning);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, fail_quietly, ignore_warning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
   Reader reader{bytes};

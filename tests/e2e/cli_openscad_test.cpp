@@ -192,6 +192,21 @@ TEST_F(OpenscadCommandLine, HardwarningsStopAtTheFirstWarningOfEitherStage) {
   EXPECT_FALSE(fs::exists(path("b.stl")));
 }
 
+TEST_F(OpenscadCommandLine, QuietKeepsErrorsAndHardwarningsIgnoresThem) {
+  // An ERROR after which OpenSCAD goes on (an unknown import format) and a WARNING (a 2D child).
+  file("e.csg", "union() {\n\tcube(size = [1, 1, 1]);\n\timport(file = \"x.xyz\");\n}\n");
+  const Outcome q = run("-q e.csg -o a.stl");
+  EXPECT_EQ(q.exit_code, 0);
+  EXPECT_EQ(q.err, "ERROR: e.csg:3:9: Unsupported file format while trying to import file '\"x.xyz\"', import() at line 3\n");
+  // --hardwarnings stops at warnings, not at OpenSCAD's ERRORs that it goes on after.
+  EXPECT_EQ(run("--hardwarnings e.csg -o b.stl").exit_code, 0);
+  file("w.csg", "union() {\n\tcube(size = [1, 1, 1]);\n\timport(file = \"x.xyz\");\n\tsquare(size = [1, 1]);\n}\n");
+  const Outcome w = run("-q --hardwarnings w.csg -o c.stl");
+  EXPECT_EQ(w.exit_code, 1);
+  EXPECT_NE(w.err.find("--hardwarnings"), std::string::npos) << w.err;
+  EXPECT_FALSE(fs::exists(path("c.stl")));
+}
+
 TEST_F(OpenscadCommandLine, OutputsCsgevalDoesNotMakeAreHandedToOpenscad) {
   file("m.csg", kCube);
   // A stand-in openscad (--openscad, then $OPENSCAD) that records its arguments.

@@ -151,7 +151,7 @@ TEST_F(CsgevalCli, UnsupportedNode) {
   file("p.csg", "union() {\n\tcube();\n\tsurface(file = \"h.png\");\n}\n");
   const Outcome r = run("p.csg -o out.stl");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.err.find("WARNING: p.csg:3:10: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, "WARNING: p.csg:3:10: Can't read PNG image '" + fs::absolute(path("h.png")).lexically_normal().string() + "'\n");
   expect_failure("--strict p.csg -o strict.stl", "p.csg:3:10: ", {"h.png", "out.stl", "p.csg", "u.csg"});
 }
 
