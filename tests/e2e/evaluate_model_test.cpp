@@ -212,6 +212,12 @@ INSTANTIATE_TEST_SUITE_P(
         // the Nef keeps it), and a second cavity inside an island in the first
         "minkowski(convexity = 0) { difference() { cube(size = [4, 4, 4], center = true); cube(size = [2, 2, 2], center = true); } "
         "cube(size = [0.5, 0.5, 0.5], center = true); }",
+        // non-planar faces of more than 3 points: OpenSCAD retries its Nef construction with the
+        // tessellated faces, whose diagonals decide the volume (when CGAL's assertion is one it
+        // recognises; on others, e.g. "ss_circle.has_on(sp_0)", it drops the polyhedron with
+        // "CGAL error in CGAL_Nef_polyhedron3()", which csgeval does not reproduce yet)
+        "polyhedron(points = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1.3], [1, 1, 1], [0, 1, 1.4]], "
+        "faces = [[0, 1, 2, 3], [4, 7, 6, 5], [0, 4, 5, 1], [1, 5, 6, 2], [2, 6, 7, 3], [3, 7, 4, 0]], convexity = 1);",
         "minkowski(convexity = 0) { union() { difference() { cube(size = [6, 6, 6], center = true); cube(size = [4, 4, 4], "
         "center = true); } difference() { cube(size = [2, 2, 2], center = true); cube(size = [1, 1, 1], center = true); } } "
         "sphere($fn = 6, r = 0.2); }"));
