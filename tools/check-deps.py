@@ -13,12 +13,15 @@ Each file is mapped to its package with `dpkg -S`. A package is covered when it 
 list, or in the closure of the list's declared Depends and Pre-Depends (what apt-get install
 --no-install-recommends brings; of alternatives `a | b` only the first counts, as apt picks it on
 a fresh machine), or in the base system (Priority required, Essential, and their Depends: what a
-minimal Debian 12 has). Recommends do not count: install-deps.sh does not install them.
+minimal Debian 12 has). Recommends do not count: install-deps.sh does not install them. Python
+modules that install-deps.sh installs with pip (the pins of thingicsg/requirements.txt and what
+they require) are covered by that step.
 Exits 1 naming each uncovered package and one file it provided.
 
     tools/check-deps.py [--build-dir build] [--deps-script tools/install-deps.sh]
 """
 import argparse
+import ast
 import os
 import re
 import shlex
@@ -28,7 +31,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-PROGRAMS = ["make", "clang", "clang++", "openscad", "fc-match"]  # besides those CMakeCache.txt names
+PROGRAMS = ["make", "clang", "clang++", "openscad", "fc-match", "Xvfb", "chromium"]  # besides those CMakeCache.txt names
 
 
 def run(args, cwd=None):
@@ -167,14 +170,21 @@ def cmake_packages(build):
 
 def python_modules(python):
     """The files of the non-builtin modules that the scripts the tests run import (the ThingiCSG
-    runner and its modules, the tools/ scripts run-tests.sh runs; the benchmarks are not tests)."""
+    runner, its package and its tests, the tools/ scripts run-tests.sh runs; the benchmarks are not
+    tests). Imports inside functions count too (the runner imports Dask only when asked)."""
     names = set()
-    scripts = list(ROOT.glob("thingicsg/*.py")) + [ROOT / "thingicsg" / "run", ROOT / "tools" / "check-deps.py"]
-    local = {p.stem for p in scripts}
+    scripts = (list(ROOT.glob("thingicsg/**/*.py")) + list(ROOT.glob("tests/thingicsg/*.py"))
+               + [ROOT / "thingicsg" / "run", ROOT / "tools" / "check-deps.py"])
+    local = {p.stem for p in scripts} | {"csgeval_regression"}
     for s in scripts:
-        for m in re.finditer(r"^\s*(?:import|from)\s+([A-Za-z_][\w]*)", s.read_text(), re.M):
-            if m.group(1) not in local and m.group(1) != "__future__":
-                names.add(m.group(1))
+        for node in ast.walk(ast.parse(s.read_text(), str(s))):
+            if isinstance(node, ast.Import):
+                found = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0:
+                found = [node.module]
+            else:
+                continue
+            names.update(n.split(".")[0] for n in found if n.split(".")[0] not in local | {"__future__"})
     code = ("import importlib, sys\n"
             "for n in sys.argv[1:]:\n"
             "    m = importlib.import_module(n)\n"
@@ -184,6 +194,34 @@ def python_modules(python):
         print(f"check-deps: a module the scripts import is missing:\n{out.stderr}", file=sys.stderr)
         return {"<missing python module>"}
     return {f for f in out.stdout.split() if f}
+
+
+def pip_installed(python, requirements):
+    """The files of the distributions install-deps.sh installs with pip: the pins of
+    thingicsg/requirements.txt and, recursively, what they require (their unconditional
+    Requires-Dist, as pip resolves them). A module from any other pip install is not covered."""
+    code = r"""
+import importlib.metadata as md, re, sys
+todo = [l.split("#")[0].strip().split("==")[0] for l in open(sys.argv[1])]
+seen = set()
+while todo:
+    name = re.sub(r"[-_.]+", "-", todo.pop()).lower()
+    if not name or name in seen:
+        continue
+    seen.add(name)
+    try:
+        dist = md.distribution(name)
+    except md.PackageNotFoundError:
+        continue
+    for f in dist.files or []:
+        print(dist.locate_file(f))
+    for req in dist.requires or []:
+        if ";" in req and "extra" in req.split(";", 1)[1]:
+            continue
+        todo.append(re.match(r"[A-Za-z0-9_.-]+", req).group(0))
+"""
+    out = subprocess.run([python, "-c", code, str(requirements)], capture_output=True, text=True)
+    return {os.path.realpath(f) for f in out.stdout.splitlines() if f}
 
 
 def fonts():
@@ -245,8 +283,10 @@ def main():
         used.setdefault(f, "a CMake package configuration the configure step found")
     for f in programs(builds[0]):
         used.setdefault(f, "a program the build or the tests run")
-    for f in python_modules(test_python(builds[0])):
+    python = test_python(builds[0])
+    for f in python_modules(python):
         used.setdefault(f, "a Python module the scripts import")
+    from_pip = pip_installed(python, ROOT / "thingicsg" / "requirements.txt")
     for f in fonts():
         used.setdefault(f, "a font the tests use")
 
@@ -257,7 +297,7 @@ def main():
     covered = closure(listed, fields) | closure(base, fields)
     uncovered, owners, packages = {}, file_owners(), set()
     for f in sorted(used):
-        if any(f.startswith(str(d) + "/") for d in project_dirs):
+        if any(f.startswith(str(d) + "/") for d in project_dirs) or os.path.realpath(f) in from_pip:
             continue
         pkg = package_of(f, owners)
         packages.add(pkg)

@@ -28,12 +28,13 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# Python packages, for the python3 on PATH (the one CMake finds for the tests), unless each
-# pinned version is there already. Debian's own python3 is "externally managed" (PEP 668): as
+# Python packages, for Debian's python3 (the one the tests run: tests/e2e/CMakeLists.txt), unless
+# each pinned version is there already. Debian's own python3 is "externally managed" (PEP 668): as
 # root the packages go to /usr/local, as a user to ~/.local, both beside Debian's, which is what
 # --break-system-packages allows.
 requirements="$(dirname "$0")/../thingicsg/requirements.txt"
-if ! python3 - "$requirements" <<'EOF'
+py=/usr/bin/python3
+if ! "$py" - "$requirements" <<'EOF'
 import importlib.metadata as metadata, sys
 def installed(name, version):
     try:
@@ -46,8 +47,8 @@ EOF
 then
   echo "install-deps: pip installing the pins of thingicsg/requirements.txt" >&2
   pip_flags=(--quiet --disable-pip-version-check --root-user-action=ignore -r "$requirements")
-  python3 -c 'import os, sys, sysconfig; sys.exit(not os.path.exists(os.path.join(sysconfig.get_path("stdlib"), "EXTERNALLY-MANAGED")))' \
+  "$py" -c 'import os, sys, sysconfig; sys.exit(not os.path.exists(os.path.join(sysconfig.get_path("stdlib"), "EXTERNALLY-MANAGED")))' \
     && pip_flags+=(--break-system-packages)
   [ "$(id -u)" -eq 0 ] || pip_flags+=(--user)
-  python3 -m pip install "${pip_flags[@]}"
+  "$py" -m pip install "${pip_flags[@]}"
 fi
