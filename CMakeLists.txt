@@ -19,16 +19,28 @@ if(CCACHE_PROGRAM)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(Dependencies)
+include(Stages)
 
-# Every target includes from the project root: #include "kernel/predicates.hpp".
+# Compile options of every target. Includes are from the project root ("kernel/predicates.hpp"),
+# but through each stage's own include root (cmake/Stages.cmake): no project-wide include path.
 add_library(csgeval_options INTERFACE)
-target_include_directories(csgeval_options INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(csgeval_options INTERFACE -Wall -Wextra)
 if(CSGEVAL_ASSERTS)
   target_compile_definitions(csgeval_options INTERFACE CSGEVAL_ASSERTS=1)
 endif()
 
+# The stages, each a library linking the ones before it (docs/ARCHITECTURE.md, "Stages"):
+#   base, kernel, mesh                 what every stage shares (messages, exact numbers, meshes)
+#   parser -> frontend                 text -> Ast (.csg parsed; .scad converted)
+#   geometry -> compile                Ast -> leaf meshes + one boolean expression
+#   arrangement -> extract -> round    the boolean engine (engine/evaluate.hpp)
+#   io -> model                        files; a model's whole evaluation
+#   tools                              the csgeval CLI and meshdiff
+# A new stage is one csgeval_stage() call in its folder, placed in this order (a native .scad
+# front end, scad/, goes between parser and frontend).
+add_subdirectory(base)
 add_subdirectory(parser)
 if(CSGEVAL_FUZZ)
   add_subdirectory(tests/fuzz)
@@ -36,6 +48,7 @@ if(CSGEVAL_FUZZ)
 endif()
 
 add_subdirectory(kernel)
+add_subdirectory(frontend)
 add_subdirectory(engine)
 add_subdirectory(tools)
 

@@ -1,11 +1,9 @@
-# csgeval_engine: everything above the kernel. Each sub-folder adds its sources with
-# target_sources(csgeval_engine PRIVATE ...) in its own CMakeLists.txt.
-add_library(csgeval_engine STATIC version.cpp evaluate.cpp)
-target_compile_definitions(csgeval_engine PRIVATE CSGEVAL_VERSION="${PROJECT_VERSION}")
-target_link_libraries(csgeval_engine PUBLIC csgeval_options csgeval_parser csgeval_kernel TBB::tbb)
-
-foreach(part mesh geometry compile arrangement extract round io)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
-    add_subdirectory(${part})
-  endif()
+# The engine's stages in the pipeline's order (see the top CMakeLists.txt): each folder makes its
+# stage with csgeval_stage(), on the one before it.
+foreach(part mesh geometry compile arrangement extract round io model)
+  add_subdirectory(${part})
 endforeach()
+
+# csgeval_engine: every engine stage, for the tools and the tests.
+add_library(csgeval_engine INTERFACE)
+target_link_libraries(csgeval_engine INTERFACE csgeval_model)

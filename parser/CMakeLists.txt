@@ -1,16 +1,18 @@
 # csgeval_parser: `.csg` text <-> Ast. Spirit X3 is confined to grammar.cpp.
-add_library(csgeval_parser STATIC
-  ast_compare.cpp
-  blanks.cpp
-  grammar.cpp
-  identifier.cpp
-  locator.cpp
-  number_literal.cpp
-  parse.cpp
-  parse_file.cpp
-  string_literal.cpp
-  to_csg.cpp)
-target_link_libraries(csgeval_parser PUBLIC csgeval_options Boost::headers)
+csgeval_stage(parser
+  SOURCES
+    ast_compare.cpp
+    blanks.cpp
+    grammar.cpp
+    identifier.cpp
+    locator.cpp
+    number_literal.cpp
+    parse.cpp
+    parse_file.cpp
+    string_literal.cpp
+    to_csg.cpp
+  DEPENDS base
+  PUBLIC Boost::headers)
 
 if(CSGEVAL_FUZZ)
   # The fuzz build: coverage instrumentation for libFuzzer, ASan and UBSan (aborting on any report),

@@ -10,13 +10,11 @@
 #include <variant>
 #include <vector>
 
+#include "base/source_location.hpp"
+
 namespace csgeval::parser {
 
-struct SourceLocation {
-  uint32_t line = 0;    // 1-based
-  uint32_t column = 0;  // 1-based, in bytes
-  friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
-};
+using SourceLocation = csgeval::SourceLocation;
 
 // Numbers compare as literals: the same bits, except that every NaN of one sign is the same NaN
 // (so an Ast holding `nan` equals itself, and `-0` differs from `0` as the text does).

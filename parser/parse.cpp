@@ -155,7 +155,7 @@ Error to_error(const SyntaxError& e, Locator& locator, const char* end, const st
   std::string message = e.message;
   if (e.opener) message += " to close the " + e.opened + " opened at " + location_text(locator.locate(e.opener));
   if (e.describe_found) message += ", found " + describe_found(e.where, end);
-  return Error(file, locator.locate(e.where), message);
+  return located_error(file, locator.locate(e.where), message);
 }
 
 }  // namespace

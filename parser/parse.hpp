@@ -24,7 +24,7 @@
 #include <string_view>
 
 #include "parser/ast.hpp"
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 
 namespace csgeval::parser {
 

@@ -1,5 +1,8 @@
 include(GoogleTest)
 
+# Tests are no stage: they include any header, from the project root.
+include_directories("${PROJECT_SOURCE_DIR}")
+
 # Where the ThingiCSG corpus lives (read-only); tests that need it skip when it is absent.
 set(CSGEVAL_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/thingicsg" CACHE PATH "ThingiCSG corpus")
 

@@ -1,30 +1,36 @@
-# The csgeval command line: a thin layer over the library (engine/).
-add_library(csgeval_cli STATIC
-  cli/build_info.cpp
-  cli/command_line.cpp
-  cli/dependencies.cpp
-  cli/help_text.cpp
-  cli/model_input.cpp
-  cli/openscad_messages.cpp
-  cli/openscad_outputs.cpp
-  cli/progress.cpp
-  cli/scad_input.cpp
-  cli/stats_json.cpp
-  cli/subprocess.cpp
-)
-target_link_libraries(csgeval_cli PUBLIC csgeval_options csgeval_parser csgeval_engine PRIVATE CGAL::CGAL)
+# The last stage: the csgeval command line (a thin layer over the model's evaluation and io) and
+# meshdiff's metrics, each a library beside its program.
+file(GLOB cli_headers CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" cli/*.hpp)
+csgeval_stage(cli
+  SOURCES
+    cli/build_info.cpp
+    cli/command_line.cpp
+    cli/dependencies.cpp
+    cli/help_text.cpp
+    cli/model_input.cpp
+    cli/openscad_outputs.cpp
+    cli/progress.cpp
+    cli/scad_input.cpp
+    cli/stats_json.cpp
+  HEADERS ${cli_headers}
+  DEPENDS model
+  PRIVATE CGAL::CGAL)
 
 add_executable(csgeval csgeval.cpp)
-target_link_libraries(csgeval PRIVATE csgeval_options csgeval_cli TBB::tbb)
+target_link_libraries(csgeval PRIVATE csgeval_options csgeval_cli)
 
-# meshdiff: DESIGN.md's comparison metrics (library + tool).
-add_library(csgeval_meshdiff STATIC meshdiff/metrics.cpp meshdiff/hausdorff.cpp)
-target_link_libraries(csgeval_meshdiff PUBLIC csgeval_options csgeval_engine PRIVATE CGAL::CGAL)
+# meshdiff: the comparison metrics of docs/ARCHITECTURE.md, "How a result is judged".
+file(GLOB meshdiff_headers CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" meshdiff/*.hpp)
+csgeval_stage(meshdiff
+  SOURCES meshdiff/metrics.cpp meshdiff/hausdorff.cpp
+  HEADERS ${meshdiff_headers}
+  DEPENDS model
+  PRIVATE CGAL::CGAL)
 
 add_executable(meshdiff meshdiff.cpp)
-target_link_libraries(meshdiff PRIVATE csgeval_options csgeval_meshdiff)
+target_link_libraries(meshdiff PRIVATE csgeval_options csgeval_meshdiff csgeval_cli)
 
 # `cmake --install build` puts csgeval, meshdiff and the openscad-named wrapper (link it as
 # `openscad` in a folder first on PATH: tools/openscad-csgeval's header) into PREFIX/bin.
-install(TARGETS csgeval meshdiff RUNTIME DESTINATION bin)
-install(PROGRAMS openscad-csgeval DESTINATION bin)
+install(TARGETS csgeval meshdiff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS openscad-csgeval DESTINATION ${CMAKE_INSTALL_BINDIR})

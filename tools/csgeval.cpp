@@ -1,8 +1,7 @@
-// csgeval: the command line over the library (engine/compile/evaluate_model.hpp, engine/io).
+// csgeval: the command line over the library (engine/model/evaluate_model.hpp, engine/io).
 // Reads a .csg (or, through openscad, a .scad) file, evaluates it, writes the solid to each
 // output; the outputs it does not make are handed to openscad. OpenSCAD 2021.01's command line.
 // Exit status: 0 success, 1 error (message on stderr), 2 bad usage.
-#include <pthread.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,14 +17,16 @@
 #include <string>
 #include <tbb/global_control.h>
 
-#include "engine/compile/evaluate_model.hpp"
+#include "engine/model/evaluate_model.hpp"
 #include "engine/compile/provenance.hpp"
+#include "engine/io/exportable.hpp"
 #include "engine/io/output_file.hpp"
 #include "engine/io/representable.hpp"
 #include "engine/io/write_mesh.hpp"
 #include "engine/io/write_polygon.hpp"
-#include "engine/version.hpp"
-#include "parser/diagnostics.hpp"
+#include "base/large_stack.hpp"
+#include "base/version.hpp"
+#include "base/diagnostics.hpp"
 #include "parser/parse.hpp"
 #include "tools/cli/build_info.hpp"
 #include "tools/cli/command_line.hpp"
@@ -34,7 +35,7 @@
 #include "tools/cli/openscad_outputs.hpp"
 #include "tools/cli/progress.hpp"
 #include "tools/cli/stats_json.hpp"
-#include "tools/cli/subprocess.hpp"
+#include "frontend/subprocess.hpp"
 
 namespace {
 
@@ -65,17 +66,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// OpenSCAD's checkAndExport: the format's dimension must be the result's, and it must not be empty.
 void check_exportable(const csgeval::compile::Model& model, const std::string& input, io::Format format) {
-  const bool empty = model.dimension == Dimension::kNone ||
-                     (model.dimension == Dimension::k3 && model.mesh.empty()) ||
+  const bool empty = (model.dimension == Dimension::k3 && model.mesh.empty()) ||
                      (model.dimension == Dimension::k2 && model.polygon.empty());
-  if (empty) throw Error(input + ": the top level object is empty");
-  if (io::is_2d(format) && model.dimension != Dimension::k2)
-    throw Error(input + ": the top level object is not a 2D object; " + std::string(io::format_name(format)) +
-                " needs a 2D result");
-  if (!io::is_2d(format) && model.dimension != Dimension::k3)
-    throw Error(input + ": the top level object is not a 3D object; write a 2D result as .svg or .dxf");
+  io::check_exportable(model.dimension, empty, format, input);
 }
 
 // --hardwarnings: the first warning of csgeval's stage ends the run (openscad's stage already
@@ -152,7 +146,7 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   if (cl.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(cl.threads));
   csgeval::tools::Progress progress(!cl.quiet);
   csgeval::tools::RunTimes times;
-  csgeval::tools::TemporaryFolder scratch;
+  csgeval::frontend::TemporaryFolder scratch;
   progress.phase("reading");
   const csgeval::tools::ModelInput input = csgeval::tools::read_model(cl, scratch.path, warnings);
   times.parse = seconds_since(t0);
@@ -195,30 +189,11 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   return status;
 }
 
-struct Job {
-  std::function<int()> body;
+// The tree walks recurse once per nesting level: a large stack (base/large_stack.hpp).
+int run_with_large_stack(const std::function<int()>& body) {
   int status = kFailure;
-};
-
-// The tree walks recurse once per nesting level (the parser allows 10 000): a large stack.
-int run_with_large_stack(std::function<int()> body) {
-  Job job{std::move(body)};
-  pthread_attr_t attr;
-  pthread_attr_init(&attr);
-  pthread_attr_setstacksize(&attr, size_t(512) << 20);
-  pthread_t thread;
-  auto entry = [](void* p) -> void* {
-    Job* j = static_cast<Job*>(p);
-    j->status = j->body();
-    return nullptr;
-  };
-  if (pthread_create(&thread, &attr, entry, &job) != 0) {
-    pthread_attr_destroy(&attr);
-    return job.body();
-  }
-  pthread_attr_destroy(&attr);
-  pthread_join(thread, nullptr);
-  return job.status;
+  csgeval::run_with_large_stack([&] { status = body(); });
+  return status;
 }
 
 }  // namespace

@@ -1,16 +1,15 @@
-# Ast -> leaves + one boolean expression (compile.hpp), and the model's evaluation.
+# Ast -> leaves + one boolean expression (compile.hpp).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-target_sources(csgeval_engine PRIVATE
-  color.cpp
-  evaluate_model.cpp
-  exact_transform.cpp
-  pending_transforms.cpp
-  expression.cpp
-  leaf_mesh.cpp
-  program.cpp
-  provenance.cpp
-  shell_orientation.cpp
-  tree_walk.cpp
-)
-target_link_libraries(csgeval_engine PRIVATE Eigen3::Eigen CGAL::CGAL)
+csgeval_stage(compile
+  SOURCES
+    color.cpp
+    exact_transform.cpp
+    pending_transforms.cpp
+    expression.cpp
+    leaf_mesh.cpp
+    program.cpp
+    provenance.cpp
+    tree_walk.cpp
+  DEPENDS geometry
+  PRIVATE Eigen3::Eigen CGAL::CGAL)

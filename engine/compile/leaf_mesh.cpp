@@ -1,6 +1,6 @@
 #include "engine/compile/leaf_mesh.hpp"
 
-#include "engine/io/mesh_builder.hpp"
+#include "engine/mesh/mesh_builder.hpp"
 #include "engine/mesh/mesh_checks.hpp"
 
 namespace csgeval::compile {
@@ -16,7 +16,7 @@ std::string where(const Provenance& from) {
 }  // namespace
 
 TriangleMesh triangulate_polyset(const PolySet& ps) {
-  io::MeshBuilder b;
+  MeshBuilder b;
   std::vector<std::array<uint32_t, 3>> tris;
   for (size_t i = 0; i < ps.polygon_count(); ++i) {
     const auto poly = ps.polygon(i);

@@ -65,12 +65,12 @@ uint32_t Program::add_operation(Op op, std::span<const uint32_t> operands) {
   return self;
 }
 
-bool Program::evaluate(const arrangement::WindingVector& w) const {
+bool Program::evaluate(std::span<const uint32_t> inside) const {
   if (nodes_.empty()) return false;
   thread_local Scratch s;
   s.dirty.clear();
-  for (const auto& [operand, value] : w.entries())
-    if (value != 0 && operand < leaf_of_operand_.size() && leaf_of_operand_[operand] != kNone)
+  for (const uint32_t operand : inside)
+    if (operand < leaf_of_operand_.size() && leaf_of_operand_[operand] != kNone)
       s.dirty.push_back(leaf_of_operand_[operand]);
   if (s.dirty.empty()) return nodes_.back().value_outside;
   // Close the set under parents; postfix order makes ascending indices a valid evaluation order.
@@ -120,10 +120,6 @@ bool Program::evaluate_dense(const std::vector<bool>& inside) const {
     else true_count[n.parent] += v;
   }
   return value.back();
-}
-
-extract::InsideFunction Program::inside_function() const {
-  return [this](const arrangement::WindingVector& w) { return evaluate(w); };
 }
 
 }  // namespace csgeval::compile

@@ -1,5 +1,5 @@
 // The compiled model: one variadic boolean expression E(w_0 .. w_N-1) over the N operand meshes
-// handed to the arrangement (DESIGN.md, compile). It is evaluated once per cell of the
+// handed to the arrangement (docs/ARCHITECTURE.md, compile). It is evaluated once per cell of the
 // arrangement, so it is stored flat: nodes in postfix order (operands before the operation),
 // each knowing its parent, with its value and its operands' values precomputed for the cell
 // outside everything. A cell inside k operands then costs O(k * depth) (only the ancestors of
@@ -10,15 +10,12 @@
 #include <span>
 #include <vector>
 
-#include "engine/arrangement/winding_vector.hpp"
-#include "engine/extract/extract.hpp"
 
 namespace csgeval::compile {
 
 enum class Op : uint8_t {
-  // Operand i: inside where its winding number is not 0. OpenSCAD's CGAL path builds a Nef
-  // polyhedron from a closed mesh whatever its orientation (an inside-out polyhedron() is still a
-  // solid there), so the nonzero rule, not w > 0; for outward-oriented meshes they agree.
+  // Operand i: true where the point is inside it (what inside means is the arrangement's:
+  // engine/arrangement/inside.hpp; engine/extract evaluates a Program on winding numbers).
   kLeaf,
   kUnion,         // any operand
   kIntersection,  // every operand
@@ -54,14 +51,12 @@ class Program {
   uint32_t operand_count() const { return uint32_t(leaf_of_operand_.size()); }
   const std::vector<Node>& nodes() const { return nodes_; }
 
-  // E(w), sparse: only operands with w[i] != 0 are visited.
-  bool evaluate(const arrangement::WindingVector& w) const;
+  // E, sparse: `inside` lists the operands the point is inside of (any order; operands the
+  // program does not use are ignored), and only they and their ancestors are visited.
+  bool evaluate(std::span<const uint32_t> inside) const;
   // E for a dense inside flag per operand (the reference evaluation: a stack machine over the
   // postfix nodes), for tests and checks.
   bool evaluate_dense(const std::vector<bool>& inside) const;
-
-  // Binds evaluate() (the Program must outlive the function).
-  extract::InsideFunction inside_function() const;
 
  private:
   std::vector<Node> nodes_;

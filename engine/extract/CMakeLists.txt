@@ -1,1 +1,1 @@
-target_sources(csgeval_engine PRIVATE extract.cpp coplanar_merge.cpp)
+csgeval_stage(extract SOURCES extract.cpp coplanar_merge.cpp boolean_functions.cpp DEPENDS arrangement)

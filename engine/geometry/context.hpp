@@ -6,10 +6,11 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "engine/mesh/triangle_mesh.hpp"
 #include "parser/ast.hpp"
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 
 namespace csgeval::geometry {
 
@@ -35,12 +36,15 @@ struct Context {
   // Needed by hull, minkowski, projection and resize over such subtrees; empty means "not
   // available" and those cases raise an error.
   std::function<TriangleMesh(const parser::Node&)> evaluate_3d{};
+  // The union of closed meshes that `node`'s geometry made (minkowski's convex hulls), by the
+  // same engine, options and statistics as every other boolean of the model; empty: likewise.
+  std::function<TriangleMesh(const parser::Node& node, std::vector<TriangleMesh> operands)> union_3d{};
 
   Error error(const parser::Node& node, const std::string& message) const {
-    return Error(file, node.location, message);
+    return located_error(file, node.location, message);
   }
   Error error(parser::SourceLocation where, const std::string& message) const {
-    return Error(file, where, message);
+    return located_error(file, where, message);
   }
   void warn(const parser::Node& node, const std::string& message) const {
     warnings.add(file, node.location, message);

@@ -11,7 +11,7 @@
 
 #include "engine/geometry/degree_trig.hpp"
 #include "engine/geometry/imports.hpp"
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 
 namespace csgeval::geometry {
 namespace {

@@ -1,9 +1,7 @@
 // 3D minkowski as OpenSCAD 2021.01's CGALUtils::applyMinkowski: each operand through CGAL's
 // polyhedron builder (grid-snapped), convex operands used whole and non-convex ones as the
 // parts of a convex decomposition, the hull of the point sums of every pair of parts, and the
-// union of those hulls (through the boolean engine) when there is more than one.
-#include "engine/evaluate.hpp"
-#include "engine/extract/boolean_functions.hpp"
+// union of those hulls (through the boolean engine: Context::union_3d) when there is more than one.
 #include "engine/geometry/geometry.hpp"
 #include "engine/geometry/grid.hpp"
 #include "engine/geometry/node_support.hpp"
@@ -42,10 +40,12 @@ std::vector<std::vector<Vec3>> convex_pieces(const PolySet& ps, const Context& c
 }
 
 // The union of convex hulls, each snapped as OpenSCAD's Nef conversion snaps it.
-PolySet union_of_parts(const std::vector<PolySet>& parts, const Context& ctx) {
+PolySet union_of_parts(const std::vector<PolySet>& parts, const parser::Node& node, const Context& ctx) {
+  if (!ctx.union_3d)
+    throw ctx.error(node, node.name + "(): the union of its convex parts needs the boolean engine (Context::union_3d)");
   std::vector<TriangleMesh> operands;
   for (const PolySet& part : parts) operands.push_back(to_boolean_operand(part, ctx.options.snap_to_grid).mesh);
-  return polyset_from_mesh(evaluate_boolean(operands, extract::union_of()));
+  return polyset_from_mesh(ctx.union_3d(node, std::move(operands)));
 }
 
 }  // namespace
@@ -76,7 +76,7 @@ PolySet minkowski_3d_node(const parser::Node& node, const Context& ctx) {
     else if (parts.size() == 1)
       acc = std::move(parts[0]);
     else
-      acc = union_of_parts(parts, ctx);
+      acc = union_of_parts(parts, node, ctx);
   }
   const Arguments a(node, ctx, {"convexity"});
   acc.convexity = int(a.number("convexity", 0));

@@ -48,4 +48,14 @@ Box3 bounding_box(const Polygon2d& polygon) {
   return b;
 }
 
+double signed_area(const Polygon2d& p) {
+  double twice = 0;
+  for (const Outline2d& o : p.outlines)
+    for (size_t i = 0; i < o.vertices.size(); ++i) {
+      const Vec2 &a = o.vertices[i], &b = o.vertices[(i + 1) % o.vertices.size()];
+      twice += a.x * b.y - a.y * b.x;
+    }
+  return twice / 2;
+}
+
 }  // namespace csgeval::geometry

@@ -73,6 +73,9 @@ struct Polygon2d {
   bool empty() const { return outlines.empty(); }
 };
 
+// Outer boundaries minus holes (the signed areas of the outlines, summed).
+double signed_area(const Polygon2d& polygon);
+
 // OpenSCAD's Polygon2d::is_convex(): one outline with no right turn.
 bool is_convex(const Polygon2d& polygon);
 

@@ -8,7 +8,7 @@
 #pragma once
 
 #include "parser/ast.hpp"
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 
 namespace csgeval::geometry {
 

@@ -10,7 +10,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 
 namespace csgeval::io {
 

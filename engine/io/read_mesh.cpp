@@ -6,8 +6,8 @@
 #include "engine/compile/leaf_mesh.hpp"
 #include "engine/geometry/imports.hpp"
 #include "engine/geometry/node_support.hpp"
-#include "engine/io/mesh_builder.hpp"
-#include "parser/diagnostics.hpp"
+#include "engine/mesh/mesh_builder.hpp"
+#include "base/diagnostics.hpp"
 
 namespace csgeval::io {
 

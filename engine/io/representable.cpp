@@ -7,13 +7,10 @@
 #include <cstdlib>
 #include <map>
 
-#include "engine/compile/shell_orientation.hpp"
-#include "engine/evaluate.hpp"
-#include "engine/extract/boolean_functions.hpp"
-#include "engine/io/mesh_builder.hpp"
-#include "engine/mesh/mesh_checks.hpp"
-#include "engine/round/self_intersections.hpp"
-#include "parser/diagnostics.hpp"
+#include "engine/mesh/mesh_builder.hpp"
+#include "engine/round/self_union.hpp"
+#include "engine/round/valid_solid.hpp"
+#include "base/diagnostics.hpp"
 
 namespace csgeval::io {
 
@@ -90,28 +87,18 @@ Precision precision_of(Format f) {
   return Precision::kDouble;
 }
 
-Validity check_validity(const TriangleMesh& mesh) {
-  Validity v;
-  v.closed = is_closed(mesh);
-  v.degenerate_triangles = count_degenerate_triangles(mesh);
-  v.self_intersections = round::find_self_intersections(mesh).size();
-  if (v.closed && v.self_intersections == 0) v.misoriented_shells = compile::misoriented_shells(mesh);
-  return v;
-}
-
 TriangleMesh make_representable(const TriangleMesh& mesh, Precision p) {
   if (p == Precision::kDouble || mesh.empty()) return mesh;
   TriangleMesh current = round_to_stored(mesh, p, 0);
   for (int pass = 0; pass < kMaxRepairs; ++pass) {
-    if (check_validity(current).valid()) return current;
-    const TriangleMesh operands[1] = {std::move(current)};
+    if (round::check_validity(current).valid()) return current;
     try {
-      current = round_to_stored(evaluate_boolean(operands, extract::union_of()), p, 4 << pass);
+      current = round_to_stored(round::self_union(std::move(current)), p, 4 << pass);
     } catch (const std::exception& e) {
       throw Error(std::string("cannot round the result to the output's precision: ") + e.what());
     }
   }
-  if (check_validity(current).valid()) return current;
+  if (round::check_validity(current).valid()) return current;
   throw Error("cannot round the result to the output's precision without self-intersections");
 }
 

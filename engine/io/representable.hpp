@@ -1,8 +1,8 @@
-// The written mesh must be a valid solid in the precision the file holds (DESIGN.md: closed,
-// without self-intersections). Binary STL stores float32, 3MF (lib3mf 1.8, as OpenSCAD) floats
+// The written mesh must be a valid solid (engine/round/valid_solid.hpp) in the precision the file
+// holds. Binary STL stores float32, 3MF (lib3mf 1.8, as OpenSCAD) floats
 // written with 6 decimals: rounding a valid double mesh to those can make triangles flat or make
 // them cross. Here the mesh is rounded, checked exactly,
-// and where needed repaired by the engine (a self-union of the rounded mesh; the vertices it adds
+// and where needed repaired by the engine (the self-union repair of the rounded mesh; the vertices it adds
 // join a float vertex a few float spacings away, else round) until it is valid.
 #pragma once
 
@@ -13,15 +13,6 @@ namespace csgeval::io {
 
 enum class Precision : uint8_t { kDouble, kFloat, kSixDecimals };
 Precision precision_of(Format f);
-
-struct Validity {
-  bool closed = false;
-  size_t degenerate_triangles = 0;
-  size_t self_intersections = 0;  // pairs of triangles
-  size_t misoriented_shells = 0;  // compile/shell_orientation.hpp
-  bool valid() const { return closed && degenerate_triangles == 0 && self_intersections == 0 && misoriented_shells == 0; }
-};
-Validity check_validity(const TriangleMesh& mesh);
 
 // `mesh` (valid in doubles) with every coordinate representable in `p` and still valid. Throws
 // csgeval::Error when no valid rounding is found.

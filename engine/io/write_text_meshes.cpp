@@ -2,7 +2,7 @@
 // (1-based "v"/"f" lines) and AMF (export_amf.cc: one object, CRLF line ends, millimetres).
 #include "engine/io/number_text.hpp"
 #include "engine/io/write_mesh.hpp"
-#include "engine/version.hpp"
+#include "base/version.hpp"
 
 namespace csgeval::io {
 

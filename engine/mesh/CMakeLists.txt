@@ -1,1 +1,2 @@
-target_sources(csgeval_engine PRIVATE mesh_checks.cpp)
+# Triangle meshes and their exact checks (closed, degenerate, shells), shared by every stage.
+csgeval_stage(mesh SOURCES mesh_checks.cpp shell_orientation.cpp DEPENDS base kernel PRIVATE CGAL::CGAL)

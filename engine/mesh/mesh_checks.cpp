@@ -101,4 +101,12 @@ double surface_area(const TriangleMesh& mesh) {
   return a / 2;
 }
 
+TriangleMesh without_collapsed_triangles(const TriangleMesh& input) {
+  TriangleMesh mesh;
+  mesh.vertices = input.vertices;
+  for (const Triangle& t : input.triangles)
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) mesh.triangles.push_back(t);
+  return mesh;
+}
+
 }  // namespace csgeval

@@ -1,6 +1,6 @@
-// Exact structural checks of a triangle mesh: what "a valid solid" means for csgeval's output
-// (closed, consistently oriented, no degenerate triangles; self-intersections are checked in
-// engine/round) and the topology figures results are compared by.
+// Exact structural checks of a triangle mesh, the parts of "a valid solid" (which
+// engine/round/valid_solid.hpp defines, with the self-intersection test), and the topology
+// figures results are compared by.
 #pragma once
 
 #include <cstddef>
@@ -9,6 +9,8 @@
 
 namespace csgeval {
 
+// The triangles with three distinct vertex indices (a file may keep collapsed ones).
+TriangleMesh without_collapsed_triangles(const TriangleMesh& mesh);
 // Every edge is used as often in one direction as in the other (vertices compared by index).
 bool is_closed(const TriangleMesh& mesh);
 // Triangles with repeated vertex indices or exactly collinear corners.

@@ -8,6 +8,7 @@
 #include "engine/io/output_file.hpp"
 #include "engine/io/read_mesh.hpp"
 #include "engine/io/representable.hpp"
+#include "engine/round/valid_solid.hpp"
 #include "engine/io/write_mesh.hpp"
 #include "engine/io/write_polygon.hpp"
 #include "engine/mesh/mesh_checks.hpp"
@@ -137,13 +138,13 @@ TEST(Io, FloatOutputStaysAValidSolid) {
   // 1 + 1e-9 is 1 in float: the second box's face lands on the first one's, the rounded mesh
   // overlaps itself, and the repair (a self-union of the rounded mesh) makes one solid of it.
   const TriangleMesh two = append(box(0, 1), box(1 + 1e-9, 2, 0.5, 0.5));
-  ASSERT_TRUE(io::check_validity(two).valid());
+  ASSERT_TRUE(round::check_validity(two).valid());
   TriangleMesh naive;
   for (const Vec3& v : two.vertices) naive.vertices.push_back({float(v.x), float(v.y), float(v.z)});
   naive.triangles = two.triangles;
-  EXPECT_FALSE(io::check_validity(naive).valid());
+  EXPECT_FALSE(round::check_validity(naive).valid());
   const TriangleMesh f = io::make_representable(two, io::Precision::kFloat);
-  EXPECT_TRUE(io::check_validity(f).valid());
+  EXPECT_TRUE(round::check_validity(f).valid());
   for (const Vec3& v : f.vertices)
     for (int i = 0; i < 3; ++i) EXPECT_EQ(v[i], double(float(v[i])));
   EXPECT_NEAR(signed_volume(f), 1.25, 1e-6);

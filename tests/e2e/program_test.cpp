@@ -5,6 +5,7 @@
 #include <random>
 
 #include "engine/compile/expression.hpp"
+#include "engine/extract/boolean_functions.hpp"
 
 namespace csgeval::compile {
 namespace {
@@ -76,7 +77,7 @@ TEST(Program, SparseEvaluationEqualsTheExpressionOnRandomTrees) {
         inside_operand.push_back(inside[leaf]);
       }
       const bool want = meaning(e, inside, absent);
-      ASSERT_EQ(p.evaluate(winding_of(w_operand)), want) << "round " << round << " trial " << trial;
+      ASSERT_EQ(extract::evaluate(p, winding_of(w_operand)), want) << "round " << round << " trial " << trial;
       ASSERT_EQ(p.evaluate_dense(inside_operand), want);
     }
   }
@@ -114,11 +115,11 @@ TEST(Program, OutsideEverythingUsesThePrecomputedValue) {
   std::vector<uint32_t> operands;
   Program p = build_program(
       Expression::operation(Kind::kDifference, {Expression::of_leaf(0), Expression::of_leaf(1)}), {false, false}, operands);
-  EXPECT_FALSE(p.evaluate(arrangement::WindingVector{}));
-  EXPECT_TRUE(p.evaluate(arrangement::WindingVector::unit(0, 1)));
-  EXPECT_FALSE(p.evaluate(winding_of({1, 1})));
-  EXPECT_FALSE(p.evaluate(winding_of({2, -1})));  // an inside-out operand is inside (nonzero rule)
-  EXPECT_TRUE(p.evaluate(winding_of({-1, 0})));
+  EXPECT_FALSE(extract::evaluate(p, arrangement::WindingVector{}));
+  EXPECT_TRUE(extract::evaluate(p, arrangement::WindingVector::unit(0, 1)));
+  EXPECT_FALSE(extract::evaluate(p, winding_of({1, 1})));
+  EXPECT_FALSE(extract::evaluate(p, winding_of({2, -1})));  // an inside-out operand is inside (nonzero rule)
+  EXPECT_TRUE(extract::evaluate(p, winding_of({-1, 0})));
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/compile/evaluate_model.hpp"
-#include "parser/diagnostics.hpp"
+#include "engine/model/evaluate_model.hpp"
+#include "base/diagnostics.hpp"
 
 namespace csgeval::e2e {
 

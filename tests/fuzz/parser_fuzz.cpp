@@ -40,7 +40,7 @@ void check_error(const csgeval::Error& e, std::string_view text) {
   std::string what = e.what();
   if (e.file() != "fuzz.csg" || what.rfind("fuzz.csg:", 0) != 0) finding("error without the file", what);
   if (!is_known_expectation(e.message())) finding("unknown message", what);
-  csgeval::parser::SourceLocation where = e.where();
+  const csgeval::parser::SourceLocation where{e.line(), e.column()};
   std::size_t line_start = 0;
   for (uint32_t line = 1; line < where.line; ++line) {
     line_start = text.find('\n', line_start);

@@ -14,7 +14,8 @@ TEST(Errors, ErrorCarriesFileLocationAndMessage) {
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "dir/model.csg:2:3: expected a statement, found '@'");
     EXPECT_EQ(e.file(), "dir/model.csg");
-    EXPECT_EQ(e.where(), at(2, 3));
+    EXPECT_EQ(e.line(), 2u);
+    EXPECT_EQ(e.column(), 3u);
     EXPECT_EQ(e.message(), "expected a statement, found '@'");
   }
 }

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "parser/ast_compare.hpp"
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 #include "parser/parse.hpp"
 
 namespace csgeval::parser::testing {

@@ -7,7 +7,7 @@
 #include <boost/version.hpp>
 #include <thread>
 
-#include "engine/version.hpp"
+#include "base/version.hpp"
 
 #define CSGEVAL_STRINGIFY2(x) #x
 #define CSGEVAL_STRINGIFY(x) CSGEVAL_STRINGIFY2(x)

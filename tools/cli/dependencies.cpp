@@ -4,8 +4,8 @@
 #include <set>
 #include <sstream>
 
-#include "parser/diagnostics.hpp"
-#include "tools/cli/subprocess.hpp"
+#include "base/diagnostics.hpp"
+#include "frontend/subprocess.hpp"
 
 namespace csgeval::tools {
 
@@ -102,9 +102,9 @@ void write_dependency_file(const std::string& path, const std::string& target, c
 void make_missing(const std::string& make_command, const std::vector<std::string>& files) {
   for (const std::string& f : files) {
     if (fs::exists(f)) continue;
-    Subprocess p;
+    frontend::Subprocess p;
     p.argv = {"/bin/sh", "-c", make_command + " " + shell_quoted(f)};
-    (void)run(p);  // as OpenSCAD: its status is not checked; a file still missing is warned about later
+    (void)frontend::run(p);  // as OpenSCAD: its status is not checked; a file still missing is warned about later
   }
 }
 

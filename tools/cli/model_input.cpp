@@ -5,9 +5,10 @@
 #include <iterator>
 
 #include "engine/geometry/unknown_variables.hpp"
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 #include "parser/parse.hpp"
 #include "tools/cli/dependencies.hpp"
+#include "frontend/openscad_conversion.hpp"
 #include "tools/cli/scad_input.hpp"
 
 namespace csgeval::tools {
@@ -31,7 +32,7 @@ std::string read_file(const std::string& path) {
 }
 
 bool needs_openscad(const CommandLine& cl) {
-  return is_scad_file(cl.input) || !cl.defines.empty() || !cl.parameter_file.empty();
+  return frontend::is_scad_file(cl.input) || !cl.defines.empty() || !cl.parameter_file.empty();
 }
 
 }  // namespace

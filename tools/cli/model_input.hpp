@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "parser/ast.hpp"
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 #include "tools/cli/command_line.hpp"
 
 namespace csgeval::tools {

@@ -2,9 +2,9 @@
 
 #include <unistd.h>
 
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 #include "tools/cli/scad_input.hpp"
-#include "tools/cli/subprocess.hpp"
+#include "frontend/subprocess.hpp"
 
 namespace csgeval::tools {
 
@@ -21,17 +21,17 @@ std::string program_for(const CommandLine& cl, const std::string& what) {
 }  // namespace
 
 int make_with_openscad(const CommandLine& cl, const Output& out, const std::string& stdin_copy, bool keep_deps) {
-  Subprocess p;
+  frontend::Subprocess p;
   p.argv = {program_for(cl, out.file + " (" + (out.openscad_format.empty() ? "?" : out.openscad_format) + ")")};
   for (std::string& a : openscad_arguments(cl, keep_deps ? std::vector<std::string_view>{} : std::vector<std::string_view>{"d"}))
     p.argv.push_back(std::move(a));
   for (const std::string& a : {std::string("-o"), out.file, cl.input}) p.argv.push_back(a);
   if (cl.input == "-") p.stdin_file = stdin_copy;
-  return run(p);
+  return frontend::run(p);
 }
 
 int run_all_with_openscad(const CommandLine& cl) {
-  Subprocess p;
+  frontend::Subprocess p;
   p.argv = {program_for(cl, cl.animate ? std::string("--animate") : cl.outputs.front().file)};
   for (std::string& a : openscad_arguments(cl, {})) p.argv.push_back(std::move(a));
   for (const Output& o : cl.outputs) {
@@ -40,7 +40,7 @@ int run_all_with_openscad(const CommandLine& cl) {
   }
   p.argv.push_back(cl.input);
   if (cl.input == "-") p.stdin_file = "/dev/stdin";
-  return run(p);
+  return frontend::run(p);
 }
 
 }  // namespace csgeval::tools

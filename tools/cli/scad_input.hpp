@@ -1,10 +1,7 @@
-// The openscad front end: OpenSCAD 2021.01 itself turns a .scad model into the .csg csgeval
-// reads (`openscad -o X.csg X.scad`), so the language is exactly OpenSCAD's, with the command
-// line's -D, -p/-P, -m, --check-parameters, --check-parameter-ranges, --enable and
-// --hardwarnings passed on, its messages passed through (-q filtered as OpenSCAD filters), and
-// the files it read (its -d list) returned. Mind DESIGN.md's note: OpenSCAD's .csg keeps 6
-// significant digits, so results differ from a native OpenSCAD render by ~1e-6.
-// (A native .scad front end can replace this piece; --frontend=openscad would keep it.)
+// The CLI's use of the openscad front end (frontend/openscad_conversion.hpp): the command line's
+// -D, -p/-P, -m, --check-parameters, --check-parameter-ranges, --enable and --hardwarnings
+// passed on to openscad, its messages passed through (-q filtered as OpenSCAD filters), and the
+// files it read (its -d list) returned.
 #pragma once
 
 #include <string>
@@ -14,8 +11,6 @@
 #include "tools/cli/command_line.hpp"
 
 namespace csgeval::tools {
-
-bool is_scad_file(const std::string& path);
 
 struct ScadModel {
   parser::Ast ast;

@@ -5,20 +5,6 @@
 
 namespace csgeval::tools {
 
-namespace {
-
-double polygon_area(const geometry::Polygon2d& p) {
-  double twice = 0;
-  for (const geometry::Outline2d& o : p.outlines)
-    for (size_t i = 0; i < o.vertices.size(); ++i) {
-      const Vec2 &a = o.vertices[i], &b = o.vertices[(i + 1) % o.vertices.size()];
-      twice += a.x * b.y - a.y * b.x;
-    }
-  return twice / 2;
-}
-
-}  // namespace
-
 std::string stats_json(const std::string& input, const compile::Model& model, const compile::ModelStats& s,
                        const RunTimes& times, size_t warnings) {
   JsonObject seconds;
@@ -55,7 +41,7 @@ std::string stats_json(const std::string& input, const compile::Model& model, co
       .object("arrangement", arr)
       .object("rounding", rounding);
   if (model.dimension == geometry::Dimension::k2) {
-    out.integer("outlines", int64_t(model.polygon.outlines.size())).number("area", polygon_area(model.polygon));
+    out.integer("outlines", int64_t(model.polygon.outlines.size())).number("area", geometry::signed_area(model.polygon));
   } else {
     out.integer("vertices", int64_t(model.mesh.vertices.size()))
         .integer("triangles", int64_t(model.mesh.triangles.size()))

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "engine/compile/evaluate_model.hpp"
+#include "engine/model/evaluate_model.hpp"
 
 namespace csgeval::tools {
 

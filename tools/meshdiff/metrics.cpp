@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/compile/shell_orientation.hpp"
-#include "engine/io/mesh_builder.hpp"
+#include "engine/mesh/shell_orientation.hpp"
+#include "engine/mesh/mesh_builder.hpp"
 #include "engine/mesh/mesh_checks.hpp"
-#include "engine/round/self_intersections.hpp"
 
 namespace csgeval::tools {
 
@@ -14,14 +13,14 @@ namespace {
 
 // One index per position, so that shells do not depend on how a writer numbered vertices.
 TriangleMesh by_position(const TriangleMesh& m) {
-  io::MeshBuilder b;
+  MeshBuilder b;
   for (const Triangle& t : m.triangles) b.triangle(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
   return b.take();
 }
 
 // Triangles connected through shared edges (any number of triangles at an edge).
 size_t count_shells(const TriangleMesh& m) {
-  const std::vector<size_t> shell = compile::triangle_shells(m);
+  const std::vector<size_t> shell = triangle_shells(m);
   size_t shells = 0;
   for (size_t t = 0; t < shell.size(); ++t) shells += shell[t] == t;
   return shells;
@@ -36,11 +35,9 @@ double relative(double a, double b) {
 
 MeshFigures mesh_figures(const TriangleMesh& input, bool test_self_intersections) {
   MeshFigures f;
+  static_cast<round::Validity&>(f) = round::check_validity(input, test_self_intersections);
   // Topology on the triangles that have three distinct vertices (a file may keep collapsed ones).
-  TriangleMesh mesh;
-  mesh.vertices = input.vertices;
-  for (const Triangle& t : input.triangles)
-    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) mesh.triangles.push_back(t);
+  const TriangleMesh mesh = without_collapsed_triangles(input);
   f.vertices = mesh.vertices.size();
   f.triangles = mesh.triangles.size();
   f.volume = signed_volume(mesh);
@@ -56,12 +53,6 @@ MeshFigures mesh_figures(const TriangleMesh& input, bool test_self_intersections
   f.components = count_components(mesh);
   f.shells = count_shells(by_position(mesh));
   f.euler = euler_characteristic(mesh);
-  f.closed = is_closed(mesh);
-  f.degenerate_triangles = count_degenerate_triangles(input);
-  if (test_self_intersections) {
-    f.self_intersections = round::find_self_intersections(mesh).size();
-    if (f.closed && f.self_intersections == 0) f.misoriented_shells = compile::misoriented_shells(mesh);
-  }
   return f;
 }
 

@@ -1,4 +1,5 @@
-// The figures by which DESIGN.md ("How a result is judged") compares a result with a reference:
+// The figures by which a result is compared with a reference (docs/ARCHITECTURE.md, "How a result
+// is judged"):
 // volume, area, bounding box, symmetric Hausdorff distance, components, shells, Euler
 // characteristic, closedness, degenerate triangles, self-intersections.
 #pragma once
@@ -8,28 +9,23 @@
 #include <vector>
 
 #include "engine/mesh/triangle_mesh.hpp"
+#include "engine/round/valid_solid.hpp"
 
 namespace csgeval::tools {
 
-struct MeshFigures {
+// The validity figures are the engine's own (a valid solid: round/valid_solid.hpp).
+struct MeshFigures : round::Validity {
   size_t vertices = 0, triangles = 0;
   double volume = 0, area = 0;
   std::array<Vec3, 2> bbox{};  // min, max (zeros for an empty mesh)
   size_t components = 0;       // connected through shared vertices (equal coordinates)
   size_t shells = 0;           // connected through shared edges
   long euler = 0;              // V - E + F after merging equal coordinates
-  bool closed = false;         // every edge cancels
-  size_t degenerate_triangles = 0;
-  size_t self_intersections = 0;  // pairs of triangles (exact test; 0 when not tested)
-  size_t misoriented_shells = 0;  // shells whose outside is not at winding number 0 (when tested)
-  bool valid() const {
-    return closed && degenerate_triangles == 0 && self_intersections == 0 && misoriented_shells == 0;
-  }
 };
 
 MeshFigures mesh_figures(const TriangleMesh& mesh, bool test_self_intersections = true);
 
-// DESIGN.md's tolerances.
+// The tolerances of docs/ARCHITECTURE.md, "How a result is judged".
 struct Tolerances {
   double volume = 1e-6, area = 1e-6;  // relative
   double bbox = 1e-6;                 // of the reference's diagonal

@@ -9,7 +9,7 @@
 
 #include "engine/mesh/triangle_mesh.hpp"
 
-namespace csgeval::io {
+namespace csgeval {
 
 class MeshBuilder {
  public:
@@ -44,4 +44,4 @@ class MeshBuilder {
   std::unordered_map<Vec3, uint32_t, Hash> index_;
 };
 
-}  // namespace csgeval::io
+}  // namespace csgeval

@@ -12,7 +12,7 @@
 #include "engine/evaluate.hpp"
 #include "engine/geometry/context.hpp"
 #include "parser/ast.hpp"
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 
 namespace csgeval::compile {
 

@@ -1,4 +1,4 @@
-#include "tools/cli/subprocess.hpp"
+#include "frontend/subprocess.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -11,11 +11,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "parser/diagnostics.hpp"
+#include "base/diagnostics.hpp"
 
 extern char** environ;
 
-namespace csgeval::tools {
+namespace csgeval::frontend {
 
 namespace fs = std::filesystem;
 
@@ -100,4 +100,4 @@ TemporaryFolder::~TemporaryFolder() {
   fs::remove_all(path, ec);
 }
 
-}  // namespace csgeval::tools
+}  // namespace csgeval::frontend

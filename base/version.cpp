@@ -1,4 +1,4 @@
-#include "engine/version.hpp"
+#include "base/version.hpp"
 
 namespace csgeval {
 const char* version_string() { return "csgeval " CSGEVAL_VERSION; }

@@ -9,7 +9,7 @@
 
 #include "engine/mesh/triangle_mesh.hpp"
 
-namespace csgeval::compile {
+namespace csgeval {
 
 // The shells (triangles connected through edges) that do not nest as a solid's boundary must:
 // at a point of the shell (its largest triangle's centroid) the other shells' winding number is
@@ -22,4 +22,4 @@ size_t misoriented_shells(const TriangleMesh& mesh);
 // representative triangle index per triangle.
 std::vector<size_t> triangle_shells(const TriangleMesh& mesh);
 
-}  // namespace csgeval::compile
+}  // namespace csgeval

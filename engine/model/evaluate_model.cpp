@@ -1,11 +1,12 @@
-#include "engine/compile/evaluate_model.hpp"
+#include "engine/model/evaluate_model.hpp"
 
 #include <chrono>
 #include <cmath>
 
 #include "engine/compile/compile.hpp"
-#include "engine/compile/shell_orientation.hpp"
 #include "engine/extract/boolean_functions.hpp"
+#include "engine/mesh/shell_orientation.hpp"
+#include "engine/round/self_union.hpp"
 
 namespace csgeval::compile {
 
@@ -27,6 +28,19 @@ void add(ModelStats& total, const EvaluateStats& s) {
   total.seconds_merge += s.seconds_merge;
   total.seconds_round += s.seconds_round;
   ++total.boolean_calls;
+}
+
+// The union of meshes `node` made, as a compiled boolean (each operand's provenance is `node`).
+Compiled union_of(const parser::Node& node, std::vector<TriangleMesh> operands) {
+  Compiled c;
+  c.dimension = geometry::Dimension::k3;
+  std::vector<Expression> leaves;
+  for (uint32_t l = 0; l < operands.size(); ++l) leaves.push_back(Expression::of_leaf(l));
+  c.expression = Expression::operation(Expression::Kind::kUnion, std::move(leaves));
+  c.provenance.assign(operands.size(), Provenance{node.name, node.location, std::nullopt});
+  c.triangle_provenance.resize(operands.size());
+  c.meshes = std::move(operands);
+  return c;
 }
 
 double engine_seconds(const ModelStats& s) {
@@ -68,7 +82,7 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
                        " operands (" + std::to_string(triangles) + " triangles)");
     EvaluateStats es;
     try {
-      TriangleMesh mesh = evaluate_boolean(operands, program.inside_function(), options.engine, &es);
+      TriangleMesh mesh = evaluate_boolean(operands, extract::inside_function(program), options.engine, &es);
       add(stats, es);
       if (top_level) stats.top = es;
       return mesh;
@@ -111,6 +125,11 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
     if (options.on_phase) options.on_phase("meshing");
     return mesh;
   };
+  ctx.union_3d = [&](const parser::Node& node, std::vector<TriangleMesh> operands) {
+    TriangleMesh mesh = evaluate_compiled(union_of(node, std::move(operands)), ctx, options, stats, false);
+    if (options.on_phase) options.on_phase("meshing");
+    return mesh;
+  };
   if (options.on_phase) options.on_phase("meshing");
   const auto t0 = std::chrono::steady_clock::now();
   Model model;
@@ -125,10 +144,9 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
     stats.misoriented_shells = misoriented_shells(model.mesh);
     if (stats.misoriented_shells > 0) {
       if (options.on_phase) options.on_phase("resolving nested shells");
-      const TriangleMesh result[1] = {std::move(model.mesh)};
       EvaluateStats es;
       try {
-        model.mesh = evaluate_boolean(result, extract::union_of(), options.engine, &es);
+        model.mesh = round::self_union(std::move(model.mesh), options.engine, &es);
       } catch (const std::exception& e) {
         throw Error(std::string("internal error while resolving nested shells: ") + e.what());
       }

@@ -1,4 +1,4 @@
-#include "engine/compile/shell_orientation.hpp"
+#include "engine/mesh/shell_orientation.hpp"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -14,7 +14,7 @@
 #include "kernel/big_float.hpp"
 #include "kernel/predicates.hpp"
 
-namespace csgeval::compile {
+namespace csgeval {
 
 namespace {
 
@@ -157,4 +157,4 @@ size_t misoriented_shells(const TriangleMesh& mesh) {
   return bad;
 }
 
-}  // namespace csgeval::compile
+}  // namespace csgeval

@@ -6,20 +6,32 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
-namespace csgeval::tools {
+#include "base/diagnostics.hpp"
+
+namespace csgeval::frontend {
+
+// The group of one line ("WARNING", "ECHO", ...; "" for a line without one).
+std::string_view message_group(const std::string& text);
+// The kind of the library's Warning for a group.
+Warning::Kind kind_of(std::string_view group);
 
 class OpenscadMessages {
  public:
-  explicit OpenscadMessages(bool quiet) : quiet_(quiet) {}
-  // One line of openscad's output: printed on stderr unless -q hides it.
+  // Lines are printed on stderr (unless -q hides them), or, with `collect`, added to it (the
+  // library's warnings: WARNING, ERROR and DEPRECATED lines; the others, ECHO and TRACE among
+  // them, as OpenSCAD's output: Warning::Kind::kEcho).
+  explicit OpenscadMessages(bool quiet, Warnings* collect = nullptr) : quiet_(quiet), collect_(collect) {}
+  // One line of openscad's output.
   void line(const std::string& text);
   // True once a WARNING message was seen (printed or not): --hardwarnings stops there.
   bool saw_warning() const { return saw_warning_; }
 
  private:
   bool quiet_;
+  Warnings* collect_;
   bool saw_warning_ = false;
 };
 
-}  // namespace csgeval::tools
+}  // namespace csgeval::frontend

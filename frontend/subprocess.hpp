@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace csgeval::tools {
+namespace csgeval::frontend {
 
 struct Subprocess {
   std::vector<std::string> argv;  // argv[0] is the program's path
@@ -32,4 +32,4 @@ struct TemporaryFolder {
   std::string path;
 };
 
-}  // namespace csgeval::tools
+}  // namespace csgeval::frontend
