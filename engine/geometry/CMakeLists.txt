@@ -7,11 +7,13 @@ target_sources(csgeval_engine PRIVATE
   clipper_booleans.cpp
   convex_decomposition.cpp
   convexity.cpp
+  coplanar_hull.cpp
   cube.cpp
   cylinder.cpp
   degree_trig.cpp
   evaluate_2d.cpp
   evaluate_3d.cpp
+  exact_hull_3d.cpp
   font_lookup.cpp
   fragments.cpp
   glyph_outline.cpp

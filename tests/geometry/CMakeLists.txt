@@ -7,6 +7,7 @@ csgeval_add_gtest(geometry_tests
     imports_vs_openscad_test.cpp
     bad_input_test.cpp
     operations_test.cpp
+    exact_hull_vs_cgal_test.cpp
   LIBS csgeval_engine CGAL::CGAL PkgConfig::PC_GMPXX PkgConfig::PC_GMP)
 
 # Benchmark, not a test: meshing time of every corpus leaf, against the Manifold peer.

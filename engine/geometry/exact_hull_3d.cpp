@@ -1,0 +1,327 @@
+// Quickhull in 3D (Barber, Dobkin, Huhdanpaa, "The Quickhull Algorithm for Convex Hulls", 1996)
+// with exact predicates, following the decisions of CGAL's ch_quickhull_3_scan, which is what
+// OpenSCAD 2021.01 runs:
+//  - every point outside the current hull is kept in the outside set of one facet it sees
+//    strictly (orient3d > 0); a point that sees no facet is inside or on the hull and is dropped;
+//  - the next point added is the farthest of a facet's outside set (here by the filter's double
+//    estimate of its height: any point of the set gives the same hull, the farthest just keeps
+//    the work low);
+//  - the facets it sees are those it is above or in the plane of (orient3d >= 0), reached from
+//    that facet across edges; they are replaced by a cone from the point to their border.
+// Taking facets in whose plane the point lies keeps every vertex extreme: a vertex all of whose
+// facets the point sees (in the weak sense) is then no longer extreme, and is the one removed;
+// a border vertex keeps a facet the point is strictly below, so it stays extreme, as the new
+// point is. No new facet is degenerate (its border edge has a facet the point is strictly below).
+// The outside points of removed facets go to the new facets only: a point above a removed facet
+// that is still outside the hull sees one of the new facets (the segment from it to the removed
+// facet leaves the new hull through the cone).
+#include "engine/geometry/exact_hull_3d.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+#include "kernel/plane_side.hpp"
+#include "kernel/predicates.hpp"
+
+namespace csgeval::geometry {
+namespace {
+
+using kernel::Sign;
+constexpr uint32_t kNone = 0xffffffffu;
+
+// An outside point with its coordinates, so that moving outside sets reads memory in order.
+struct OutsidePoint {
+  Vec3 p;
+  uint32_t id;
+};
+
+struct Facet {
+  uint32_t v[3];      // counter-clockwise seen from outside
+  uint32_t next[3];   // next[e]: the facet across edge v[e] -> v[(e + 1) % 3]
+  uint32_t mark = 0;  // visibility stamp of the insertion that last tested it
+  bool alive = false;
+  uint32_t farthest = 0;  // in `outside`, the point of greatest estimated height
+  double farthest_height = 0;
+  kernel::PlaneSide plane;
+  std::vector<OutsidePoint> outside;  // the points that see it strictly; capacity kept on reuse
+};
+
+struct BorderEdge {
+  uint32_t from, to, beyond;  // an edge of the visible region and the facet across it
+};
+
+class Quickhull {
+ public:
+  explicit Quickhull(std::span<const Vec3> points) : points_(points), cone_facet_(points.size(), kNone) {}
+
+  // The tetrahedron a, b, c, d (orient3d(a, b, c, d) < 0), then every other point.
+  void run(uint32_t a, uint32_t b, uint32_t c, uint32_t d);
+  TriangleMesh mesh() const;
+
+ private:
+  Sign side(const Facet& f, Vec3 q, double& height) const {
+    const Sign s = f.plane.filtered(q, height);
+    return s != Sign::Zero ? s : kernel::orient3d(points_[f.v[0]], points_[f.v[1]], points_[f.v[2]], q);
+  }
+  uint32_t new_facet(uint32_t a, uint32_t b, uint32_t c);
+  // q goes to the outside set of the first of `candidates` it sees strictly, from `hint` on.
+  bool assign(const OutsidePoint& q, std::span<const uint32_t> candidates, size_t& hint);
+  void add_farthest_point(uint32_t f);
+  void find_visible(uint32_t f, Vec3 p);
+  void build_cone(uint32_t p);
+
+  std::span<const Vec3> points_;
+  std::vector<Facet> facets_;
+  std::vector<uint32_t> free_;        // dead facets, reused
+  std::vector<uint32_t> cone_facet_;  // per border vertex: the new facet whose border edge leaves it
+  std::vector<uint32_t> pending_;     // facets that may have an outside set
+  std::vector<uint32_t> visible_, cone_;
+  std::vector<OutsidePoint> orphans_;
+  std::vector<BorderEdge> border_;
+  uint32_t stamp_ = 0;
+};
+
+uint32_t Quickhull::new_facet(uint32_t a, uint32_t b, uint32_t c) {
+  uint32_t id;
+  if (free_.empty()) {
+    id = uint32_t(facets_.size());
+    facets_.emplace_back();
+  } else {
+    id = free_.back();
+    free_.pop_back();
+  }
+  Facet& f = facets_[id];
+  f.v[0] = a, f.v[1] = b, f.v[2] = c;
+  f.mark = 0;
+  f.alive = true;
+  f.farthest_height = 0;
+  f.plane = kernel::PlaneSide(points_[a], points_[b], points_[c]);
+  f.outside.clear();
+  return id;
+}
+
+bool Quickhull::assign(const OutsidePoint& q, std::span<const uint32_t> candidates, size_t& hint) {
+  for (size_t k = 0, n = candidates.size(); k < n; ++k) {
+    const size_t i = hint + k < n ? hint + k : hint + k - n;
+    Facet& f = facets_[candidates[i]];
+    double height;
+    if (side(f, q.p, height) != Sign::Positive) continue;
+    if (f.outside.empty() || height > f.farthest_height)
+      f.farthest = uint32_t(f.outside.size()), f.farthest_height = height;
+    f.outside.push_back(q);
+    hint = i;
+    return true;
+  }
+  return false;
+}
+
+void Quickhull::run(uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+  const uint32_t t[4] = {new_facet(a, b, c), new_facet(a, d, b), new_facet(b, d, c), new_facet(c, d, a)};
+  for (uint32_t f : t)
+    for (int e = 0; e < 3; ++e)
+      for (uint32_t g : t)
+        for (int k = 0; k < 3; ++k)
+          if (facets_[g].v[k] == facets_[f].v[(e + 1) % 3] && facets_[g].v[(k + 1) % 3] == facets_[f].v[e])
+            facets_[f].next[e] = g;
+  size_t hint = 0;
+  for (uint32_t q = 0; q < points_.size(); ++q)
+    if (q != a && q != b && q != c && q != d) assign({points_[q], q}, t, hint);
+  for (uint32_t f : t)
+    if (!facets_[f].outside.empty()) pending_.push_back(f);
+  while (!pending_.empty()) {
+    const uint32_t f = pending_.back();
+    pending_.pop_back();
+    if (facets_[f].alive && !facets_[f].outside.empty()) add_farthest_point(f);
+  }
+}
+
+// The facets p sees (weakly), from f across edges, and the border of that region.
+void Quickhull::find_visible(uint32_t f, Vec3 p) {
+  stamp_ += 2;
+  const uint32_t seen = stamp_, unseen = stamp_ + 1;
+  visible_.assign(1, f);
+  border_.clear();
+  facets_[f].mark = seen;
+  for (size_t i = 0; i < visible_.size(); ++i) {
+    const Facet& v = facets_[visible_[i]];
+    for (int e = 0; e < 3; ++e) {
+      Facet& g = facets_[v.next[e]];
+      if (g.mark != seen && g.mark != unseen) {
+        double height;
+        g.mark = side(g, p, height) != Sign::Negative ? seen : unseen;
+        if (g.mark == seen) visible_.push_back(v.next[e]);
+      }
+      if (g.mark == unseen) border_.push_back({v.v[e], v.v[(e + 1) % 3], v.next[e]});
+    }
+  }
+}
+
+// New facets (from, to, p) on the border edges, linked to the facets beyond and to each other
+// (the border is one cycle: each of its vertices starts exactly one border edge).
+void Quickhull::build_cone(uint32_t p) {
+  cone_.clear();
+  for (const BorderEdge& e : border_) {
+    const uint32_t id = new_facet(e.from, e.to, p);
+    Facet& beyond = facets_[e.beyond];
+    for (int k = 0; k < 3; ++k)
+      if (beyond.v[k] == e.to) beyond.next[k] = id;
+    facets_[id].next[0] = e.beyond;
+    cone_facet_[e.from] = id;
+    cone_.push_back(id);
+  }
+  for (uint32_t id : cone_) {
+    const uint32_t after = cone_facet_[facets_[id].v[1]];
+    facets_[id].next[1] = after;
+    facets_[after].next[2] = id;
+  }
+}
+
+void Quickhull::add_farthest_point(uint32_t f) {
+  const OutsidePoint p = facets_[f].outside[facets_[f].farthest];
+  find_visible(f, p.p);
+  orphans_.clear();
+  for (uint32_t v : visible_) {
+    Facet& dead = facets_[v];
+    for (const OutsidePoint& q : dead.outside)
+      if (q.id != p.id) orphans_.push_back(q);
+    dead.outside.clear();
+    dead.alive = false;
+    free_.push_back(v);
+  }
+  build_cone(p.id);
+  size_t hint = 0;
+  for (const OutsidePoint& q : orphans_) assign(q, cone_, hint);
+  for (uint32_t id : cone_)
+    if (!facets_[id].outside.empty()) pending_.push_back(id);
+}
+
+TriangleMesh Quickhull::mesh() const {
+  TriangleMesh m;
+  std::vector<uint32_t> index(points_.size(), kNone);
+  for (const Facet& f : facets_) {
+    if (!f.alive) continue;
+    Triangle t;
+    for (int k = 0; k < 3; ++k) {
+      uint32_t& i = index[f.v[k]];
+      if (i == kNone) i = uint32_t(m.vertices.size()), m.vertices.push_back(points_[f.v[k]]);
+      t[k] = i;
+    }
+    m.triangles.push_back(t);
+  }
+  return m;
+}
+
+// Four points spanning a tetrahedron, chosen wide (extreme in x, far apart, far from the line,
+// far from the plane, by double estimates) and checked exactly; `dimension` < 3 when the points
+// span no more (then a..c are the first points found spanning it).
+struct Seeds {
+  int dimension = 0;
+  uint32_t a = 0, b = 0, c = 0, d = 0;
+};
+
+template <class Score>
+uint32_t best_by(std::span<const Vec3> pts, Score score) {
+  uint32_t best = 0;
+  double best_score = -1;
+  for (uint32_t i = 0; i < pts.size(); ++i)
+    if (const double s = score(pts[i]); s > best_score) best = i, best_score = s;
+  return best;
+}
+
+template <class Test>
+std::optional<uint32_t> first_where(std::span<const Vec3> pts, Test test) {
+  for (uint32_t i = 0; i < pts.size(); ++i)
+    if (test(pts[i])) return i;
+  return std::nullopt;
+}
+
+// The points without repeats, in order of first appearance (+0 and -0 are one coordinate):
+// an open-addressing table of indices, as repeats (a hull() node lists each vertex once per
+// polygon) would otherwise be carried through the outside sets one by one.
+std::vector<Vec3> distinct_points(std::span<const Vec3> points) {
+  auto bits = [](double d) {
+    uint64_t u;
+    std::memcpy(&u, &d, 8);
+    return d == 0 ? 0 : u;
+  };
+  auto hash = [&](const Vec3& p) {
+    uint64_t h = bits(p.x) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ bits(p.y)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 32) ^ bits(p.z)) * 0x94D049BB133111EBull;
+    return h ^ (h >> 31);
+  };
+  size_t capacity = 16;
+  while (capacity < 2 * points.size()) capacity *= 2;
+  std::vector<uint32_t> table(capacity, kNone);
+  std::vector<Vec3> out;
+  for (const Vec3& p : points) {
+    for (size_t i = hash(p) & (capacity - 1);; i = (i + 1) & (capacity - 1)) {
+      if (table[i] == kNone) {
+        table[i] = uint32_t(out.size());
+        out.push_back(p);
+        break;
+      }
+      if (out[table[i]] == p) break;
+    }
+  }
+  return out;
+}
+
+Seeds find_seeds(std::span<const Vec3> pts) {
+  Seeds s;
+  s.a = best_by(pts, [](Vec3 p) { return -p.x; });
+  const Vec3 a = pts[s.a];
+  s.b = best_by(pts, [&](Vec3 p) { return dot(p - a, p - a); });
+  if (pts[s.b] == a) {
+    const auto other = first_where(pts, [&](Vec3 p) { return p != a; });
+    if (!other) return s;
+    s.b = *other;
+  }
+  s.dimension = 1;
+  const Vec3 b = pts[s.b];
+  s.c = best_by(pts, [&](Vec3 p) { const Vec3 n = cross(b - a, p - a); return dot(n, n); });
+  if (kernel::collinear(a, b, pts[s.c])) {
+    const auto other = first_where(pts, [&](Vec3 p) { return !kernel::collinear(a, b, p); });
+    if (!other) return s;
+    s.c = *other;
+  }
+  s.dimension = 2;
+  const Vec3 c = pts[s.c];
+  const kernel::PlaneSide plane(a, b, c);
+  s.d = best_by(pts, [&](Vec3 p) {
+    double h;
+    plane.filtered(p, h);
+    return std::fabs(h);
+  });
+  if (kernel::orient3d(a, b, c, pts[s.d]) == Sign::Zero) {
+    const auto other = first_where(pts, [&](Vec3 p) { return kernel::orient3d(a, b, c, p) != Sign::Zero; });
+    if (!other) return s;
+    s.d = *other;
+  }
+  s.dimension = 3;
+  return s;
+}
+
+}  // namespace
+
+Hull3 exact_hull_3d(std::span<const Vec3> input) {
+  for (const Vec3& p : input)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return {};
+  const std::vector<Vec3> points = distinct_points(input);
+  Hull3 hull;
+  hull.distinct_points = points.size();
+  if (points.empty()) return hull;
+  Seeds s = find_seeds(points);
+  hull.dimension = s.dimension;
+  if (s.dimension == 2) hull.mesh = coplanar_hull(points, points[s.a], points[s.b], points[s.c]);
+  if (s.dimension < 3) return hull;
+  if (kernel::orient3d(points[s.a], points[s.b], points[s.c], points[s.d]) == Sign::Positive) std::swap(s.b, s.c);
+  Quickhull quickhull(points);
+  quickhull.run(s.a, s.b, s.c, s.d);
+  hull.mesh = quickhull.mesh();
+  return hull;
+}
+
+}  // namespace csgeval::geometry
