@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "engine/geometry/exact_hull_3d.hpp"
 #include "engine/geometry/grid.hpp"
 #include "engine/geometry/operations.hpp"
 #include "engine/geometry/planarity.hpp"
@@ -107,40 +108,10 @@ BooleanOperand to_boolean_operand(const PolySet& ps, bool snap_to_grid) {
   if (!flagged) ps_tri = tessellate_faces(psq);
   if (flagged || is_convex(ps_tri)) {
     out.convex_hull = true;
-    // Fast path: the snapped mesh itself, made convex by diagonal flips (convexify_closed_mesh).
-    {
-      MeshBuilder b;
-      std::vector<std::array<uint32_t, 3>> tris;
-      for (size_t i = 0; i < psq.polygon_count(); ++i) {
-        auto f = psq.polygon(i);
-        tris.clear();
-        triangulate_polygon(f, tris);
-        for (const auto& t : tris) b.triangle(b.vertex(f[t[0]]), b.vertex(f[t[1]]), b.vertex(f[t[2]]));
-      }
-      TriangleMesh m = b.take();
-      if (convexify_closed_mesh(m)) {
-        out.mesh = std::move(m);
-        return out;
-      }
-    }
-    PolySet hull;
-    // The hull of the distinct points (duplicates change neither the hull nor its Nef).
-    std::vector<Vec3> distinct;
-    {
-      std::unordered_set<Vec3, Vec3Hash> seen;
-      seen.reserve(psq.points.size());
-      for (const Vec3& p : psq.points)
-        if (seen.insert(p).second) distinct.push_back(p);
-    }
-    if (hull_3d(distinct, hull)) {
-      MeshBuilder b;
-      for (size_t i = 0; i < hull.polygon_count(); ++i) {
-        auto f = hull.polygon(i);
-        const uint32_t v0 = b.vertex(f[0]);
-        for (size_t k = 1; k + 1 < f.size(); ++k) b.triangle(v0, b.vertex(f[k]), b.vertex(f[k + 1]));
-      }
-      out.mesh = b.take();
-    }
+    // createNefPolyhedronFromPolySet: CGAL's hull of the snapped points, nothing for 3 distinct
+    // points or fewer (OpenSCAD counts repeats: a flat Nef of one triangle, no volume either).
+    Hull3 hull = exact_hull_3d(psq.points);
+    if (hull.distinct_points > 3) out.mesh = std::move(hull.mesh);
     return out;
   }
   // CGAL's Nef construction asserts on a face of > 3 vertices that is not exactly planar; OpenSCAD

@@ -48,12 +48,10 @@ void triangulate_polygon(std::span<const Vec3> poly, std::vector<std::array<uint
 bool is_convex(const PolySet& tessellated);
 bool is_approximately_convex(const PolySet& tessellated);
 
-// CGALUtils::applyHull: the convex hull (CGAL, exact predicates) of all points; false when
-// there are 3 points or fewer. Facets are triangles, counter-clockwise seen from outside.
+// CGALUtils::applyHull: the convex hull (exact predicates, CGAL's hull: exact_hull_3d.hpp) of all
+// points; false when there are 3 points or fewer, or no facet. Facets are triangles,
+// counter-clockwise seen from outside.
 bool hull_3d(const std::vector<Vec3>& points, PolySet& result);
-// Makes a closed triangle mesh of points in convex position into their convex hull by flipping
-// reflex diagonals (exact predicates; see hull.cpp); false when it cannot (then use hull_3d).
-bool convexify_closed_mesh(TriangleMesh& mesh);
 // CGAL::convex_hull_2 of all outline vertices, as applyHull2D (one counter-clockwise outline).
 Polygon2d hull_2d(const std::vector<const Polygon2d*>& children);
 

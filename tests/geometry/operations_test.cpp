@@ -1,10 +1,9 @@
-// Unit tests of the building blocks (no openscad needed): fragments, degree trigonometry, the
-// order-dependent grid snapping, and the convex fast path against CGAL's hull.
+// Unit tests of the building blocks (no openscad needed): fragments, degree trigonometry and the
+// order-dependent grid snapping.
 #include <gtest/gtest.h>
 
 #include "engine/geometry/degree_trig.hpp"
 #include "engine/geometry/geometry.hpp"
-#include "tests/geometry/reference.hpp"
 
 namespace csgeval::geometry::test {
 namespace {
@@ -54,38 +53,6 @@ TEST(Quantize, TruncatesAndMergesWithAnAlreadySeenNeighbour) {
   // A triangle that collapses to a point is removed.
   PolySet d = snap({{0.1 * g, 0, 0}, {0.2 * g, 0, 0}, {0.3 * g, 0, 0}});
   EXPECT_TRUE(d.empty());
-}
-
-TEST(ConvexFastPath, SameNefAsCgalHull) {
-  const Matrix4 rot{{{-0.67549, -0.730032, -0.103761, -0.103761},
-                     {-0.737369, 0.668768, 0.0950534, 0.0950534},
-                     {0, 0.140718, -0.99005, -0.99005},
-                     {0, 0, 0, 1}}};
-  std::vector<PolySet> shapes = {mesh_sphere(1, {30, 12, 2}), mesh_sphere(0.2, {64, 12, 2}), mesh_sphere(3e-5, {40, 12, 2}),
-                                 mesh_cylinder(2, 1, 0.5, true, {50, 12, 2}), mesh_cube(1, 2, 3, false)};
-  for (size_t i = 0; i < shapes.size(); ++i) {
-    SCOPED_TRACE(i);
-    PolySet ps = shapes[i];
-    transform(ps, rot);
-    const BooleanOperand op = to_boolean_operand(ps, true);
-    ASSERT_TRUE(op.convex_hull);
-    PolySet q = ps;
-    quantize_vertices(q);
-    PolySet hull;
-    ASSERT_TRUE(hull_3d(q.points, hull));
-    TriangleMesh hm;
-    std::map<Vec3, uint32_t> index;
-    for (size_t f = 0; f < hull.polygon_count(); ++f) {
-      Triangle t{};
-      for (int k = 0; k < 3; ++k) {
-        auto [it, inserted] = index.emplace(hull.polygon(f)[k], uint32_t(hm.vertices.size()));
-        if (inserted) hm.vertices.push_back(hull.polygon(f)[k]);
-        t[k] = it->second;
-      }
-      hm.triangles.push_back(t);
-    }
-    EXPECT_EQ(nef_vertices(op.mesh), nef_vertices(hm));
-  }
 }
 
 }  // namespace
