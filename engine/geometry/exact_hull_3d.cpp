@@ -37,10 +37,15 @@ struct OutsidePoint {
   uint32_t id;
 };
 
+// Where the point being added lies with respect to a facet's plane.
+enum class View : uint8_t { kAbove, kInPlane, kBelow };
+
 struct Facet {
-  uint32_t v[3];      // counter-clockwise seen from outside
-  uint32_t next[3];   // next[e]: the facet across edge v[e] -> v[(e + 1) % 3]
-  uint32_t mark = 0;  // visibility stamp of the insertion that last tested it
+  uint32_t v[3];        // counter-clockwise seen from outside
+  uint32_t next[3];     // next[e]: the facet across edge v[e] -> v[(e + 1) % 3]
+  uint32_t viewed = 0;  // the insertion that last classified it, as `view`
+  uint32_t region = 0;  // the region stamp when it is to be replaced
+  View view = View::kBelow;
   bool alive = false;
   uint32_t farthest = 0;  // in `outside`, the point of greatest estimated height
   double farthest_height = 0;
@@ -54,7 +59,7 @@ struct BorderEdge {
 
 class Quickhull {
  public:
-  explicit Quickhull(std::span<const Vec3> points) : points_(points), cone_facet_(points.size(), kNone) {}
+  explicit Quickhull(std::span<const Vec3> points) : points_(points), cone_facet_(points.size(), kNone), vertex_mark_(points.size(), 0) {}
 
   // The tetrahedron a, b, c, d (orient3d(a, b, c, d) < 0), then every other point.
   void run(uint32_t a, uint32_t b, uint32_t c, uint32_t d);
@@ -69,6 +74,10 @@ class Quickhull {
   // q goes to the outside set of the first of `candidates` it sees strictly, from `hint` on.
   bool assign(const OutsidePoint& q, std::span<const uint32_t> candidates, size_t& hint);
   void add_farthest_point(uint32_t f);
+  View view(uint32_t f, Vec3 p);
+  bool sees_all_around(uint32_t vertex, uint32_t f, Vec3 p);
+  void add_star(uint32_t vertex, uint32_t f);
+  bool border_is_one_cycle();
   void find_visible(uint32_t f, Vec3 p);
   void build_cone(uint32_t p);
 
@@ -76,11 +85,13 @@ class Quickhull {
   std::vector<Facet> facets_;
   std::vector<uint32_t> free_;        // dead facets, reused
   std::vector<uint32_t> cone_facet_;  // per border vertex: the new facet whose border edge leaves it
+  std::vector<uint32_t> vertex_mark_;  // per vertex: 2 region + 0 examined, + 1 starts a border edge
   std::vector<uint32_t> pending_;     // facets that may have an outside set
   std::vector<uint32_t> visible_, cone_;
   std::vector<OutsidePoint> orphans_;
   std::vector<BorderEdge> border_;
-  uint32_t stamp_ = 0;
+  std::vector<std::pair<uint32_t, uint32_t>> corners_;  // border vertex, a visible facet at it
+  uint32_t insertion_ = 0, region_ = 0;
 };
 
 uint32_t Quickhull::new_facet(uint32_t a, uint32_t b, uint32_t c) {
@@ -94,7 +105,7 @@ uint32_t Quickhull::new_facet(uint32_t a, uint32_t b, uint32_t c) {
   }
   Facet& f = facets_[id];
   f.v[0] = a, f.v[1] = b, f.v[2] = c;
-  f.mark = 0;
+  f.viewed = f.region = 0;
   f.alive = true;
   f.farthest_height = 0;
   f.plane = kernel::PlaneSide(points_[a], points_[b], points_[c]);
@@ -137,25 +148,83 @@ void Quickhull::run(uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
   }
 }
 
-// The facets p sees (weakly), from f across edges, and the border of that region.
-void Quickhull::find_visible(uint32_t f, Vec3 p) {
-  stamp_ += 2;
-  const uint32_t seen = stamp_, unseen = stamp_ + 1;
-  visible_.assign(1, f);
+View Quickhull::view(uint32_t f, Vec3 p) {
+  Facet& g = facets_[f];
+  if (g.viewed != insertion_) {
+    double height;
+    const Sign s = side(g, p, height);
+    g.view = s == Sign::Positive ? View::kAbove : s == Sign::Zero ? View::kInPlane : View::kBelow;
+    g.viewed = insertion_;
+  }
+  return g.view;
+}
+
+// Around `vertex`, from its facet f on: g.next[index of vertex in g] is the next facet.
+template <class Visit>
+void around(std::vector<Facet>& facets, uint32_t vertex, uint32_t f, Visit visit) {
+  uint32_t g = f;
+  do {
+    const Facet& h = facets[g];
+    g = h.next[h.v[0] == vertex ? 0 : h.v[1] == vertex ? 1 : 2];
+  } while (g != f && visit(g));
+}
+
+bool Quickhull::sees_all_around(uint32_t vertex, uint32_t f, Vec3 p) {
+  bool all = true;
+  around(facets_, vertex, f, [&](uint32_t g) { return all = view(g, p) != View::kBelow; });
+  return all;
+}
+
+void Quickhull::add_star(uint32_t vertex, uint32_t f) {
+  around(facets_, vertex, f, [&](uint32_t g) {
+    if (facets_[g].region != region_) facets_[g].region = region_, visible_.push_back(g);
+    return true;
+  });
+}
+
+bool Quickhull::border_is_one_cycle() {
   border_.clear();
-  facets_[f].mark = seen;
-  for (size_t i = 0; i < visible_.size(); ++i) {
-    const Facet& v = facets_[visible_[i]];
+  for (uint32_t f : visible_) {
+    const Facet& v = facets_[f];
     for (int e = 0; e < 3; ++e) {
-      Facet& g = facets_[v.next[e]];
-      if (g.mark != seen && g.mark != unseen) {
-        double height;
-        g.mark = side(g, p, height) != Sign::Negative ? seen : unseen;
-        if (g.mark == seen) visible_.push_back(v.next[e]);
-      }
-      if (g.mark == unseen) border_.push_back({v.v[e], v.v[(e + 1) % 3], v.next[e]});
+      if (facets_[v.next[e]].region == region_) continue;
+      uint32_t& mark = vertex_mark_[v.v[e]];
+      if (mark == 2 * region_ + 1) return false;  // the region pinches at this vertex
+      mark = 2 * region_ + 1;
+      border_.push_back({v.v[e], v.v[(e + 1) % 3], v.next[e]});
     }
   }
+  return true;
+}
+
+// The facets to replace by the cone from p: those p is strictly above (connected, from f), and
+// the stars of their border vertices that p makes non-extreme, i.e. all of whose facets p is
+// above or in the plane of. A point in the plane of a flat part (a cylinder's cap) so replaces
+// only the part near it, not the whole flat part as CGAL's weak visibility does; the vertices
+// removed are the same (see the top). Should that region pinch at a vertex, CGAL's region is
+// taken instead: every facet p is above or in the plane of, connected to f.
+void Quickhull::find_visible(uint32_t f, Vec3 p) {
+  ++insertion_, ++region_;
+  visible_.assign(1, f);
+  facets_[f].region = region_;
+  for (size_t i = 0; i < visible_.size(); ++i)
+    for (uint32_t g : facets_[visible_[i]].next)
+      if (facets_[g].region != region_ && view(g, p) == View::kAbove) facets_[g].region = region_, visible_.push_back(g);
+  corners_.clear();
+  for (uint32_t v : visible_)
+    for (int e = 0; e < 3; ++e)
+      if (facets_[facets_[v].next[e]].region != region_ && vertex_mark_[facets_[v].v[e]] != 2 * region_)
+        vertex_mark_[facets_[v].v[e]] = 2 * region_, corners_.push_back({facets_[v].v[e], v});
+  for (const auto& [vertex, at] : corners_)
+    if (sees_all_around(vertex, at, p)) add_star(vertex, at);
+  if (border_is_one_cycle()) return;
+  ++region_;
+  visible_.assign(1, f);
+  facets_[f].region = region_;
+  for (size_t i = 0; i < visible_.size(); ++i)
+    for (uint32_t g : facets_[visible_[i]].next)
+      if (facets_[g].region != region_ && view(g, p) != View::kBelow) facets_[g].region = region_, visible_.push_back(g);
+  border_is_one_cycle();
 }
 
 // New facets (from, to, p) on the border edges, linked to the facets beyond and to each other

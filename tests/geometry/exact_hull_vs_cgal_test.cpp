@@ -2,8 +2,9 @@
 // 2021.01 runs): the same vertex set exactly, the same volume in rationals, a closed convex
 // surface with only extreme vertices; a flat hull triangle for triangle as CGAL writes it; no
 // facets where CGAL gives none. Inputs: random points, lattice cubes and their surfaces, cube
-// corners with points on faces and edges, OpenSCAD's snapped sphere points, repeats, points one
-// ulp off a plane, coplanar sets in each projection, collinear and repeated points.
+// corners with points on faces and edges, lattice points on polytope faces, OpenSCAD's snapped
+// sphere points, repeats, points one ulp off a plane, coplanar sets in each projection,
+// collinear and repeated points.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/convex_hull_3.h>
@@ -11,8 +12,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <list>
 #include <map>
+#include <set>
 #include <random>
 
 #include "engine/geometry/exact_hull_3d.hpp"
@@ -54,15 +58,35 @@ std::vector<Vec3> sorted_vertices(const TriangleMesh& m) {
   return v;
 }
 
+// Six times the volume, exactly: coordinates as integers times one power of two.
 mpq_class volume6(const TriangleMesh& m) {
-  mpq_class sum = 0;
-  auto q = [](double d) { return mpq_class(d); };
+  auto split = [](double v, int& exponent) {  // v = mantissa * 2^exponent, mantissa an integer
+    int e;
+    const double f = std::frexp(v, &e);
+    exponent = e - 53;
+    return mpz_class(std::ldexp(f, 53));
+  };
+  int low = 0;
+  for (const Vec3& v : m.vertices)
+    for (int k = 0; k < 3; ++k) {
+      int e;
+      if (v[k] != 0) split(v[k], e), low = std::min(low, e);
+    }
+  std::vector<std::array<mpz_class, 3>> z(m.vertices.size());
+  for (size_t i = 0; i < z.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      int e = 0;
+      z[i][k] = m.vertices[i][k] == 0 ? mpz_class(0) : split(m.vertices[i][k], e);
+      if (m.vertices[i][k] != 0) mpz_mul_2exp(z[i][k].get_mpz_t(), z[i][k].get_mpz_t(), unsigned(e - low));
+    }
+  mpz_class sum = 0;
   for (const Triangle& t : m.triangles) {
-    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-    sum += q(a.x) * (q(b.y) * q(c.z) - q(b.z) * q(c.y)) - q(a.y) * (q(b.x) * q(c.z) - q(b.z) * q(c.x)) +
-           q(a.z) * (q(b.x) * q(c.y) - q(b.y) * q(c.x));
+    const auto &a = z[t[0]], &b = z[t[1]], &c = z[t[2]];
+    sum += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
-  return sum;
+  mpq_class scale = 1;
+  mpz_mul_2exp(scale.get_den_mpz_t(), scale.get_den_mpz_t(), unsigned(-3 * low));
+  return mpq_class(sum) * scale;
 }
 
 // Every directed edge once, with its reverse; V - E + F = 2.
@@ -123,7 +147,10 @@ void compare_with_cgal(const std::vector<Vec3>& points, bool brute_force_checks 
   EXPECT_EQ(volume6(mine.mesh), volume6(theirs));
   EXPECT_GT(volume6(mine.mesh), 0);
   expect_closed_sphere(mine.mesh);
-  if (brute_force_checks) expect_convex_with_extreme_vertices(mine.mesh, points);
+  if (brute_force_checks) {
+    const std::set<Vec3> distinct(points.begin(), points.end());
+    expect_convex_with_extreme_vertices(mine.mesh, {distinct.begin(), distinct.end()});
+  }
 }
 
 std::vector<Vec3> sphere_points(double r, double fn, bool snapped, bool rotated) {
@@ -187,6 +214,35 @@ TEST(ExactHull3d, CubeCornersWithFaceAndEdgePoints) {
     for (int i = 0; i < 8; ++i)
       if (rng() % 4) pts.push_back({(i & 1) * 4.0, (i >> 1 & 1) * 4.0, (i >> 2 & 1) * 4.0});
     std::shuffle(pts.begin(), pts.end(), rng);
+    SCOPED_TRACE(trial);
+    compare_with_cgal(pts);
+  }
+}
+
+// Lattice points on the faces of a corner simplex, an octahedron and a prism: many points in the
+// plane of each facet, so that flat parts are replaced piecewise (and their vertices removed).
+TEST(ExactHull3d, LatticePointsOnPolytopeFaces) {
+  std::mt19937_64 rng(6);
+  auto lattice = [&](int kind) {
+    const int x = int(rng() % 9) - 4, y = int(rng() % 9) - 4;
+    if (kind == 0) {  // x, y, z >= 0, x + y + z <= 6
+      const int a = std::abs(x) % 4, b = std::abs(y) % 3;
+      switch (rng() % 4) {
+        case 0: return Vec3{double(a), double(b), double(6 - a - b)};
+        case 1: return Vec3{double(a), double(b), 0};
+        case 2: return Vec3{0, double(b), double(rng() % (7 - b))};
+        default: return Vec3{double(a), 0, double(rng() % (7 - a))};
+      }
+    }
+    if (kind == 1) {  // |x| + |y| + |z| = 4
+      const int rest = 4 - std::abs(x), yy = int(rng() % (2 * rest + 1)) - rest;
+      return Vec3{double(x), double(yy), double((rest - std::abs(yy)) * ((rng() & 1) ? 1 : -1))};
+    }
+    return Vec3{double(x), double(y), double(rng() % 2)};  // a prism over a lattice polygon
+  };
+  for (int trial = 0; trial < 1500; ++trial) {
+    std::vector<Vec3> pts;
+    for (int i = 0, n = 5 + int(rng() % 50); i < n; ++i) pts.push_back(lattice(trial % 3));
     SCOPED_TRACE(trial);
     compare_with_cgal(pts);
   }
@@ -274,10 +330,10 @@ TEST(ExactHull3d, ConvexOperandIsTheHullOfTheSnappedPoints) {
   const std::vector<PolySet> shapes = {mesh_sphere(1, {30, 12, 2}), mesh_sphere(0.2, {64, 12, 2}),
                                        mesh_sphere(3e-5, {40, 12, 2}), mesh_cylinder(2, 1, 0.5, true, {50, 12, 2}),
                                        mesh_cube(1, 2, 3, false)};
-  for (size_t i = 0; i < shapes.size(); ++i) {
+  for (size_t i = 0; i < 2 * shapes.size(); ++i) {
     SCOPED_TRACE(i);
-    PolySet ps = shapes[i];
-    transform(ps, rot);
+    PolySet ps = shapes[i / 2];
+    if (i % 2) transform(ps, rot);  // else axis-aligned: exactly flat caps
     const BooleanOperand op = to_boolean_operand(ps, true);
     ASSERT_TRUE(op.convex_hull);
     PolySet q = ps;
@@ -299,6 +355,7 @@ TEST(ExactHull3d, Hull3dAsApplyHull) {
   EXPECT_TRUE(hull_3d(mesh_cube(1, 2, 3, false).points, cube));
   EXPECT_EQ(cube.polygon_count(), 12u);
   EXPECT_EQ(cube.convex, Convexity::kConvex);
+  EXPECT_EQ(volume6(exact_hull_3d(mesh_cube(1, 2, 3, false).points).mesh), 36);
   PolySet line;
   EXPECT_FALSE(hull_3d({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}, line));
 }
