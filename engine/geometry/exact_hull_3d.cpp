@@ -1,17 +1,21 @@
 // Quickhull in 3D (Barber, Dobkin, Huhdanpaa, "The Quickhull Algorithm for Convex Hulls", 1996)
-// with exact predicates, following the decisions of CGAL's ch_quickhull_3_scan, which is what
-// OpenSCAD 2021.01 runs:
+// with exact predicates, making the decisions of CGAL's ch_quickhull_3_scan (what OpenSCAD
+// 2021.01 runs) where they shape the result:
 //  - every point outside the current hull is kept in the outside set of one facet it sees
 //    strictly (orient3d > 0); a point that sees no facet is inside or on the hull and is dropped;
 //  - the next point added is the farthest of a facet's outside set (here by the filter's double
 //    estimate of its height: any point of the set gives the same hull, the farthest just keeps
 //    the work low);
-//  - the facets it sees are those it is above or in the plane of (orient3d >= 0), reached from
-//    that facet across edges; they are replaced by a cone from the point to their border.
-// Taking facets in whose plane the point lies keeps every vertex extreme: a vertex all of whose
-// facets the point sees (in the weak sense) is then no longer extreme, and is the one removed;
-// a border vertex keeps a facet the point is strictly below, so it stays extreme, as the new
-// point is. No new facet is degenerate (its border edge has a facet the point is strictly below).
+//  - the facets it replaces by a cone to their border: CGAL takes every facet the point is above
+//    or in the plane of (orient3d >= 0), reached across edges. Then a vertex is removed exactly
+//    when all its facets are so seen: such a vertex is no longer extreme, and a vertex with a
+//    facet the point is strictly below stays extreme (its normal cone keeps a direction in which
+//    the point is lower), as the new point is. Here the region is the facets the point is
+//    strictly above plus the stars of the vertices to remove (each has a strictly seen facet,
+//    since an extreme vertex's facet normals span space, so it is on that region's border):
+//    the same vertices go, fewer flat facets are rebuilt (find_visible).
+// So every vertex is extreme, as in CGAL's result. No new facet is degenerate: a border edge
+// through which the point's line passes would have a non-extreme end, which is removed.
 // The outside points of removed facets go to the new facets only: a point above a removed facet
 // that is still outside the hull sees one of the new facets (the segment from it to the removed
 // facet leaves the new hull through the cone).

@@ -4,6 +4,7 @@
 //  - OpenSCAD's sphere() points for $fn = 30, 100, 500 (r = 0.2, rotated as fibo_sphere's are),
 //    snapped to the 2^-20 grid as quantize does, distinct (the convex operand path);
 //  - the same $fn = 500 sphere unsnapped with every repeat (a hull() node's point list);
+//  - an axis-aligned $fn = 500 cylinder (two flat caps of 500 points);
 //  - random points in a ball and on a sphere, lattice points in a cube.
 // Each line checks that both hulls have the same number of vertices.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -67,6 +68,16 @@ std::vector<Vec3> sphere(double fn, bool snapped, bool distinct) {
   return out;
 }
 
+std::vector<Vec3> cylinder(double fn) {  // axis-aligned: two exactly flat caps
+  PolySet ps = mesh_cylinder(2, 1, 1, false, {fn, 12, 2});
+  quantize_vertices(ps);
+  std::set<Vec3> seen;
+  std::vector<Vec3> out;
+  for (const Vec3& p : ps.points)
+    if (seen.insert(p).second) out.push_back(p);
+  return out;
+}
+
 std::vector<Vec3> random_points(size_t n, bool on_sphere, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -105,6 +116,7 @@ int main(int argc, char** argv) {
       {"sphere $fn=100 snapped", [] { return sphere(100, true, true); }},
       {"sphere $fn=500 snapped", [] { return sphere(500, true, true); }},
       {"sphere $fn=500 raw, repeats", [] { return sphere(500, false, false); }},
+      {"cylinder $fn=500 snapped", [] { return cylinder(500); }},
       {"ball 1k", [] { return random_points(1000, false, 1); }},
       {"ball 100k", [] { return random_points(100000, false, 2); }},
       {"ball 1M", [] { return random_points(1000000, false, 3); }},
