@@ -26,6 +26,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/geometry/flat_index.hpp"
 #include "kernel/plane_side.hpp"
 #include "kernel/predicates.hpp"
 
@@ -310,34 +311,26 @@ std::optional<uint32_t> first_where(std::span<const Vec3> pts, Test test) {
   return std::nullopt;
 }
 
-// The points without repeats, in order of first appearance (+0 and -0 are one coordinate):
-// an open-addressing table of indices, as repeats (a hull() node lists each vertex once per
-// polygon) would otherwise be carried through the outside sets one by one.
+// The points without repeats, in order of first appearance (+0 and -0 are one coordinate): a
+// hull() node lists each vertex once per polygon, and repeats would be carried through the
+// outside sets one by one.
 std::vector<Vec3> distinct_points(std::span<const Vec3> points) {
-  auto bits = [](double d) {
-    uint64_t u;
-    std::memcpy(&u, &d, 8);
-    return d == 0 ? 0 : u;
+  struct Bits {
+    size_t operator()(const Vec3& p) const {
+      auto bits = [](double d) {
+        uint64_t u;
+        std::memcpy(&u, &d, 8);
+        return d == 0 ? 0 : u;
+      };
+      return size_t(mix3(bits(p.x), bits(p.y), bits(p.z)));
+    }
   };
-  auto hash = [&](const Vec3& p) {
-    uint64_t h = bits(p.x) * 0x9E3779B97F4A7C15ull;
-    h = (h ^ (h >> 29) ^ bits(p.y)) * 0xBF58476D1CE4E5B9ull;
-    h = (h ^ (h >> 32) ^ bits(p.z)) * 0x94D049BB133111EBull;
-    return h ^ (h >> 31);
-  };
-  size_t capacity = 16;
-  while (capacity < 2 * points.size()) capacity *= 2;
-  std::vector<uint32_t> table(capacity, kNone);
+  FlatIndex<Vec3, Bits> index(points.size());
   std::vector<Vec3> out;
   for (const Vec3& p : points) {
-    for (size_t i = hash(p) & (capacity - 1);; i = (i + 1) & (capacity - 1)) {
-      if (table[i] == kNone) {
-        table[i] = uint32_t(out.size());
-        out.push_back(p);
-        break;
-      }
-      if (out[table[i]] == p) break;
-    }
+    bool inserted;
+    index.insert(p, uint32_t(out.size()), &inserted);
+    if (inserted) out.push_back(p);
   }
   return out;
 }

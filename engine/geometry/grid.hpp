@@ -2,8 +2,8 @@
 #pragma once
 
 #include <cstdint>
-#include <unordered_map>
 
+#include "engine/geometry/flat_index.hpp"
 #include "engine/geometry/fragments.hpp"
 #include "engine/mesh/vec.hpp"
 
@@ -22,14 +22,14 @@ class Grid3 {
     friend bool operator==(const Key&, const Key&) = default;
   };
   struct KeyHash {
-    size_t operator()(const Key& k) const {
-      uint64_t h = uint64_t(k.x) * 0x9E3779B97F4A7C15ull;
-      h ^= uint64_t(k.y) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
-      h ^= uint64_t(k.z) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
-      return size_t(h);
-    }
+    size_t operator()(const Key& k) const { return size_t(mix3(uint64_t(k.x), uint64_t(k.y), uint64_t(k.z))); }
   };
-  std::unordered_map<Key, int, KeyHash> cells_;
+  bool has_cell_near(const Key& k) const;
+
+  FlatIndex<Key, KeyHash> cells_;   // cell -> vertex index
+  // The 8x8x8 blocks of cells that hold a cell: a new cell whose neighbourhood meets none of
+  // them (the usual case) skips the 26 neighbour lookups.
+  FlatIndex<Key, KeyHash> blocks_;
 };
 
 }  // namespace csgeval::geometry

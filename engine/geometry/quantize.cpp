@@ -1,37 +1,45 @@
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 
 #include "engine/geometry/grid.hpp"
 #include "engine/geometry/operations.hpp"
 
 namespace csgeval::geometry {
 
+bool Grid3::has_cell_near(const Key& k) const {
+  for (int64_t bx = (k.x - 1) >> 3; bx <= (k.x + 1) >> 3; ++bx)
+    for (int64_t by = (k.y - 1) >> 3; by <= (k.y + 1) >> 3; ++by)
+      for (int64_t bz = (k.z - 1) >> 3; bz <= (k.z + 1) >> 3; ++bz)
+        if (blocks_.find(Key{bx, by, bz}) != blocks_.kAbsent) return true;
+  return false;
+}
+
 // OpenSCAD's Grid3d<int>::align: truncate v / 2^-20; when that cell is new, take the nearest
 // already-seen cell among the 26 neighbours (first in x, y, z order on ties); return the index
 // of the vertex and move v onto the cell.
 int Grid3::align(Vec3& v) {
   Key key{int64_t(v.x / kGridFine), int64_t(v.y / kGridFine), int64_t(v.z / kGridFine)};
-  auto it = cells_.find(key);
-  if (it == cells_.end()) {
+  size_t it = cells_.find(key);
+  if (it == cells_.kAbsent && has_cell_near(key)) {
     float dist = 10.0f;
     for (int64_t jx = key.x - 1; jx <= key.x + 1; ++jx)
       for (int64_t jy = key.y - 1; jy <= key.y + 1; ++jy)
         for (int64_t jz = key.z - 1; jz <= key.z + 1; ++jz) {
-          auto n = cells_.find(Key{jx, jy, jz});
-          if (n == cells_.end()) continue;
+          const size_t n = cells_.find(Key{jx, jy, jz});
+          if (n == cells_.kAbsent) continue;
           const int64_t dx = key.x - jx, dy = key.y - jy, dz = key.z - jz;
           const float d = std::sqrt(double(dx * dx + dy * dy + dz * dz));
           if (d < dist) dist = d, it = n;
         }
   }
   int index;
-  if (it == cells_.end()) {
+  if (it == cells_.kAbsent) {
     index = static_cast<int>(cells_.size());
-    cells_.emplace(key, index);
+    cells_.insert(key, uint32_t(index));
+    blocks_.insert(Key{key.x >> 3, key.y >> 3, key.z >> 3}, 0);
   } else {
-    key = it->first;
-    index = it->second;
+    key = cells_.key(it);
+    index = int(cells_.value(it));
   }
   v = {key.x * kGridFine, key.y * kGridFine, key.z * kGridFine};
   return index;

@@ -2,7 +2,13 @@
 // order-dependent grid snapping.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <map>
+#include <random>
+
 #include "engine/geometry/degree_trig.hpp"
+#include "engine/geometry/grid.hpp"
 #include "engine/geometry/geometry.hpp"
 
 namespace csgeval::geometry::test {
@@ -53,6 +59,47 @@ TEST(Quantize, TruncatesAndMergesWithAnAlreadySeenNeighbour) {
   // A triangle that collapses to a point is removed.
   PolySet d = snap({{0.1 * g, 0, 0}, {0.2 * g, 0, 0}, {0.3 * g, 0, 0}});
   EXPECT_TRUE(d.empty());
+}
+
+// Grid3 against OpenSCAD's Grid3d<int>::align written plainly (an ordered map, all 26 neighbours
+// looked up for every new cell), on clustered points of both signs so that merging, ties and
+// block boundaries all occur.
+TEST(Quantize, GridMatchesPlainNeighbourSearch) {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::map<std::array<int64_t, 3>, int> cells;
+    Grid3 grid;
+    const double spread = double(2 + trial % 40);
+    std::uniform_real_distribution<double> u(-spread, spread);
+    for (int i = 0; i < 300; ++i) {
+      Vec3 v{u(rng) * kGridFine, u(rng) * kGridFine, (u(rng) + 1e6 * (trial % 3)) * kGridFine};
+      std::array<int64_t, 3> key{int64_t(v.x / kGridFine), int64_t(v.y / kGridFine), int64_t(v.z / kGridFine)};
+      auto it = cells.find(key);
+      if (it == cells.end()) {
+        float dist = 10.0f;
+        for (int64_t jx = key[0] - 1; jx <= key[0] + 1; ++jx)
+          for (int64_t jy = key[1] - 1; jy <= key[1] + 1; ++jy)
+            for (int64_t jz = key[2] - 1; jz <= key[2] + 1; ++jz) {
+              auto n = cells.find({jx, jy, jz});
+              if (n == cells.end()) continue;
+              const int64_t dx = key[0] - jx, dy = key[1] - jy, dz = key[2] - jz;
+              const float d = std::sqrt(double(dx * dx + dy * dy + dz * dz));
+              if (d < dist) dist = d, it = n;
+            }
+      }
+      int expected;
+      if (it == cells.end()) {
+        expected = int(cells.size());
+        cells.emplace(key, expected);
+      } else {
+        key = it->first;
+        expected = it->second;
+      }
+      const Vec3 snapped{key[0] * kGridFine, key[1] * kGridFine, key[2] * kGridFine};
+      ASSERT_EQ(grid.align(v), expected) << trial << " " << i;
+      ASSERT_EQ(v, snapped) << trial << " " << i;
+    }
+  }
 }
 
 }  // namespace
