@@ -64,7 +64,8 @@ struct BorderEdge {
 
 class Quickhull {
  public:
-  explicit Quickhull(std::span<const Vec3> points) : points_(points), cone_facet_(points.size(), kNone), vertex_mark_(points.size(), 0) {}
+  explicit Quickhull(std::span<const Vec3> points)
+      : points_(points), leaving_(points.size(), kNone), vertex_mark_(points.size(), 0) {}
 
   // The tetrahedron a, b, c, d (orient3d(a, b, c, d) < 0), then every other point.
   void run(uint32_t a, uint32_t b, uint32_t c, uint32_t d);
@@ -89,11 +90,10 @@ class Quickhull {
   std::span<const Vec3> points_;
   std::vector<Facet> facets_;
   std::vector<uint32_t> free_;        // dead facets, reused
-  std::vector<uint32_t> cone_facet_;  // per border vertex: the new facet whose border edge leaves it
+  std::vector<uint32_t> leaving_;      // per border vertex: the border edge leaving it, then its cone facet
   std::vector<uint32_t> vertex_mark_;  // per vertex: 2 region + 0 examined, + 1 starts a border edge
   std::vector<uint32_t> pending_;     // facets that may have an outside set
   std::vector<uint32_t> visible_, cone_;
-  std::vector<OutsidePoint> orphans_;
   std::vector<BorderEdge> border_;
   std::vector<std::pair<uint32_t, uint32_t>> corners_;  // border vertex, a visible facet at it
   uint32_t insertion_ = 0, region_ = 0;
@@ -196,10 +196,13 @@ bool Quickhull::border_is_one_cycle() {
       uint32_t& mark = vertex_mark_[v.v[e]];
       if (mark == 2 * region_ + 1) return false;  // the region pinches at this vertex
       mark = 2 * region_ + 1;
+      leaving_[v.v[e]] = uint32_t(border_.size());
       border_.push_back({v.v[e], v.v[(e + 1) % 3], v.next[e]});
     }
   }
-  return true;
+  size_t length = 0;  // of the cycle through the first edge: not an annulus
+  for (uint32_t e = 0; (length == 0 || e != 0) && length <= border_.size(); e = leaving_[border_[e].to]) ++length;
+  return length == border_.size();
 }
 
 // The facets to replace by the cone from p: those p is strictly above (connected, from f), and
@@ -242,11 +245,11 @@ void Quickhull::build_cone(uint32_t p) {
     for (int k = 0; k < 3; ++k)
       if (beyond.v[k] == e.to) beyond.next[k] = id;
     facets_[id].next[0] = e.beyond;
-    cone_facet_[e.from] = id;
+    leaving_[e.from] = id;
     cone_.push_back(id);
   }
   for (uint32_t id : cone_) {
-    const uint32_t after = cone_facet_[facets_[id].v[1]];
+    const uint32_t after = leaving_[facets_[id].v[1]];
     facets_[id].next[1] = after;
     facets_[after].next[2] = id;
   }
@@ -255,18 +258,16 @@ void Quickhull::build_cone(uint32_t p) {
 void Quickhull::add_farthest_point(uint32_t f) {
   const OutsidePoint p = facets_[f].outside[facets_[f].farthest];
   find_visible(f, p.p);
-  orphans_.clear();
+  build_cone(p.id);  // before the replaced facets are freed: their outside sets move from there
+  size_t hint = 0;
   for (uint32_t v : visible_) {
     Facet& dead = facets_[v];
     for (const OutsidePoint& q : dead.outside)
-      if (q.id != p.id) orphans_.push_back(q);
+      if (q.id != p.id) assign(q, cone_, hint);
     dead.outside.clear();
     dead.alive = false;
     free_.push_back(v);
   }
-  build_cone(p.id);
-  size_t hint = 0;
-  for (const OutsidePoint& q : orphans_) assign(q, cone_, hint);
   for (uint32_t id : cone_)
     if (!facets_[id].outside.empty()) pending_.push_back(id);
 }
