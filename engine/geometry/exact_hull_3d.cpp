@@ -272,8 +272,13 @@ void Quickhull::add_farthest_point(uint32_t f) {
     if (!facets_[id].outside.empty()) pending_.push_back(id);
 }
 
+// Sized exactly (V = F/2 + 2 for a closed triangulated sphere): leaves are kept until the
+// arrangement, tens of millions of triangles for the largest models.
 TriangleMesh Quickhull::mesh() const {
   TriangleMesh m;
+  const size_t facets = facets_.size() - free_.size();
+  m.triangles.reserve(facets);
+  m.vertices.reserve(facets / 2 + 2);
   std::vector<uint32_t> index(points_.size(), kNone);
   for (const Facet& f : facets_) {
     if (!f.alive) continue;
