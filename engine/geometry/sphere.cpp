@@ -30,6 +30,11 @@ PolySet mesh_sphere(double r, const Resolution& res) {
     generate_circle(rr, fragments, ring[i]);
   }
   auto at = [&](int ri, int k) { return Vec3{ring[ri][k].x, ring[ri][k].y, ring_z[ri]}; };
+  // Two polygons of `fragments` vertices and 2 * fragments triangles per band, sized exactly:
+  // a model's spheres are all held until they become boolean operands.
+  const size_t band_triangles = size_t(rings - 1) * 2 * size_t(fragments);
+  p.points.reserve(2 * size_t(fragments) + 3 * band_triangles);
+  p.offsets.reserve(3 + band_triangles);
 
   p.begin_polygon();
   for (int i = 0; i < fragments; ++i) p.append_vertex(at(0, i));
