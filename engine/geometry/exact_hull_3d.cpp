@@ -331,14 +331,9 @@ std::vector<Vec3> distinct_points(std::span<const Vec3> points) {
       return size_t(mix3(bits(p.x), bits(p.y), bits(p.z)));
     }
   };
-  FlatIndex<Vec3, Bits> index(points.size());
-  std::vector<Vec3> out;
-  for (const Vec3& p : points) {
-    bool inserted;
-    index.insert(p, uint32_t(out.size()), &inserted);
-    if (inserted) out.push_back(p);
-  }
-  return out;
+  FlatIndex<Vec3, Bits> index;
+  for (const Vec3& p : points) index.insert(p);
+  return std::move(index.keys());
 }
 
 Seeds find_seeds(std::span<const Vec3> pts) {

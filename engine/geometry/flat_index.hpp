@@ -1,12 +1,11 @@
-// A hash table from keys to 32-bit values with open addressing (linear probing, power-of-two
-// capacity, at most half full): one array of slots, no node per entry, for the loops that look
-// up millions of points or grid cells (grid snapping, a hull's repeated points). Entries are
-// never removed.
+// Numbers distinct keys 0, 1, 2 ... in order of first insertion, for the loops that look up
+// millions of points or grid cells (grid snapping, a hull's repeated points). The keys are kept
+// densely in that order; the hash table (open addressing, linear probing, power-of-two capacity,
+// at most half full) holds only their 32-bit numbers, so that it stays small in cache.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 namespace csgeval::geometry {
@@ -14,62 +13,57 @@ namespace csgeval::geometry {
 template <class Key, class Hash>
 class FlatIndex {
  public:
-  static constexpr size_t kAbsent = ~size_t(0);
+  static constexpr uint32_t kAbsent = ~uint32_t(0);
 
   explicit FlatIndex(size_t expected = 8) {
     size_t capacity = 16;
     while (capacity < 2 * expected) capacity *= 2;
-    slots_.resize(capacity);
+    table_.assign(capacity, kAbsent);
   }
 
-  size_t size() const { return size_; }
+  size_t size() const { return keys_.size(); }
+  const Key& key(uint32_t i) const { return keys_[i]; }
+  std::vector<Key>& keys() { return keys_; }
 
-  // The slot holding k, or kAbsent.
-  size_t find(const Key& k) const {
+  // The number of k, or kAbsent.
+  uint32_t find(const Key& k) const {
     for (size_t i = Hash{}(k) & mask();; i = (i + 1) & mask()) {
-      const Slot& s = slots_[i];
-      if (s.value == kEmpty) return kAbsent;
-      if (s.key == k) return i;
+      const uint32_t n = table_[i];
+      if (n == kAbsent || keys_[n] == k) return n;
     }
   }
-  const Key& key(size_t slot) const { return slots_[slot].key; }
-  uint32_t value(size_t slot) const { return slots_[slot].value; }
 
-  // The value stored for k, storing `value` when k is new (then `inserted`).
-  uint32_t insert(const Key& k, uint32_t value, bool* inserted = nullptr) {
-    if (2 * (size_ + 1) > slots_.size()) grow();
+  // The number of k, numbering it next when it is new (then `inserted`).
+  uint32_t insert(const Key& k, bool* inserted = nullptr) {
+    if (2 * (keys_.size() + 1) > table_.size()) grow();
     for (size_t i = Hash{}(k) & mask();; i = (i + 1) & mask()) {
-      Slot& s = slots_[i];
-      if (s.value == kEmpty) {
-        s = {k, value};
-        ++size_;
+      uint32_t& n = table_[i];
+      if (n == kAbsent) {
+        n = uint32_t(keys_.size());
+        keys_.push_back(k);
         if (inserted) *inserted = true;
-        return value;
+        return n;
       }
-      if (s.key == k) {
+      if (keys_[n] == k) {
         if (inserted) *inserted = false;
-        return s.value;
+        return n;
       }
     }
   }
 
  private:
-  static constexpr uint32_t kEmpty = ~uint32_t(0);  // not a storable value
-  struct Slot {
-    Key key{};
-    uint32_t value = kEmpty;
-  };
-  size_t mask() const { return slots_.size() - 1; }
+  size_t mask() const { return table_.size() - 1; }
   void grow() {
-    std::vector<Slot> old(slots_.size() * 2);
-    old.swap(slots_);
-    size_ = 0;
-    for (const Slot& s : old)
-      if (s.value != kEmpty) insert(s.key, s.value);
+    table_.assign(table_.size() * 2, kAbsent);
+    for (uint32_t n = 0; n < keys_.size(); ++n) {
+      size_t i = Hash{}(keys_[n]) & mask();
+      while (table_[i] != kAbsent) i = (i + 1) & mask();
+      table_[i] = n;
+    }
   }
 
-  std::vector<Slot> slots_;
-  size_t size_ = 0;
+  std::vector<uint32_t> table_;
+  std::vector<Key> keys_;
 };
 
 // A 64-bit mix of three 64-bit words (the finalizer of splitmix64 between them).

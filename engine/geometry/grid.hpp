@@ -26,7 +26,7 @@ class Grid3 {
   };
   bool has_cell_near(const Key& k) const;
 
-  FlatIndex<Key, KeyHash> cells_;   // cell -> vertex index
+  FlatIndex<Key, KeyHash> cells_;   // numbered by first appearance: the vertex index
   // The 8x8x8 blocks of cells that hold a cell: a new cell whose neighbourhood meets none of
   // them (the usual case) skips the 26 neighbour lookups.
   FlatIndex<Key, KeyHash> blocks_;

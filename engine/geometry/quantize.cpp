@@ -19,30 +19,26 @@ bool Grid3::has_cell_near(const Key& k) const {
 // of the vertex and move v onto the cell.
 int Grid3::align(Vec3& v) {
   Key key{int64_t(v.x / kGridFine), int64_t(v.y / kGridFine), int64_t(v.z / kGridFine)};
-  size_t it = cells_.find(key);
+  uint32_t it = cells_.find(key);
   if (it == cells_.kAbsent && has_cell_near(key)) {
     float dist = 10.0f;
     for (int64_t jx = key.x - 1; jx <= key.x + 1; ++jx)
       for (int64_t jy = key.y - 1; jy <= key.y + 1; ++jy)
         for (int64_t jz = key.z - 1; jz <= key.z + 1; ++jz) {
-          const size_t n = cells_.find(Key{jx, jy, jz});
+          const uint32_t n = cells_.find(Key{jx, jy, jz});
           if (n == cells_.kAbsent) continue;
           const int64_t dx = key.x - jx, dy = key.y - jy, dz = key.z - jz;
           const float d = std::sqrt(double(dx * dx + dy * dy + dz * dz));
           if (d < dist) dist = d, it = n;
         }
   }
-  int index;
   if (it == cells_.kAbsent) {
-    index = static_cast<int>(cells_.size());
-    cells_.insert(key, uint32_t(index));
-    blocks_.insert(Key{key.x >> 3, key.y >> 3, key.z >> 3}, 0);
-  } else {
-    key = cells_.key(it);
-    index = int(cells_.value(it));
+    it = cells_.insert(key);
+    blocks_.insert(Key{key.x >> 3, key.y >> 3, key.z >> 3});
   }
+  key = cells_.key(it);
   v = {key.x * kGridFine, key.y * kGridFine, key.z * kGridFine};
-  return index;
+  return int(it);
 }
 
 void quantize_vertices(PolySet& ps) {
