@@ -279,6 +279,21 @@ TEST(ExactHull3d, RepeatsAndPointsOneUlpOffAFace) {
   }
 }
 
+// Coordinates far outside the plane filter's range (tiny and huge): every test exact.
+TEST(ExactHull3d, TinyAndHugeCoordinates) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int scale : {-600, -300, 0, 300, 600}) {
+    std::vector<Vec3> pts;
+    for (int i = 0; i < 8; ++i) pts.push_back({std::ldexp((i & 1) * 2.0 - 1, scale), std::ldexp((i >> 1 & 1) * 2.0 - 1, scale), std::ldexp((i >> 2 & 1) * 2.0 - 1, scale)});
+    for (int i = 0; i < 40; ++i) pts.push_back({std::ldexp(u(rng), scale), std::ldexp(u(rng), scale), std::ldexp(u(rng), scale)});
+    pts.push_back({0, 0, std::ldexp(1.0, scale)});  // on a face of the cube
+    SCOPED_TRACE(scale);
+    compare_with_cgal(pts);
+    EXPECT_EQ(exact_hull_3d(pts).mesh.vertices.size(), 8u);
+  }
+}
+
 TEST(ExactHull3d, CoplanarInEveryProjection) {
   std::mt19937_64 rng(5);
   // Planes: z = 3 (xy), x = 2 (yz), y = -1 (xz), a tilted one (xy), one containing the x axis
