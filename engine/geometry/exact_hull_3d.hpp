@@ -6,8 +6,12 @@
 //  - otherwise a closed triangulated surface, counter-clockwise seen from outside, whose vertices
 //    are exactly the extreme points (a point inside a face or an edge of the hull, or repeated,
 //    is no vertex; so it is with CGAL's quickhull, which treats a point on a facet's plane as
-//    seeing it). Flat parts of the surface are triangulated differently from CGAL's (the
-//    triangles depend on the insertion order in both); the surface, hence the solid, is the same.
+//    seeing it). Its triangles are CGAL's wherever the surface is strictly convex (there the
+//    extreme points fix the triangulation); a flat part with more than three vertices is
+//    triangulated otherwise (in both, by the order points are added). The surface, hence the
+//    solid, is the same. A hull() written as is (a top level without booleans) therefore differs
+//    from OpenSCAD's file only in how such flat parts are split; in a boolean, CGAL's Nef
+//    polyhedron merges them anyway.
 // Every decision is an exact predicate on the input doubles (kernel::orient3d and its plane
 // filter); nothing is rounded or perturbed.
 #pragma once
@@ -23,13 +27,14 @@ struct Hull3 {
   size_t distinct_points = 0;  // in the input
   TriangleMesh mesh;           // the facets; vertices are input points, each once, in no particular order
 };
-// Non-finite coordinates give no facets.
+// Non-finite coordinates give no facets (CGAL's convex_hull_3 dies of a floating-point exception).
 Hull3 exact_hull_3d(std::span<const Vec3> points);
 
 // The hull of points that are all coplanar (and not all collinear), as CGAL's coplanar_3_hull
 // builds it: the strict 2D convex hull in the xy projection (yz when the plane is vertical, xz
-// when it is parallel to the x axis... see coplanar_hull.cpp), counter-clockwise there from its
-// lexicographically smallest vertex, split into a fan as Euler::split_face does.
+// when it is a plane y = constant), counter-clockwise there from its lexicographically smallest
+// vertex, split into a fan as Euler::split_face does (coplanar_hull.cpp). a, b, c: three
+// non-collinear points of the set.
 TriangleMesh coplanar_hull(std::span<const Vec3> points, Vec3 a, Vec3 b, Vec3 c);
 
 }  // namespace csgeval::geometry
