@@ -15,9 +15,13 @@
 // (any real model's coordinates); a plane outside that range keeps infinite weights, so that its
 // filter never decides and every query is exact. A query whose products overflow gets an
 // infinite or NaN bound and is exact too.
+// A plane perpendicular to an axis (a, b, c share coordinate k: cube faces, cylinder caps, the
+// rings of a snapped sphere) decides every query exactly and at once, zero included:
+// orient3d = N_k (q_k - a_k), and the sign of N_k is orient2d(a, b, c) dropping k.
 #pragma once
 
 #include <cmath>
+#include <optional>
 
 #include "kernel/predicates.hpp"
 
@@ -33,31 +37,37 @@ class PlaneSide {
                std::fabs(u.x * v.y) + std::fabs(u.y * v.x)};
     for (double d : {u.x, u.y, u.z, v.x, v.y, v.z})
       if (d != 0 && !(std::fabs(d) >= 0x1p-480 && std::fabs(d) <= 0x1p480)) weight_ = {INFINITY, INFINITY, INFINITY};
+    for (int k = 0; k < 3; ++k)
+      if (a[k] == b[k] && a[k] == c[k]) {
+        axis_sign_ = orient2d(a, b, c, k);
+        if (axis_sign_ != Sign::Zero) axis_ = int8_t(k);
+      }
   }
 
-  // Positive/Negative when the filter certifies the sign of orient3d(a, b, c, q); Zero when it
-  // cannot tell (then call orient3d). `estimate` receives n . (q-a) in doubles either way.
-  Sign filtered(Vec3 q, double& estimate) const {
+  // The sign of orient3d(a, b, c, q) when this certifies it, else nullopt (then call orient3d).
+  // `estimate` receives n . (q-a) in doubles either way.
+  std::optional<Sign> filtered(Vec3 q, double& estimate) const {
     const Vec3 w = q - a_;
     estimate = normal_.x * w.x + normal_.y * w.y + normal_.z * w.z;
+    if (axis_ >= 0) return axis_sign_ * (q[axis_] > a_[axis_] ? Sign::Positive : q[axis_] < a_[axis_] ? Sign::Negative : Sign::Zero);
     const double s = weight_.x * std::fabs(w.x) + weight_.y * std::fabs(w.y) + weight_.z * std::fabs(w.z);
     const double bound = kRelative * s + 0x1p-1070;
     if (estimate > bound) return Sign::Positive;
     if (-estimate > bound) return Sign::Negative;
-    return Sign::Zero;
+    return std::nullopt;
   }
 
   // orient3d(a, b, c, q), exact; b and c are the plane's other two points as constructed.
   Sign side(Vec3 b, Vec3 c, Vec3 q, double& estimate) const {
-    const Sign s = filtered(q, estimate);
-    return s != Sign::Zero ? s : orient3d(a_, b, c, q);
+    const std::optional<Sign> s = filtered(q, estimate);
+    return s ? *s : orient3d(a_, b, c, q);
   }
-
-  Vec3 normal() const { return normal_; }
 
  private:
   static constexpr double kRelative = 9.0 * detail::kEpsilon;
   Vec3 a_, normal_, weight_;
+  int8_t axis_ = -1;  // the axis the plane is perpendicular to, if its points show it
+  Sign axis_sign_ = Sign::Zero;
 };
 
 }  // namespace csgeval::kernel

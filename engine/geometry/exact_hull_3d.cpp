@@ -73,8 +73,8 @@ class Quickhull {
 
  private:
   Sign side(const Facet& f, Vec3 q, double& height) const {
-    const Sign s = f.plane.filtered(q, height);
-    return s != Sign::Zero ? s : kernel::orient3d(points_[f.v[0]], points_[f.v[1]], points_[f.v[2]], q);
+    const std::optional<Sign> s = f.plane.filtered(q, height);
+    return s ? *s : kernel::orient3d(points_[f.v[0]], points_[f.v[1]], points_[f.v[2]], q);
   }
   uint32_t new_facet(uint32_t a, uint32_t b, uint32_t c);
   // q goes to the outside set of the first of `candidates` it sees strictly, from `hint` on.

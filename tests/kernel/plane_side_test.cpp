@@ -30,9 +30,9 @@ void check_plane(std::mt19937_64& rng, Vec3 a, Vec3 b, Vec3 c, testing::Flavor f
     }
     const Sign expected = rational(a, b, c, d);
     double estimate;
-    const Sign quick = plane.filtered(d, estimate);
-    if (quick != Sign::Zero) {
-      ASSERT_EQ(quick, expected) << "seed " << seed << " query " << k;
+    const std::optional<Sign> quick = plane.filtered(d, estimate);
+    if (quick) {
+      ASSERT_EQ(*quick, expected) << "seed " << seed << " query " << k;
     }
     ASSERT_EQ(plane.side(b, c, d, estimate), expected) << "seed " << seed << " query " << k;
   }
@@ -77,6 +77,24 @@ TEST(PlaneSide, SnappedSpherePoints) {
   }
 }
 
+// Planes perpendicular to an axis decide every query, zero included, from one comparison.
+TEST(PlaneSide, AxisPlanesDecideEveryQuery) {
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 20000; ++i) {
+    const int k = i % 3;
+    const double level = testing::random_double(rng, testing::kFlavors[i % 4]);
+    Vec3 a = testing::random_point(rng, testing::Flavor::Grid), b = testing::random_point(rng, testing::Flavor::Grid),
+         c = testing::random_point(rng, testing::Flavor::Grid), d = testing::random_point(rng, testing::Flavor::Grid);
+    a[k] = b[k] = c[k] = level;
+    if (i % 2) d[k] = (i % 4 == 1) ? level : std::nextafter(level, (rng() & 1) ? INFINITY : -INFINITY);
+    const PlaneSide plane(a, b, c);
+    double estimate;
+    const std::optional<Sign> quick = plane.filtered(d, estimate);
+    ASSERT_TRUE(quick) << i;
+    ASSERT_EQ(*quick, rational(a, b, c, d)) << i;
+  }
+}
+
 // Edges too short or too long for the error analysis: the filter never decides, queries are exact.
 TEST(PlaneSide, OutOfRangePlanesAreExact) {
   const Vec3 a{1, 1, 1}, b{1 + 0x1p-52, 1, 1}, c{1, 1 + 0x1p-52, 1 + 0x1p-52};
@@ -84,9 +102,9 @@ TEST(PlaneSide, OutOfRangePlanesAreExact) {
   const Vec3 huge_a{0, 0, 0}, huge_b{0x1p600, 0, 0}, huge_c{0, 0x1p600, 0};
   double estimate;
   for (const Vec3 d : {Vec3{0x1p-700, 0x1p-700, 0x1p-1000}, Vec3{3, 4, -0x1p-1070}, Vec3{1, 1, 0}}) {
-    EXPECT_EQ(PlaneSide(tiny_a, tiny_b, tiny_c).filtered(d, estimate), Sign::Zero);
+    EXPECT_FALSE(PlaneSide(tiny_a, tiny_b + Vec3{0, 0, 0x1p-600}, tiny_c).filtered(d, estimate));
     EXPECT_EQ(PlaneSide(tiny_a, tiny_b, tiny_c).side(tiny_b, tiny_c, d, estimate), rational(tiny_a, tiny_b, tiny_c, d));
-    EXPECT_EQ(PlaneSide(huge_a, huge_b, huge_c).filtered(d, estimate), Sign::Zero);
+    EXPECT_FALSE(PlaneSide(huge_a, huge_b + Vec3{0, 0, 0x1p600}, huge_c).filtered(d, estimate));
     EXPECT_EQ(PlaneSide(huge_a, huge_b, huge_c).side(huge_b, huge_c, d, estimate), rational(huge_a, huge_b, huge_c, d));
     EXPECT_EQ(PlaneSide(a, b, c).side(b, c, d, estimate), rational(a, b, c, d));
   }
