@@ -29,6 +29,7 @@ target_sources(csgeval_engine PRIVATE
   planarity.cpp
   polyhedron.cpp
   polyset.cpp
+  quickhull_3d.cpp
   projection.cpp
   quantize.cpp
   rotate_extrude.cpp
