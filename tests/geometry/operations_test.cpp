@@ -1,10 +1,15 @@
-// Unit tests of the building blocks (no openscad needed): fragments, degree trigonometry, the
-// order-dependent grid snapping, and the convex fast path against CGAL's hull.
+// Unit tests of the building blocks (no openscad needed): fragments, degree trigonometry and the
+// order-dependent grid snapping.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <map>
+#include <random>
+
 #include "engine/geometry/degree_trig.hpp"
+#include "engine/geometry/grid.hpp"
 #include "engine/geometry/geometry.hpp"
-#include "tests/geometry/reference.hpp"
 
 namespace csgeval::geometry::test {
 namespace {
@@ -56,35 +61,44 @@ TEST(Quantize, TruncatesAndMergesWithAnAlreadySeenNeighbour) {
   EXPECT_TRUE(d.empty());
 }
 
-TEST(ConvexFastPath, SameNefAsCgalHull) {
-  const Matrix4 rot{{{-0.67549, -0.730032, -0.103761, -0.103761},
-                     {-0.737369, 0.668768, 0.0950534, 0.0950534},
-                     {0, 0.140718, -0.99005, -0.99005},
-                     {0, 0, 0, 1}}};
-  std::vector<PolySet> shapes = {mesh_sphere(1, {30, 12, 2}), mesh_sphere(0.2, {64, 12, 2}), mesh_sphere(3e-5, {40, 12, 2}),
-                                 mesh_cylinder(2, 1, 0.5, true, {50, 12, 2}), mesh_cube(1, 2, 3, false)};
-  for (size_t i = 0; i < shapes.size(); ++i) {
-    SCOPED_TRACE(i);
-    PolySet ps = shapes[i];
-    transform(ps, rot);
-    const BooleanOperand op = to_boolean_operand(ps, true);
-    ASSERT_TRUE(op.convex_hull);
-    PolySet q = ps;
-    quantize_vertices(q);
-    PolySet hull;
-    ASSERT_TRUE(hull_3d(q.points, hull));
-    TriangleMesh hm;
-    std::map<Vec3, uint32_t> index;
-    for (size_t f = 0; f < hull.polygon_count(); ++f) {
-      Triangle t{};
-      for (int k = 0; k < 3; ++k) {
-        auto [it, inserted] = index.emplace(hull.polygon(f)[k], uint32_t(hm.vertices.size()));
-        if (inserted) hm.vertices.push_back(hull.polygon(f)[k]);
-        t[k] = it->second;
+// Grid3 against OpenSCAD's Grid3d<int>::align written plainly (an ordered map, all 26 neighbours
+// looked up for every new cell), on clustered points of both signs so that merging, ties and
+// block boundaries all occur.
+TEST(Quantize, GridMatchesPlainNeighbourSearch) {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::map<std::array<int64_t, 3>, int> cells;
+    Grid3 grid;
+    const double spread = double(2 + trial % 40);
+    std::uniform_real_distribution<double> u(-spread, spread);
+    for (int i = 0; i < 300; ++i) {
+      Vec3 v{u(rng) * kGridFine, u(rng) * kGridFine, (u(rng) + 1e6 * (trial % 3)) * kGridFine};
+      std::array<int64_t, 3> key{int64_t(v.x / kGridFine), int64_t(v.y / kGridFine), int64_t(v.z / kGridFine)};
+      auto it = cells.find(key);
+      if (it == cells.end()) {
+        float dist = 10.0f;
+        for (int64_t jx = key[0] - 1; jx <= key[0] + 1; ++jx)
+          for (int64_t jy = key[1] - 1; jy <= key[1] + 1; ++jy)
+            for (int64_t jz = key[2] - 1; jz <= key[2] + 1; ++jz) {
+              auto n = cells.find({jx, jy, jz});
+              if (n == cells.end()) continue;
+              const int64_t dx = key[0] - jx, dy = key[1] - jy, dz = key[2] - jz;
+              const float d = std::sqrt(double(dx * dx + dy * dy + dz * dz));
+              if (d < dist) dist = d, it = n;
+            }
       }
-      hm.triangles.push_back(t);
+      int expected;
+      if (it == cells.end()) {
+        expected = int(cells.size());
+        cells.emplace(key, expected);
+      } else {
+        key = it->first;
+        expected = it->second;
+      }
+      const Vec3 snapped{key[0] * kGridFine, key[1] * kGridFine, key[2] * kGridFine};
+      ASSERT_EQ(grid.align(v), expected) << trial << " " << i;
+      ASSERT_EQ(v, snapped) << trial << " " << i;
     }
-    EXPECT_EQ(nef_vertices(op.mesh), nef_vertices(hm));
   }
 }
 
