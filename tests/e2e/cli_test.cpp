@@ -92,6 +92,10 @@ TEST_F(CsgevalCli, StatsAreJson) {
                           "\"input_triangles\": 24", "\"volume\": 1.5", "\"area\": 8", "\"triangles\": "})
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   EXPECT_TRUE(r.out.starts_with("{") && r.out.ends_with("}\n"));
+  // The peak resident set: at least the megabyte any process linked with the engine holds.
+  const size_t peak = r.out.find("\"peak_memory_bytes\": ");
+  ASSERT_NE(peak, std::string::npos) << r.out;
+  EXPECT_GT(std::stoll(r.out.substr(peak + 21)), int64_t(1) << 20);
   // With -o - the statistics go to stderr.
   const Outcome piped = run("m.csg --stats --export-format off -o -");
   EXPECT_TRUE(piped.out.starts_with("OFF "));

@@ -1,5 +1,7 @@
 #include "tools/cli/stats_json.hpp"
 
+#include <sys/resource.h>
+
 #include "engine/mesh/mesh_checks.hpp"
 #include "tools/cli/json.hpp"
 
@@ -15,6 +17,14 @@ double polygon_area(const geometry::Polygon2d& p) {
       twice += a.x * b.y - a.y * b.x;
     }
   return twice / 2;
+}
+
+// The process's peak resident set so far (Linux reports ru_maxrss in KiB): what a
+// model needed at its worst, which is what has to fit in the machine.
+int64_t peak_resident_bytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return -1;
+  return int64_t(usage.ru_maxrss) * 1024;
 }
 
 }  // namespace
@@ -52,6 +62,7 @@ std::string stats_json(const std::string& input, const compile::Model& model, co
       .integer("dropped_operands", int64_t(s.dropped_operands))
       .integer("misoriented_shells", int64_t(s.misoriented_shells))
       .integer("warnings", int64_t(warnings))
+      .integer("peak_memory_bytes", peak_resident_bytes())
       .object("arrangement", arr)
       .object("rounding", rounding);
   if (model.dimension == geometry::Dimension::k2) {
