@@ -9,11 +9,13 @@ csgeval_stage(geometry
     clipper_booleans.cpp
     convex_decomposition.cpp
     convexity.cpp
+    coplanar_hull.cpp
     cube.cpp
     cylinder.cpp
     degree_trig.cpp
     evaluate_2d.cpp
     evaluate_3d.cpp
+    exact_hull_3d.cpp
     extrusion_file.cpp
     font_lookup.cpp
     fragments.cpp
@@ -30,6 +32,7 @@ csgeval_stage(geometry
     planarity.cpp
     polyhedron.cpp
     polyset.cpp
+    quickhull_3d.cpp
     projection.cpp
     quantize.cpp
     rotate_extrude.cpp

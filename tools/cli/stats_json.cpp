@@ -1,9 +1,23 @@
 #include "tools/cli/stats_json.hpp"
 
+#include <sys/resource.h>
+
 #include "engine/mesh/mesh_checks.hpp"
 #include "tools/cli/json.hpp"
 
 namespace csgeval::tools {
+
+namespace {
+
+// The process's peak resident set so far (Linux reports ru_maxrss in KiB): what a
+// model needed at its worst, which is what has to fit in the machine.
+int64_t peak_resident_bytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return -1;
+  return int64_t(usage.ru_maxrss) * 1024;
+}
+
+}  // namespace
 
 std::string stats_json(const std::string& input, const compile::Model& model, const compile::ModelStats& s,
                        const RunTimes& times, size_t warnings) {
@@ -38,6 +52,7 @@ std::string stats_json(const std::string& input, const compile::Model& model, co
       .integer("dropped_operands", int64_t(s.dropped_operands))
       .integer("misoriented_shells", int64_t(s.misoriented_shells))
       .integer("warnings", int64_t(warnings))
+      .integer("peak_memory_bytes", peak_resident_bytes())
       .object("arrangement", arr)
       .object("rounding", rounding);
   if (model.dimension == geometry::Dimension::k2) {
