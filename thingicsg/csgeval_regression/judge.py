@@ -1,6 +1,6 @@
-"""A model's status (DESIGN.md, "How a result is judged"); gate.py decides what fails a run.
+"""A model's status (docs/ARCHITECTURE.md, "How a result is judged"); gate.py decides what fails a run.
 
-Statuses, best first: match (agrees with the reference within DESIGN.md's tolerances) or valid
+Statuses, best first: match (agrees with the reference within docs/ARCHITECTURE.md's tolerances) or valid
 (no reference: the output is a valid solid); differs (with the metrics that differ);
 unsupported (csgeval says so); error; timeout; invalid (a written file is not closed, or
 self-intersects, or a failed run left a file) and crash (killed by a signal), which always fail.

@@ -21,7 +21,7 @@ from . import children, judge
 
 SIZE = 320
 TIMEOUT = 120.0
-# A face within the Hausdorff tolerance of the other surface (DESIGN.md: 1e-5 of the
+# A face within the Hausdorff tolerance of the other surface (docs/ARCHITECTURE.md: 1e-5 of the
 # reference's diagonal) is where the surfaces agree, drawn translucent so that the surface only
 # the reference has shows through (inside csgeval's solid, as a self-intersecting reference's
 # inner faces are); beyond it, three opaque bands of distance.
