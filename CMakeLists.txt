@@ -37,6 +37,7 @@ endif()
 
 add_subdirectory(kernel)
 add_subdirectory(engine)
+add_subdirectory(scad)
 add_subdirectory(tools)
 
 if(CSGEVAL_BUILD_TESTS)

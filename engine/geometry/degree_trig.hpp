@@ -6,5 +6,11 @@ namespace csgeval::geometry {
 
 double sin_degrees(double x);
 double cos_degrees(double x);
+double tan_degrees(double x);
+// The inverses, in degrees (whole when the forward function gives x back exactly).
+double asin_degrees(double x);
+double acos_degrees(double x);
+double atan_degrees(double x);
+double atan2_degrees(double y, double x);
 
 }  // namespace csgeval::geometry

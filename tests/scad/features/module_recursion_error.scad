@@ -1,0 +1,3 @@
+// Infinite module recursion.
+module m(n) { sphere(n); m(n + 1); }
+m(1);
