@@ -1,11 +1,12 @@
 # The csgeval command line: a thin layer over the library (engine/).
 add_library(csgeval_cli STATIC
   cli/command_line.cpp
+  cli/native_frontend.cpp
   cli/progress.cpp
   cli/scad_input.cpp
   cli/stats_json.cpp
 )
-target_link_libraries(csgeval_cli PUBLIC csgeval_options csgeval_parser csgeval_engine)
+target_link_libraries(csgeval_cli PUBLIC csgeval_options csgeval_parser csgeval_engine csgeval_scad)
 
 add_executable(csgeval csgeval.cpp)
 target_link_libraries(csgeval PRIVATE csgeval_options csgeval_cli TBB::tbb)

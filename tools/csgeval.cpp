@@ -25,6 +25,7 @@
 #include "parser/diagnostics.hpp"
 #include "parser/parse.hpp"
 #include "tools/cli/command_line.hpp"
+#include "tools/cli/native_frontend.hpp"
 #include "tools/cli/progress.hpp"
 #include "tools/cli/scad_input.hpp"
 #include "tools/cli/stats_json.hpp"
@@ -70,9 +71,9 @@ void check_exportable(const csgeval::compile::Model& model, const CommandLine& c
     throw Error(cl.input + ": the top level object is not a 3D object; write a 2D result as .svg or .dxf");
 }
 
-int run(const CommandLine& cl, csgeval::Warnings& warnings) {
+int run(const CommandLine& cl, const csgeval::tools::Frontend& frontend, csgeval::Warnings& warnings) {
   if (cl.help) {
-    print_to_stdout(csgeval::tools::kHelp);
+    print_to_stdout(std::string(csgeval::tools::kHelp) + "\n" + csgeval::tools::kFrontendHelp);
     return kSuccess;
   }
   if (cl.version) {
@@ -85,9 +86,9 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   csgeval::tools::Progress progress(!cl.quiet);
   csgeval::tools::RunTimes times;
   progress.phase("reading");
-  const csgeval::parser::Ast ast = csgeval::tools::is_scad_file(cl.input) ? csgeval::tools::parse_scad(cl.input)
-                                                                          : csgeval::parser::parse_file(cl.input);
+  const csgeval::parser::Ast ast = csgeval::tools::read_model(cl.input, frontend, cl.quiet);
   times.parse = seconds_since(t0);
+  if (frontend.export_csg) csgeval::tools::write_exported_csg(ast, frontend);
   if (cl.dump_ast) print_to_stdout(csgeval::parser::to_csg(ast));
   if (!cl.output && !cl.stats) return kSuccess;
 
@@ -167,8 +168,13 @@ int run_with_large_stack(std::function<int()> body) {
 int main(int argc, char** argv) {
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporary_and_die);
   CommandLine cl;
+  csgeval::tools::Frontend frontend;
   try {
-    cl = csgeval::tools::parse_command_line(std::vector<std::string_view>(argv + 1, argv + argc));
+    std::vector<std::string_view> args(argv + 1, argv + argc);
+    frontend = csgeval::tools::take_frontend_options(args);
+    if (frontend.export_only_input)
+      return run_with_large_stack([&] { return csgeval::tools::export_csg_only(frontend); });
+    cl = csgeval::tools::parse_command_line(args);
   } catch (const csgeval::tools::UsageError& e) {
     std::fprintf(stderr, "csgeval: %s\nTry 'csgeval --help'.\n", e.message.c_str());
     return kBadUsage;
@@ -180,7 +186,7 @@ int main(int argc, char** argv) {
   };
   return run_with_large_stack([&]() -> int {
     try {
-      const int status = run(cl, warnings);
+      const int status = run(cl, frontend, warnings);
       print_warnings();
       return status;
     } catch (const std::exception& e) {
