@@ -68,6 +68,8 @@ std::string trim(const std::string& s) {
 
 struct BadValue {};
 
+std::vector<DxfData::Path> join_paths(Grid2& grid, const std::vector<Vec2>& points, std::vector<Line>& lines);
+
 double number(const std::string& s) {
   double d;
   if (!parse_double(s, d)) throw BadValue{};
@@ -76,7 +78,7 @@ double number(const std::string& s) {
 
 }  // namespace
 
-Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& o, Warnings& warnings) {
+DxfData read_dxf(const std::filesystem::path& file, const DxfOptions& o, Warnings& warnings) {
   std::ifstream stream(file);
   if (!stream.good()) throw MissingFile("Can't open DXF file '" + file.string() + "'");
   const std::string fname = file.string();
@@ -90,6 +92,8 @@ Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& o, War
   std::vector<double> xverts, yverts;
   double radius = 0, arc_start = 0, arc_stop = 0, ellipse_start = 0, ellipse_stop = 0;
   std::map<std::string, int> unsupported;
+  DxfData::Dimension dimension;  // the DIMENSION being read: every entity's groups 10..16, 20..26
+  std::vector<DxfData::Dimension> dimensions;
 
   auto add_point = [&](double x, double y) {
     points.push_back({x, y});
@@ -125,6 +129,14 @@ Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& o, War
       }
     }
     try {
+      // DxfData: every entity's coordinates 10..16 and 20..26 (11, 12, 16 and 21, 22, 26 are
+      // relative: scaled only), for a DIMENSION.
+      if ((id >= 10 && id <= 16) || (id >= 20 && id <= 26)) {
+        const int k = id % 10, axis = id >= 20;
+        const bool relative = k == 1 || k == 2 || k == 6;
+        const double v = number(data);
+        dimension.coords[k][axis] = in_blocks ? v : relative ? v * o.scale : (v - (axis ? o.origin_y : o.origin_x)) * o.scale;
+      }
       switch (id) {
         case 0: {
           if (mode == "SECTION") {
@@ -191,14 +203,21 @@ Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& o, War
             current_block = iddata;
           } else if (mode == "ENDBLK") {
             current_block.clear();
-          } else if (mode == "DIMENSION" || mode == "ENDSEC") {
-            // dimensions are for dxf_dim(), not geometry
+          } else if (mode == "DIMENSION") {
+            if (o.layer.empty() || o.layer == layer) {
+              dimension.type = dimtype;
+              dimension.angle = arc_start;
+              dimension.length = radius;
+              dimensions.push_back(dimension);
+            }
+          } else if (mode == "ENDSEC") {
           } else if (in_blocks || (in_entities && (o.layer.empty() || o.layer == layer))) {
             unsupported[mode]++;
           }
           mode = data;
           layer.clear();
           iddata.clear();
+          dimension = DxfData::Dimension{};
           dimtype = 0;
           xverts.clear();
           yverts.clear();
@@ -207,6 +226,7 @@ Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& o, War
           if (mode == "INSERT") ellipse_start = ellipse_stop = 1.0;
           break;
         }
+        case 1: dimension.name = data; break;
         case 2: iddata = data; break;
         case 8: layer = data; break;
         case 10:
@@ -226,9 +246,7 @@ Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& o, War
           if (!(in >> dimtype)) throw BadValue{};
           break;
         }
-        default:
-          if ((id >= 12 && id <= 16) || (id >= 22 && id <= 26)) number(data);  // DIMENSION coordinates
-          break;
+        default: break;
       }
     } catch (const BadValue&) {
       warnings.add("Illegal value '" + data + "'in `" + fname + "'");
@@ -242,12 +260,19 @@ Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& o, War
     warnings.add("Unsupported DXF Entity '" + entity + "' (" + hex + ") in \"" + fname + "\".");
   }
 
-  // Join segments into paths: first every open path (starting at an end no other enabled line
-  // touches), then closed ones.
-  struct Path {
-    std::vector<int> indices;
-    bool closed = false;
-  };
+  DxfData dxf;
+  dxf.paths = join_paths(grid, points, lines);
+  dxf.points = std::move(points);
+  dxf.dimensions = std::move(dimensions);
+  return dxf;
+}
+
+namespace {
+
+// Joins segments into paths: first every open path (starting at an end no other enabled line
+// touches), then closed ones; closed paths turned as OpenSCAD's fixup_path_direction turns them.
+std::vector<DxfData::Path> join_paths(Grid2& grid, const std::vector<Vec2>& points, std::vector<Line>& lines) {
+  using Path = DxfData::Path;
   std::vector<Path> paths;
   std::map<int, int> enabled;
   for (size_t i = 0; i < lines.size(); ++i) enabled[int(i)] = int(i);
@@ -305,9 +330,17 @@ Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& o, War
     const double cx = points[ind[c]].x - points[ind[b]].x, cy = points[ind[c]].y - points[ind[b]].y;
     if (std::atan2(ax, ay) < std::atan2(cx, cy)) std::reverse(ind.begin(), ind.end());
   }
+  return paths;
+}
+
+}  // namespace
+
+Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& o, Warnings& warnings) {
+  const DxfData dxf = read_dxf(file, o, warnings);
+  const std::vector<Vec2>& points = dxf.points;
   // toPolygon2d: each path backwards; open paths are closed.
   Polygon2d poly;
-  for (const Path& path : paths) {
+  for (const DxfData::Path& path : dxf.paths) {
     Outline2d outline;
     size_t end = path.indices.size();
     if (!path.closed) end++;

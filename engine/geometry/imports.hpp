@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "engine/geometry/fragments.hpp"
 #include "engine/geometry/polyset.hpp"
@@ -38,7 +39,26 @@ struct DxfOptions {
   double origin_x = 0, origin_y = 0, scale = 1;
   Resolution res;
 };
-// DxfData(...).toPolygon2d(): paths joined from LINE/ARC/CIRCLE/ELLIPSE/LWPOLYLINE/POLYLINE/SPLINE.
+// OpenSCAD's DxfData: the points, the paths joined from LINE/ARC/CIRCLE/ELLIPSE/LWPOLYLINE/
+// INSERT segments (open ones first), and the DIMENSION entities (for dxf_dim()).
+struct DxfData {
+  struct Path {
+    std::vector<int> indices;
+    bool closed = false;
+  };
+  struct Dimension {
+    int type = 0;               // group 70
+    double coords[7][2] = {};   // groups 10..16 (x) and 20..26 (y)
+    double angle = 0;           // group 50
+    double length = 0;          // group 40
+    std::string name;           // group 1
+  };
+  std::vector<Vec2> points;
+  std::vector<Path> paths;
+  std::vector<Dimension> dimensions;
+};
+DxfData read_dxf(const std::filesystem::path& file, const DxfOptions& options, Warnings& warnings);
+// DxfData(...).toPolygon2d().
 Polygon2d import_dxf(const std::filesystem::path& file, const DxfOptions& options, Warnings& warnings);
 
 // SVG shapes and paths (libsvg's subset), y flipped, scaled from `dpi`, optionally centered.

@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""OpenSCAD's bundled examples rendered by csgeval's own .scad front end, against OpenSCAD's exact
+result (DESIGN.md's tolerances and exact topology).
+
+For each example: `openscad -o ref.nef3 X.scad` (its exact CGAL result, cached; an SVG for a 2D
+result), converted to OFF by nef3_to_off; `csgeval --frontend=native X.scad -o mine.off`; then
+meshdiff (volume, area, bounding box, Hausdorff distance, components, Euler characteristic).
+With --also-openscad-frontend, csgeval through `openscad -o X.csg` (6-digit numbers) as well.
+
+  tools/scad-examples-geometry.py [--examples DIR] [--cache DIR] [--only NAME ...] [--build DIR]
+
+Exit status: 0 every example matches, 1 one does not, 77 openscad or the examples are missing.
+"""
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "thingicsg"))
+import judge  # noqa: E402  (thingicsg/judge.py: meshdiff, svg_area, tolerances)
+
+
+def run(cmd, cwd, timeout):
+    t = time.time()
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, errors="replace", timeout=timeout)
+    return p, time.time() - t
+
+
+def reference(example, examples, cache, tools, timeout):
+    """The cached reference: ('3d', off) / ('2d', svg) / ('empty', None) / ('error', log)."""
+    out = cache / example.with_suffix("")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    src = examples / example
+    nef, svg, log = out.with_suffix(".nef3"), out.with_suffix(".svg"), out.with_suffix(".log")
+    if not log.exists():
+        p, _ = run(["openscad", "-o", str(nef), src.name], src.parent, timeout)
+        text = p.stdout + p.stderr
+        if "not a 3D object" in text:
+            p, _ = run(["openscad", "-o", str(svg), src.name], src.parent, timeout)
+            text += p.stdout + p.stderr
+        log.write_text(text)
+    text = log.read_text()
+    if "top level object is empty" in text:
+        return "empty", None
+    if svg.exists():
+        return "2d", svg
+    off = out.with_suffix(".off")
+    if nef.exists() and not off.exists():
+        subprocess.run([str(tools["nef3_to_off"]), str(nef), str(off)], check=True, timeout=timeout)
+    return ("3d", off) if off.exists() else ("error", text)
+
+
+def evaluate(example, examples, frontend, kind, tools, scratch, timeout):
+    src = examples / example
+    ext = ".svg" if kind == "2d" else ".off"
+    out = scratch / (example.with_suffix("").as_posix().replace("/", "_") + "." + frontend + ext)
+    if out.exists():
+        out.unlink()
+    p, seconds = run([str(tools["csgeval"]), "--frontend=" + frontend, src.name, "-o", str(out), "-q"],
+                     src.parent, timeout)
+    return p, out, seconds
+
+
+def compare(kind, ref, p, out, tools, timeout):
+    if kind == "empty":
+        return ("match", {}) if "top level object is empty" in p.stderr else ("differs", {"note": "not empty"})
+    if p.returncode != 0:
+        return "error", {"note": p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "failed"}
+    if kind == "2d":
+        rel = judge.relative(judge.svg_area(out), judge.svg_area(ref))
+        return ("match" if rel <= judge.TOLERANCE_2D else "differs"), {"area_rel": rel}
+    d = judge.meshdiff(str(tools["meshdiff"]), [out, ref], timeout)
+    metrics = {k: d[k] for k in ("volume_rel", "area_rel", "bbox_rel", "hausdorff_rel")}
+    metrics["euler"] = [d["result"]["euler"], d["reference"]["euler"]]
+    metrics["components"] = [d["result"]["components"], d["reference"]["components"]]
+    metrics["differences"] = d.get("differences", [])
+    return ("match" if d["match"] else "differs"), metrics
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--examples", default="/usr/share/openscad/examples")
+    ap.add_argument("--cache", default=str(ROOT / "build" / "scad-examples-reference"))
+    ap.add_argument("--build", default=str(ROOT / "build"))
+    ap.add_argument("--only", nargs="*", default=[])
+    ap.add_argument("--also-openscad-frontend", action="store_true")
+    ap.add_argument("--timeout", type=float, default=1800)
+    args = ap.parse_args()
+    examples = Path(args.examples)
+    build = Path(args.build)
+    tools = {"csgeval": build / "tools" / "csgeval", "meshdiff": build / "tools" / "meshdiff",
+             "nef3_to_off": build / "tests" / "scad" / "nef3_to_off"}
+    if not shutil.which("openscad") or not examples.is_dir():
+        print("skipped: openscad or the bundled examples are missing")
+        return 77
+    scratch = Path(args.cache) / "csgeval"
+    scratch.mkdir(parents=True, exist_ok=True)
+    names = sorted(p.relative_to(examples) for p in examples.rglob("*.scad"))
+    if args.only:
+        names = [n for n in names if any(o in n.as_posix() for o in args.only)]
+    frontends = ["native"] + (["openscad"] if args.also_openscad_frontend else [])
+    failures = 0
+    rows = []
+    for name in names:
+        kind, ref = reference(name, examples, Path(args.cache), tools, args.timeout)
+        for frontend in frontends:
+            if kind == "error":
+                status, metrics, seconds = "no reference", {"note": ref.strip().splitlines()[-1:]}, 0
+            else:
+                p, out, seconds = evaluate(name, examples, frontend, kind, tools, scratch, args.timeout)
+                status, metrics = compare(kind, ref, p, out, tools, args.timeout)
+            if frontend == "native" and status not in ("match", "no reference"):
+                failures += 1
+            rows.append({"example": name.as_posix(), "frontend": frontend, "kind": kind, "status": status,
+                         "seconds": round(seconds, 3), **metrics})
+            print(json.dumps(rows[-1]), flush=True)
+    counts = {}
+    for r in rows:
+        counts.setdefault(r["frontend"], {}).setdefault(r["status"], 0)
+        counts[r["frontend"]][r["status"]] += 1
+    print("summary:", json.dumps(counts))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
