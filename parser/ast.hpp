@@ -15,6 +15,7 @@ namespace csgeval::parser {
 struct SourceLocation {
   uint32_t line = 0;    // 1-based
   uint32_t column = 0;  // 1-based, in bytes
+  uint32_t file = 0;    // 0: Ast::file; k > 0: Ast::other_files[k - 1] (a .scad's included files)
   friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
 };
 
@@ -109,6 +110,12 @@ struct Node {
 struct Ast {
   std::string file;         // as given to the parser; used in messages
   std::vector<Node> roots;  // top-level statements, in order
+  // The other files locations may point into (a .scad's included and used files), as messages
+  // name them; a .csg has none.
+  std::vector<std::string> other_files{};
+  const std::string& file_of(SourceLocation where) const {
+    return where.file == 0 || where.file > other_files.size() ? file : other_files[where.file - 1];
+  }
   friend bool operator==(const Ast&, const Ast&) = default;
 };
 

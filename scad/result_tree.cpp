@@ -39,7 +39,7 @@ parser::Node convert(Node&& n) {
   if (n.instantiation) {
     if (n.instantiation->tags & kTagBackground) out.modifiers |= parser::kBackground;
     if (n.instantiation->tags & kTagHighlight) out.modifiers |= parser::kHighlight;
-    out.location = {n.instantiation->location.line, n.instantiation->location.column};
+    out.location = {n.instantiation->location.line, n.instantiation->location.column, n.instantiation->location.file};
   }
   out.children.reserve(n.children.size());
   for (Node& c : n.children) out.children.push_back(convert(std::move(c)));
@@ -48,9 +48,12 @@ parser::Node convert(Node&& n) {
 
 }  // namespace
 
-parser::Ast to_ast(const Session&, NodeList nodes, const std::string& file) {
+parser::Ast to_ast(const Session& session, NodeList nodes, const std::string& file) {
   parser::Ast ast;
   ast.file = file;
+  // Files by their SourceFiles index (the main file is 0), named as OpenSCAD's messages name them.
+  for (std::size_t i = 1; i < session.files.size(); ++i)
+    ast.other_files.push_back(SourceFiles::relative(session.files.path(uint32_t(i)), session.main_folder));
   ast.roots.reserve(nodes.size());
   for (Node& n : nodes) ast.roots.push_back(convert(std::move(n)));
   return ast;

@@ -44,7 +44,7 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
     else if (!finite(compiled.meshes[l])) {
       absent[l] = true;
       const Provenance& p = compiled.provenance[l];
-      ctx.warnings.add(ctx.file, p.location, p.node + "(): non-finite coordinates after its transformations; removed");
+      ctx.warnings.add(ctx.file_of(p.location), p.location, p.node + "(): non-finite coordinates after its transformations; removed");
     }
   }
   for (;;) {
@@ -79,7 +79,7 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
       for (uint32_t op : e.operands()) {
         const uint32_t l = operand_leaf.at(op);
         const Provenance& p = compiled.provenance[l];
-        ctx.warnings.add(ctx.file, p.location,
+        ctx.warnings.add(ctx.file_of(p.location), p.location,
                          p.node + "(): the mesh is not closed (its edges do not cancel); dropped from the boolean, "
                                   "as OpenSCAD 2021.01 does");
         absent[l] = true;
@@ -98,6 +98,7 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   ModelStats local;
   ModelStats& stats = stats_out ? *stats_out : local;
   geometry::Context ctx{ast.file, folder, warnings, options.geometry};
+  ctx.other_files = &ast.other_files;
   // The geometry's seam for 3D booleans below barrier nodes: compiled and evaluated on their own.
   // Booleans under rotations are evaluated on their own, in their own frame (compile.hpp).
   const BooleanEvaluator nest = [&](const Compiled& sub) {

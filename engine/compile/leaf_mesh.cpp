@@ -48,12 +48,12 @@ std::optional<TriangleMesh> operand_mesh(const PolySet& ps, const Provenance& fr
         mesh = triangulate_polyset(snapped);
       }
       if (!is_closed(mesh)) {
-        ctx.warnings.add(ctx.file, from.location,
+        ctx.warnings.add(ctx.file_of(from.location), from.location,
                          where(from) + ": the mesh is not closed (" + op.note +
                              "); dropped from the boolean, as OpenSCAD 2021.01 does");
         return std::nullopt;
       }
-      ctx.warnings.add(ctx.file, from.location,
+      ctx.warnings.add(ctx.file_of(from.location), from.location,
                        where(from) + ": OpenSCAD 2021.01 would drop this operand (" + op.note +
                            "); csgeval keeps it (its faces close up)");
     }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "engine/mesh/triangle_mesh.hpp"
 #include "parser/ast.hpp"
@@ -31,15 +32,20 @@ struct Context {
   // Needed by hull, minkowski, projection and resize over such subtrees; empty means "not
   // available" and those cases raise an error.
   std::function<TriangleMesh(const parser::Node&)> evaluate_3d{};
+  // Ast::other_files, for locations in a .scad's included files.
+  const std::vector<std::string>* other_files = nullptr;
 
+  const std::string& file_of(parser::SourceLocation where) const {
+    return (where.file == 0 || !other_files || where.file > other_files->size()) ? file : (*other_files)[where.file - 1];
+  }
   Error error(const parser::Node& node, const std::string& message) const {
-    return Error(file, node.location, message);
+    return Error(file_of(node.location), node.location, message);
   }
   Error error(parser::SourceLocation where, const std::string& message) const {
-    return Error(file, where, message);
+    return Error(file_of(where), where, message);
   }
   void warn(const parser::Node& node, const std::string& message) const {
-    warnings.add(file, node.location, message);
+    warnings.add(file_of(node.location), node.location, message);
   }
 };
 
