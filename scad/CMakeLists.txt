@@ -5,6 +5,7 @@ add_library(csgeval_scad STATIC
   arguments.cpp
   builtin_extrusions.cpp
   builtin_files.cpp
+  builtin_functions_dxf.cpp
   builtin_functions_list.cpp
   builtin_functions_math.cpp
   builtin_functions_search.cpp

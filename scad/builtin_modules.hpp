@@ -36,5 +36,6 @@ extern const ModuleEntry kFileModules[];
 extern const FunctionEntry kMathFunctions[];
 extern const FunctionEntry kListFunctions[];
 extern const FunctionEntry kTypeFunctions[];
+extern const FunctionEntry kDxfFunctions[];
 
 }  // namespace csgeval::scad

@@ -24,7 +24,7 @@ const std::unordered_map<std::string, ModuleHandler>& modules() {
 }
 
 const std::unordered_map<std::string, FunctionHandler>& functions() {
-  static const auto all = merge<FunctionEntry, FunctionHandler>({kMathFunctions, kListFunctions, kTypeFunctions});
+  static const auto all = merge<FunctionEntry, FunctionHandler>({kMathFunctions, kListFunctions, kTypeFunctions, kDxfFunctions});
   return all;
 }
 
@@ -58,11 +58,18 @@ std::optional<Node> Interpreter::instantiate_builtin(const Instantiation& inst, 
   if (const char* instead = deprecated_module_replacement(name))
     message(MessageGroup::kDeprecated, call->location, builtin_root.get(),
             "The " + name + "() module will be removed in future releases. Use " + instead + " instead.");
+  const Frame frame(*this, kStackCostBuiltinModule);
   return handler(*this, inst, call);
 }
 
 Value Interpreter::call_builtin(Symbol name, Context* call, bool& found) {
-  const FunctionHandler handler = find_builtin_function(symbols().name(name));
+  // By symbol, once the name has been looked up.
+  if (name >= builtin_functions_.size()) builtin_functions_.resize(name + 1, nullptr), builtin_known_.resize(name + 1, 0);
+  if (!builtin_known_[name]) {
+    builtin_functions_[name] = find_builtin_function(symbols().name(name));
+    builtin_known_[name] = 1;
+  }
+  const FunctionHandler handler = builtin_functions_[name];
   found = handler != nullptr;
   return found ? handler(*this, call) : Value();
 }

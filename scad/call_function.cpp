@@ -13,7 +13,7 @@ namespace csgeval::scad {
 namespace {
 
 // The recursion estimate's cost of one call (see Interpreter::stack_exhausted).
-constexpr uint32_t kFunctionCallCost = 824;
+constexpr uint32_t kFunctionCallCost = kStackCostCall;
 
 const FunctionDefinition* find_function(const Scope* scope, Symbol name) {
   if (!scope) return nullptr;

@@ -47,7 +47,7 @@ class Bindings {
   const std::vector<std::pair<Symbol, Value>>& items() const { return items_; }
   void clear() {
     items_.clear();
-    index_.clear();
+    if (!index_.empty()) index_.clear();
   }
 
  private:
@@ -97,6 +97,9 @@ struct Context {
   const Scope* definitions = nullptr;
   const FileModule* file = nullptr;  // kFile: its used libraries
 };
+
+// A fresh context (recycled storage when there is some); ContextRef returns it when unused.
+Context* new_context();
 
 // A function value: OpenSCAD's FunctionType (the defining context, parameters and body).
 struct FunctionObject : HeapObject {

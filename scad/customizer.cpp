@@ -234,6 +234,7 @@ void apply_parameter_set(Session& session, FileModule& main, const std::string& 
   } catch (const std::exception& e) {
     session.messages.log(MessageGroup::kError, Location{}, "", std::string("Cannot apply Parameter Set '") + e.what() + "'");
   } catch (const EvaluationError&) {
+  } catch (const TooManyValues&) {
   }
 }
 

@@ -62,6 +62,7 @@ Value evaluate_member(Interpreter& in, const MemberExpr& m, Context* c) {
 }  // namespace
 
 Value Interpreter::binary(const BinaryExpr& e, Context* c) {
+  const Frame frame(*this, kStackCostBinary);
   if (e.op == BinaryOp::kAnd) return evaluate(*e.left, c).truthy() && evaluate(*e.right, c).truthy();
   if (e.op == BinaryOp::kOr) return evaluate(*e.left, c).truthy() || evaluate(*e.right, c).truthy();
   const Value right = evaluate(*e.right, c);
@@ -128,6 +129,7 @@ Value Interpreter::evaluate(const Expression& e, Context* c) {
     }
     case ExprKind::kRange: return evaluate_range(*this, as<RangeExpr>(e), c);
     case ExprKind::kVector: {
+      const Frame frame(*this, kStackCostVector);
       const auto& v = as<VectorExpr>(e);
       std::vector<Value> items;
       items.reserve(v.elements.size());

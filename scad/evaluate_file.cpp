@@ -1,6 +1,9 @@
 // scad::evaluate_file: OpenSCAD 2021.01's openscad.cc steps for `-o model.csg`: parse the main
 // file (with the -D assignments after it), apply a parameter set, parse the used libraries,
 // evaluate, keep the `!` root if there is one.
+#include <pthread.h>
+
+#include <exception>
 #include <filesystem>
 
 #include "parser/diagnostics.hpp"
@@ -45,7 +48,9 @@ void load_libraries(Session& session, FileModule& module) {
 
 }  // namespace
 
-Result evaluate_file(const std::string& path, const Options& options) {
+namespace {
+
+Result evaluate_on_this_thread(const std::string& path, const Options& options) {
   Session session(options);
   session.main_path = fs::absolute(fs::path(path)).string();
   session.main_folder = fs::path(session.main_path).parent_path().string();
@@ -53,7 +58,9 @@ Result evaluate_file(const std::string& path, const Options& options) {
   std::unique_ptr<FileModule> main = parse_program(session, session.main_path, std::move(text), session.main_path);
   if (!main) {
     session.messages.log(MessageGroup::kPlain, Location{}, "", "Can't parse file '" + path + "'!\n");
-    throw Error(path + ": " + "Parser error: syntax error (see the messages above)");
+    const Location at = session.syntax_error;
+    const std::string file = at.none() ? path : SourceFiles::relative(session.files.path(at.file), "");
+    throw Error(file, parser::SourceLocation{at.line, at.column}, session.syntax_error_text);
   }
   if (!options.parameter_file.empty() && !options.parameter_set.empty())
     apply_parameter_set(session, *main, options.parameter_file, options.parameter_set);
@@ -64,6 +71,45 @@ Result evaluate_file(const std::string& path, const Options& options) {
   result.ast = to_ast(session, root_of(session, std::move(nodes)), path);
   result.messages = session.messages.lines();
   return result;
+}
+
+// Deep recursion in a program is deep recursion here too: the evaluation runs on a thread with a
+// stack far larger than OpenSCAD's 8 MiB, so that OpenSCAD's recursion limit (estimated, see
+// Interpreter::stack_exhausted) is reached first, whoever calls.
+constexpr std::size_t kStackBytes = std::size_t(1) << 30;
+
+struct Job {
+  const std::string* path;
+  const Options* options;
+  Result result;
+  std::exception_ptr error;
+};
+
+}  // namespace
+
+Result evaluate_file(const std::string& path, const Options& options) {
+  Job job{&path, &options, {}, nullptr};
+  auto body = [](void* p) -> void* {
+    Job* j = static_cast<Job*>(p);
+    try {
+      j->result = evaluate_on_this_thread(*j->path, *j->options);
+    } catch (const std::bad_alloc&) {
+      j->error = std::make_exception_ptr(Error(*j->path + ": out of memory while evaluating it"));
+    } catch (...) {
+      j->error = std::current_exception();
+    }
+    return nullptr;
+  };
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstacksize(&attr, kStackBytes);
+  pthread_t thread;
+  const bool started = pthread_create(&thread, &attr, body, &job) == 0;
+  pthread_attr_destroy(&attr);
+  if (started) pthread_join(thread, nullptr);
+  else body(&job);
+  if (job.error) std::rethrow_exception(job.error);
+  return std::move(job.result);
 }
 
 }  // namespace csgeval::scad

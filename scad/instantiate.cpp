@@ -15,8 +15,6 @@ namespace csgeval::scad {
 
 namespace {
 
-// The recursion estimate's cost of a user module's instantiation.
-constexpr uint32_t kModuleCost = 2660;
 // OpenSCAD's limit: the stack's rlimit (8 MiB here) less 128 KiB.
 constexpr uint64_t kVirtualStackLimit = 8 * 1024 * 1024 - 128 * 1024;
 
@@ -110,6 +108,11 @@ NodeList Interpreter::run(const FileModule& main) {
     nodes = instantiate_children(main.scope, file.get());
   } catch (const EvaluationError&) {
     nodes.clear();  // instantiateWithFileContext: the root keeps no child
+  } catch (const TooManyValues&) {
+    nodes.clear();
+    message(MessageGroup::kError, Location{}, nullptr,
+            "the program's values would take more than 2 GiB (" + std::to_string(kMaxLiveVectorElements) +
+                " vector elements): evaluation stopped");
   }
   try {
     check_camera_variables(file.get());
@@ -175,7 +178,7 @@ std::optional<Node> Interpreter::instantiate_user_module(const ModuleDefinition&
             "Recursion detected calling module '" + symbols().name(inst.name) + "'");
     throw EvaluationError{};
   }
-  Frame frame(*this, kModuleCost);
+  Frame frame(*this, kStackCostUserModule);
   apply_scope(inst.scope, call);
   Scoped module(*this, ContextKind::kModule, definition.get());
   module->call = ContextRef(call);

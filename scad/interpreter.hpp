@@ -155,8 +155,18 @@ class Interpreter {
   uint64_t virtual_stack_ = 0;
   const char* stack_base_ = nullptr;
   std::unordered_map<const FileModule*, ContextRef> pure_libraries_;
-  std::unordered_map<const FileModule*, bool> impure_libraries_;
+  std::vector<Value (*)(Interpreter&, Context*)> builtin_functions_;  // by Symbol
+  std::vector<char> builtin_known_;
 };
+
+// OpenSCAD stops a recursion when its C++ stack use passes the stack's limit (StackCheck). These
+// are its frames' sizes, estimated from the deepest recursions OpenSCAD 2021.01 evaluates
+// (a function call itself is small; a binary operator's or a vector's evaluation is not).
+inline constexpr uint32_t kStackCostCall = 64;
+inline constexpr uint32_t kStackCostBinary = 897;
+inline constexpr uint32_t kStackCostVector = 881;
+inline constexpr uint32_t kStackCostUserModule = 1200;
+inline constexpr uint32_t kStackCostBuiltinModule = 1186;
 
 // RAII for a frame of the recursion estimate.
 class Frame {

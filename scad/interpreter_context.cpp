@@ -5,7 +5,7 @@
 
 namespace csgeval::scad {
 
-Interpreter::Scoped::Scoped(Interpreter& in, ContextKind kind, Context* parent) : in_(in), ref_(new Context) {
+Interpreter::Scoped::Scoped(Interpreter& in, ContextKind kind, Context* parent) : in_(in), ref_(new_context()) {
   ref_->kind = kind;
   if (parent) {
     ref_->parent = ContextRef(parent);

@@ -28,6 +28,7 @@ bool ProgramParser::starts_expression(int t) const {
 }
 
 ExpressionPtr ProgramParser::expression(ExpressionPtr first) {
+  const Nesting nesting(*this, 1);  // about one bison state per nested expression
   if (!first) {
     const Location where = look().location;
     if (at(kFunction)) {
@@ -126,10 +127,12 @@ ExpressionPtr ProgramParser::multiplication(ExpressionPtr first) {
 ExpressionPtr ProgramParser::unary(ExpressionPtr first) {
   if (!first) {
     if (at('+')) {  // unary plus is no node at all
+      const Nesting nesting(*this, 1);
       take();
       return unary(nullptr);
     }
     if (at('-') || at('!')) {
+      const Nesting nesting(*this, 1);
       const Lexeme op = take();
       ExpressionPtr operand = unary(nullptr);
       return std::make_unique<UnaryExpr>(op.token == '-' ? ExprKind::kNegate : ExprKind::kNot, std::move(operand),

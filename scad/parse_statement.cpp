@@ -26,6 +26,10 @@ ProgramParser::ProgramParser(Session& session, const std::string& path, std::str
                  },
                  [&session](const std::string& what, uint32_t file, uint32_t line) {
                    session.messages.log(MessageGroup::kError, Location{file, line, 0}, "", "Parser error: " + what);
+                   if (session.syntax_error_text.empty()) {
+                     session.syntax_error = Location{file, line, 0};
+                     session.syntax_error_text = "Parser error: " + what;
+                   }
                  }}) {}
 
 const Lexeme& ProgramParser::look(std::size_t k) {
@@ -45,11 +49,25 @@ void ProgramParser::expect(int token) {
   take();
 }
 
+ProgramParser::Nesting::Nesting(ProgramParser& p, uint32_t states) : p_(p), states_(states) {
+  p.depth_ += states;
+  if (p.depth_ <= 20000) return;
+  const Lexeme& t = p.look();
+  p.stop(Location{t.location.file, t.error_line, t.location.column}, "memory exhausted");
+}
+
 void ProgramParser::syntax_error() {
   const Lexeme& t = look();
-  // yyerror: the file being read and yylineno, relative to the current folder.
-  session_.messages.log(MessageGroup::kError, Location{t.location.file, t.error_line, t.location.column}, "",
-                        "Parser error: syntax error");
+  stop(Location{t.location.file, t.error_line, t.location.column}, "syntax error");
+}
+
+// yyerror: the file being read and yylineno, named relative to the current folder.
+void ProgramParser::stop(Location where, const std::string& what) {
+  session_.messages.log(MessageGroup::kError, where, "", "Parser error: " + what);
+  if (session_.syntax_error_text.empty()) {
+    session_.syntax_error = where;
+    session_.syntax_error_text = "Parser error: " + what;
+  }
   throw SyntaxErrorStop{};
 }
 
@@ -71,8 +89,10 @@ std::unique_ptr<FileModule> ProgramParser::run() {
     return nullptr;
   } catch (const HardWarning&) {
     // parse(): a warning under --hardwarnings stops the parser with this message.
-    session_.messages.log(MessageGroup::kError, Location{lexer_.current_file(), look().error_line, 0}, "",
-                          "Parser error: stop on first warning");
+    try {
+      stop(Location{lexer_.current_file(), look().error_line, 0}, "stop on first warning");
+    } catch (const SyntaxErrorStop&) {
+    }
     return nullptr;
   }
   return module;
@@ -100,11 +120,13 @@ void ProgramParser::use_statement(const Lexeme& use) {
 void ProgramParser::statement() {
   switch (look().token) {
     case ';': take(); return;
-    case '{':
+    case '{': {
+      const Nesting nesting(*this, 1);
       take();
       while (!at('}')) statement();  // inner_input: the enclosing scope's statements
       take();
       return;
+    }
     case kModule: return module_definition();
     case kFunction: return function_definition();
     case kEot:
@@ -140,6 +162,7 @@ void ProgramParser::child_statements_until_brace() {
 
 // Null for an instantiation disabled with '*' (the parser drops it).
 std::unique_ptr<Instantiation> ProgramParser::module_instantiation() {
+  const Nesting nesting(*this, 2);  // bison keeps about two states per nested instantiation
   const int t = look().token;
   if (t == '!' || t == '#' || t == '%' || t == '*') {
     take();

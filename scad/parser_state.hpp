@@ -34,6 +34,7 @@ class ProgramParser {
   bool at(int token) { return look().token == token; }
   void expect(int token);
   [[noreturn]] void syntax_error();
+  [[noreturn]] void stop(Location where, const std::string& what);
 
   // parse_expression.cpp
   ExpressionPtr logic_or(ExpressionPtr first);
@@ -73,6 +74,19 @@ class ProgramParser {
   std::vector<Scope*> scopes_;
   FileModule* module_ = nullptr;
   bool file_ended_ = false;  // after \x03: the command-line assignments
+  uint32_t depth_ = 0;       // an estimate of bison's state stack (YYMAXDEPTH 20000)
+
+ public:
+  // Nesting deeper than OpenSCAD's parser takes: its "memory exhausted" error.
+  class Nesting {
+   public:
+    Nesting(ProgramParser& p, uint32_t states);
+    ~Nesting() { p_.depth_ -= states_; }
+
+   private:
+    ProgramParser& p_;
+    uint32_t states_;
+  };
 };
 
 }  // namespace csgeval::scad

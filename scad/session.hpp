@@ -28,6 +28,10 @@ class Session {
   std::string main_folder;  // the document path: messages name files relative to it
   std::string command_line_text;  // the -D assignments, each "name=value;\n"
 
+  // Where the main file's parse stopped (the file, flex's line, the token's column).
+  Location syntax_error;
+  std::string syntax_error_text;
+
   // Used libraries by absolute path; null when the file did not parse.
   std::unordered_map<std::string, std::unique_ptr<FileModule>> libraries;
 

@@ -12,11 +12,23 @@ namespace csgeval::scad {
 
 Value::Value(std::string s) : type_(ValueType::kString), object_(new StringObject(std::move(s))) {}
 
+namespace {
+thread_local std::size_t live_vector_elements = 0;
+}  // namespace
+
 Value::Value(std::vector<Value> items) : type_(ValueType::kVector) {
+  if (live_vector_elements + items.size() > kMaxLiveVectorElements) {
+    type_ = ValueType::kUndef;
+    object_ = nullptr;
+    throw TooManyValues{};
+  }
   auto* v = new VectorObject;
+  live_vector_elements += items.size();
   v->items = std::move(items);
   object_ = v;
 }
+
+VectorObject::~VectorObject() { live_vector_elements -= items.size(); }
 
 Value Value::range(double begin, double step, double end) {
   auto* r = new RangeObject;

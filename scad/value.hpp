@@ -141,6 +141,7 @@ struct StringObject : HeapObject {
 
 struct VectorObject : HeapObject {
   std::vector<Value> items;
+  ~VectorObject() override;
 };
 
 struct RangeObject : HeapObject {
@@ -154,6 +155,11 @@ struct RangeObject : HeapObject {
 struct UndefReasons : HeapObject {
   std::vector<std::string> reasons;
 };
+
+// More vector elements alive at once than this (16 bytes each: 2 GiB) stop the evaluation
+// (OpenSCAD would exhaust the memory): Value throws TooManyValues when it would exceed it.
+inline constexpr std::size_t kMaxLiveVectorElements = std::size_t(1) << 27;
+struct TooManyValues {};
 
 // OpenSCAD's MAX_RANGE_STEPS for module for loops and children(), and the list comprehension's.
 inline constexpr uint32_t kMaxModuleRangeSteps = 10000;

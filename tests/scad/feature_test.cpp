@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "tests/scad/scad_support.hpp"
 
@@ -24,13 +25,33 @@ std::vector<std::string> feature_names() {
   return names;
 }
 
+// NAME.args: openscad's extra arguments (-D, -p, -P, --hardwarnings), one per line.
+std::vector<std::string> arguments_of(const std::string& name) {
+  std::vector<std::string> args;
+  std::istringstream in(read_text(kFeatures / (name + ".args")));
+  for (std::string line; std::getline(in, line);) args.push_back(line);
+  return args;
+}
+
+Options options_for(const std::vector<std::string>& args) {
+  Options o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "-D") o.defines.push_back(args.at(++i));
+    else if (args[i] == "-p") o.parameter_file = args.at(++i);
+    else if (args[i] == "-P") o.parameter_set = args.at(++i);
+    else if (args[i] == "--hardwarnings") o.hard_warnings = true;
+    else ADD_FAILURE() << "unknown argument " << args[i];
+  }
+  return o;
+}
+
 // openscad prints "Can't parse file 'F'!" and an empty line after a syntax error; the library
 // gives the same lines (the CLI adds its own error line).
 class Feature : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Feature, MatchesOpenscadsOutput) {
   const std::string name = GetParam();
-  const ScadRun mine = run_native(kFeatures / (name + ".scad"));
+  const ScadRun mine = run_native(kFeatures / (name + ".scad"), options_for(arguments_of(name)));
   const fs::path csg = kFeatures / "expected" / (name + ".csg");
   EXPECT_EQ(mine.parsed, fs::exists(csg));
   if (fs::exists(csg)) {
@@ -41,7 +62,7 @@ TEST_P(Feature, MatchesOpenscadsOutput) {
 
 TEST_P(Feature, ExpectedIsLiveOpenscadsOutput) {
   const std::string name = GetParam();
-  const auto reference = run_openscad(kFeatures / (name + ".scad"));
+  const auto reference = run_openscad(kFeatures / (name + ".scad"), arguments_of(name));
   if (!reference) GTEST_SKIP() << "openscad is not on PATH";
   const fs::path csg = kFeatures / "expected" / (name + ".csg");
   EXPECT_EQ(reference->parsed, fs::exists(csg));

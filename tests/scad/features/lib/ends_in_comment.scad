@@ -1,0 +1,2 @@
+x = 1;
+// ends in a comment

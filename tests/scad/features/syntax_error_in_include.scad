@@ -1,0 +1,3 @@
+a = 1;
+include <lib/broken.scad>
+echo(a);

@@ -1,0 +1,3 @@
+echo("a");
+/* no end
+cube(1);

@@ -1,0 +1,3 @@
+echo("a");
+x = "no end;
+cube(1);
