@@ -8,7 +8,9 @@ messages (ECHO, WARNING, ... lines), with both programs' times measured in the s
 --examples: OpenSCAD's bundled examples (default /usr/share/openscad/examples).
 --corpus: the ThingiCSG .scad sources (tools/extract-thingicsg-scad.py writes them); the models
 are those of the shared corpus's manifest (--manifest) that have a .scad there.
-Exit status: 0 all match, 1 some differ, 77 openscad is missing.
+--expected FILE: a JSON object {model: reason} of models that cannot match (unseeded rands():
+OpenSCAD seeds its generator from the clock); they count as expected differences.
+Exit status: 0 all match (or differ as expected), 1 some differ, 77 openscad is missing.
 """
 
 import argparse
@@ -54,12 +56,14 @@ def main():
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--only", nargs="*", default=[])
     ap.add_argument("--report", default="")
+    ap.add_argument("--expected", default=str(ROOT / "tests" / "scad" / "expected_differences.json"))
     ap.add_argument("--timeout", type=float, default=600)
     args = ap.parse_args()
     if not shutil.which("openscad"):
         print("skipped: openscad is not on PATH")
         return 77
     csgeval = Path(args.build) / "tools" / "csgeval"
+    expected = json.loads(Path(args.expected).read_text()) if Path(args.expected).exists() else {}
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -83,15 +87,18 @@ def main():
             row["tree"] = row["csg_bytes"] or (ref_text is not None and mine_text is not None and
                                                 canonical(csgeval, ref) == canonical(csgeval, mine))
             row["match"] = row["tree"] and row["messages"]
+            if not row["match"] and name in expected:
+                row["expected_difference"] = expected[name]
             rows.append(row)
             print(json.dumps(row), flush=True)
     summary = {"models": len(rows), "match": sum(r["match"] for r in rows),
+               "expected_differences": sum("expected_difference" in r for r in rows),
                "same_tree": sum(r["tree"] for r in rows), "same_messages": sum(r["messages"] for r in rows),
                "faster": sum(r["csgeval_s"] < r["openscad_s"] for r in rows)}
     print("summary:", json.dumps(summary))
     if args.report:
         Path(args.report).write_text(json.dumps({"summary": summary, "models": rows}, indent=1))
-    return 0 if summary["match"] == summary["models"] else 1
+    return 0 if summary["match"] + summary["expected_differences"] == summary["models"] else 1
 
 
 if __name__ == "__main__":

@@ -2,9 +2,12 @@
 """OpenSCAD's bundled examples rendered by csgeval's own .scad front end, against OpenSCAD's exact
 result (DESIGN.md's tolerances and exact topology).
 
-For each example: `openscad -o ref.nef3 X.scad` (its exact CGAL result, cached; an SVG for a 2D
-result), converted to OFF by nef3_to_off; `csgeval --frontend=native X.scad -o mine.off`; then
-meshdiff (volume, area, bounding box, Hausdorff distance, components, Euler characteristic).
+For each example: `openscad -o ref.nef3 X.scad` (its exact CGAL result, cached), converted to OFF
+by nef3_to_off; `csgeval --frontend=native X.scad -o mine.off`; then meshdiff (volume, area,
+bounding box, Hausdorff distance, components, Euler characteristic). A 2D result has no exact
+export in OpenSCAD (its SVG keeps 6 digits): csgeval's full-precision tree of the example
+(`--export-csg`, the tree tools/scad-compare-openscad.py checks against openscad's) is wrapped in
+linear_extrude(height = 1) and both programs' exact results of that are compared.
 With --also-openscad-frontend, csgeval through `openscad -o X.csg` (6-digit numbers) as well.
 
   tools/scad-examples-geometry.py [--examples DIR] [--cache DIR] [--only NAME ...] [--build DIR]
@@ -67,6 +70,34 @@ def evaluate(example, examples, frontend, kind, tools, scratch, timeout):
     return p, out, seconds
 
 
+def compare_2d_exactly(example, examples, cache, tools, scratch, timeout):
+    """The 2D example's full-precision tree extruded, OpenSCAD's exact result against csgeval's."""
+    src = examples / example
+    stem = example.with_suffix("").as_posix().replace("/", "_")
+    # A copy of the example's folder: the wrapped tree's file references are relative to it.
+    folder = scratch / "folders" / example.parent
+    shutil.copytree(src.parent, folder, dirs_exist_ok=True)
+    tree, wrapped = scratch / (stem + ".tree.csg"), folder / (stem + ".wrapped.csg")
+    p, seconds = run([str(tools["csgeval"]), "--frontend=native", "--export-csg", str(tree), src.name, "-o",
+                      str(scratch / (stem + ".svg")), "-q"], src.parent, timeout)
+    if p.returncode != 0:
+        return "error", {"note": p.stderr.strip()[-200:]}, seconds
+    try:
+        wrapped.write_text("linear_extrude(height = 1) {\n" + tree.read_text() + "}\n")
+        ref_nef = cache / (example.with_suffix("").as_posix() + ".extruded.nef3")
+        ref_off = ref_nef.with_suffix(".off")
+        if not ref_off.exists():
+            run(["openscad", "-o", str(ref_nef), wrapped.name], folder, timeout)
+            subprocess.run([str(tools["nef3_to_off"]), str(ref_nef), str(ref_off)], check=True, timeout=timeout)
+        mine = scratch / (stem + ".extruded.off")
+        p, more = run([str(tools["csgeval"]), wrapped.name, "-o", str(mine), "-q"], folder, timeout)
+    finally:
+        wrapped.unlink(missing_ok=True)
+    status, metrics = compare("3d", ref_off, p, mine, tools, timeout)
+    metrics["note"] = "2D, compared extruded"
+    return status, metrics, seconds + more
+
+
 def compare(kind, ref, p, out, tools, timeout):
     if kind == "empty":
         return ("match", {}) if "top level object is empty" in p.stderr else ("differs", {"note": "not empty"})
@@ -112,6 +143,9 @@ def main():
         for frontend in frontends:
             if kind == "error":
                 status, metrics, seconds = "no reference", {"note": ref.strip().splitlines()[-1:]}, 0
+            elif kind == "2d" and frontend == "native":
+                status, metrics, seconds = compare_2d_exactly(name, examples, Path(args.cache), tools, scratch,
+                                                              args.timeout)
             else:
                 p, out, seconds = evaluate(name, examples, frontend, kind, tools, scratch, args.timeout)
                 status, metrics = compare(kind, ref, p, out, tools, args.timeout)
