@@ -25,28 +25,6 @@ long read_hex(const char* p, const char* end, int count) {
   return value;
 }
 
-// glib's g_unichar_to_utf8 after g_unichar_validate, as OpenSCAD's to_utf8(): a Unicode scalar
-// value other than 0 becomes its UTF-8 bytes, anything else a space.
-void append_code_point(std::string& out, long c) {
-  bool valid = c > 0 && c < 0x110000 && (c & 0xFFFFF800) != 0xD800;
-  if (!valid) {
-    out += ' ';
-  } else if (c < 0x80) {
-    out += char(c);
-  } else if (c < 0x800) {
-    out += char(0xC0 | (c >> 6));
-    out += char(0x80 | (c & 0x3F));
-  } else if (c < 0x10000) {
-    out += char(0xE0 | (c >> 12));
-    out += char(0x80 | ((c >> 6) & 0x3F));
-    out += char(0x80 | (c & 0x3F));
-  } else {
-    out += char(0xF0 | (c >> 18));
-    out += char(0x80 | ((c >> 12) & 0x3F));
-    out += char(0x80 | ((c >> 6) & 0x3F));
-    out += char(0x80 | (c & 0x3F));
-  }
-}
 
 // Reads the escape whose backslash is at p[-1]; returns the position after it.
 const char* read_escape(const char* p, const char* end, std::string& out) {
@@ -85,6 +63,27 @@ const char* read_escape(const char* p, const char* end, std::string& out) {
 bool is_plain(char c) { return c != '"' && c != '\\' && c != '\n' && c != '\r' && c != '\0'; }
 
 }  // namespace
+
+void append_code_point(std::string& out, long c) {
+  bool valid = c > 0 && c < 0x110000 && (c & 0xFFFFF800) != 0xD800;
+  if (!valid) {
+    out += ' ';
+  } else if (c < 0x80) {
+    out += char(c);
+  } else if (c < 0x800) {
+    out += char(0xC0 | (c >> 6));
+    out += char(0x80 | (c & 0x3F));
+  } else if (c < 0x10000) {
+    out += char(0xE0 | (c >> 12));
+    out += char(0x80 | ((c >> 6) & 0x3F));
+    out += char(0x80 | (c & 0x3F));
+  } else {
+    out += char(0xF0 | (c >> 18));
+    out += char(0x80 | ((c >> 12) & 0x3F));
+    out += char(0x80 | ((c >> 6) & 0x3F));
+    out += char(0x80 | (c & 0x3F));
+  }
+}
 
 StringScan scan_string(const char*& pos, const char* end, std::string& out) {
   if (pos == end || *pos != '"') return StringScan::kNotAString;

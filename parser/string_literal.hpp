@@ -20,6 +20,10 @@ enum class StringScan {
 // code points that are not Unicode scalar values become a space.
 StringScan scan_string(const char*& pos, const char* end, std::string& out);
 
+// glib's g_unichar_to_utf8 after g_unichar_validate, as OpenSCAD's to_utf8(): a Unicode scalar
+// value other than 0 becomes its UTF-8 bytes, anything else a space.
+void append_code_point(std::string& out, long c);
+
 // Appends `"text"` with \\ \" \n \r \t escaped and other control bytes as \xHH; bytes from 0x80 up
 // are copied as they are (OpenSCAD copies them, valid UTF-8 or not).
 // Precondition: no NUL byte in `text` (no literal can produce one).

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "parser/string_literal.hpp"
 #include "scad/builtin_functions.hpp"
 #include "scad/utf8.hpp"
 
@@ -22,7 +23,9 @@ std::string chr_text(Interpreter& in, const Value& v) {
     const double d = v.number();
     if (!(d > 0)) return "";
     const uint32_t c = d < 9.2e18 ? uint32_t(uint64_t(int64_t(d))) : 0;
-    return (unichar_valid(c) && c != 0) ? encode_utf8(c) : "";
+    std::string out;
+    if (unichar_valid(c) && c != 0) parser::append_code_point(out, long(c));
+    return out;
   }
   if (v.is_vector()) {
     std::string out;

@@ -17,24 +17,43 @@ unsigned to_unsigned(double d) {
   return unsigned(uint64_t(int64_t(d)));
 }
 
+enum class Match { kNo, kYes, kAbort };
+
+// The matching indices j < n, as OpenSCAD's search loops collect them: the first one alone into
+// `out` when per_match is 1, else at most per_match (0: all) into `found`. Returns how many
+// matched; a kAbort from `matches` sets `aborted` and stops.
+template <class F>
+unsigned collect(std::size_t n, F&& matches, unsigned per_match, std::vector<Value>& out, std::vector<Value>& found,
+                 bool& aborted) {
+  unsigned count = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Match m = matches(j);
+    if (m == Match::kAbort) {
+      aborted = true;
+      return count;
+    }
+    if (m == Match::kNo) continue;
+    ++count;
+    if (per_match == 1) {
+      out.push_back(double(j));
+      break;
+    }
+    found.push_back(double(j));
+    if (per_match > 1 && count >= per_match) break;
+  }
+  return count;
+}
+
 // search(string, string): for each character to find, where it is in the text.
 std::vector<Value> search_text(const std::string& find, const std::string& text, unsigned per_match) {
   std::vector<Value> out;
   const std::size_t find_length = utf8_length(find), text_length = utf8_length(text);
+  bool aborted = false;
   for (std::size_t i = 0; i < find_length; ++i) {
     const uint32_t wanted = utf8_decode(find, utf8_offset(find, i));
-    unsigned matches = 0;
     std::vector<Value> found;
-    for (std::size_t j = 0; j < text_length; ++j) {
-      if (utf8_decode(text, utf8_offset(text, j)) != wanted) continue;
-      ++matches;
-      if (per_match == 1) {
-        out.push_back(double(j));
-        break;
-      }
-      found.push_back(double(j));
-      if (per_match > 1 && matches >= per_match) break;
-    }
+    collect(text_length, [&](std::size_t j) { return utf8_decode(text, utf8_offset(text, j)) == wanted ? Match::kYes : Match::kNo; },
+            per_match, out, found, aborted);
     if (per_match == 0 || per_match > 1) out.push_back(std::move(found));
   }
   return out;
@@ -51,29 +70,23 @@ std::vector<Value> search_rows(Interpreter& in, Context* call, const std::string
                                unsigned per_match, unsigned column) {
   std::vector<Value> out;
   const std::size_t find_length = utf8_length(find);
+  bool aborted = false;
   for (std::size_t i = 0; i < find_length; ++i) {
     const std::size_t at = utf8_offset(find, i);
     const uint32_t wanted = utf8_decode(find, at);
-    unsigned matches = 0;
     std::vector<Value> found;
-    for (std::size_t j = 0; j < table.size(); ++j) {
+    const unsigned matches = collect(table.size(), [&](std::size_t j) {
       const auto& row = table[j].vector();
       if (row.size() <= column) {
         in.warn(call->location, in.builtin_root.get(),
                 "Invalid entry in search vector at index " + std::to_string(j) +
                     ", required number of values in the entry: " + std::to_string(column + 1) +
                     ". Invalid entry: " + table[j].to_echo_string());
-        return {};
+        return Match::kAbort;
       }
-      if (first_character(row[column]) != wanted) continue;
-      ++matches;
-      if (per_match == 1) {
-        out.push_back(double(j));
-        break;
-      }
-      found.push_back(double(j));
-      if (per_match > 1 && matches >= per_match) break;
-    }
+      return first_character(row[column]) == wanted ? Match::kYes : Match::kNo;
+    }, per_match, out, found, aborted);
+    if (aborted) return {};
     if (matches == 0)
       in.warn(call->location, in.builtin_root.get(), "search term not found: \"" + utf8_char_at(find, at) + "\"");
     if (per_match == 0 || per_match > 1) out.push_back(std::move(found));
@@ -109,20 +122,13 @@ Value search(Interpreter& in, Context* call) {
     out = table.is_string() ? search_text(find.string(), table.string(), per_match)
                             : search_rows(in, call, find.string(), table.vector(), per_match, column);
   } else if (find.is_vector()) {
+    bool aborted = false;
     for (const Value& wanted : find.vector()) {
-      unsigned matches = 0;
       std::vector<Value> found;
       const auto& rows = table.vector();
-      for (std::size_t j = 0; j < rows.size(); ++j) {
-        if (!row_matches(wanted, rows[j], column)) continue;
-        ++matches;
-        if (per_match == 1) {
-          out.push_back(double(j));
-          break;
-        }
-        found.push_back(double(j));
-        if (per_match > 1 && matches >= per_match) break;
-      }
+      const unsigned matches = collect(rows.size(), [&](std::size_t j) {
+        return row_matches(wanted, rows[j], column) ? Match::kYes : Match::kNo;
+      }, per_match, out, found, aborted);
       if (per_match == 1 && matches == 0) out.push_back(std::move(found));
       if (per_match == 0 || per_match > 1) out.push_back(std::move(found));
     }

@@ -145,7 +145,6 @@ Eigen::Matrix4d multmatrix(const Value& v) {
 enum class Kind { kScale, kRotate, kMirror, kTranslate, kMultmatrix };
 
 std::optional<Node> transform(Interpreter& in, const Instantiation& inst, Context* call, Kind kind) {
-  static const char* kNames[] = {"scale", "rotate", "mirror", "translate", "multmatrix"};
   const AssignmentList& parameters =
       kind == Kind::kRotate ? in.names().parameters("rotate", {"a", "v"})
       : kind == Kind::kMultmatrix ? in.names().parameters("multmatrix", {"m"})
@@ -162,7 +161,6 @@ std::optional<Node> transform(Interpreter& in, const Instantiation& inst, Contex
     case Kind::kTranslate: m = translate(in, inst, get("v")); break;
     case Kind::kMultmatrix: m = multmatrix(get("m")); break;
   }
-  (void)kNames;
   parser::Value::Vector rows;
   for (int i = 0; i < 4; ++i) {
     parser::Value::Vector row;

@@ -220,21 +220,6 @@ std::string print_parameters(const Symbols& symbols, const AssignmentList& param
   return p.out;
 }
 
-std::string quote_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '\t': out += "\\t"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      default: out += c;
-    }
-  }
-  return out + '"';
-}
-
 bool is_literal(const Expression& e) {
   switch (e.kind) {
     case ExprKind::kLiteral: return true;

@@ -15,8 +15,6 @@ std::string print_expression(const Symbols& symbols, const Expression& e);
 std::string print_arguments(const Symbols& symbols, const AssignmentList& arguments);
 // "a, b = 2" as in a definition.
 std::string print_parameters(const Symbols& symbols, const AssignmentList& parameters);
-// A string in OpenSCAD's quotes and escapes (value.cc: QuotedString).
-std::string quote_string(const std::string& s);
 
 // Expression::isLiteral: literals, and unary operators, ranges and vectors of literals.
 bool is_literal(const Expression& e);

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "scad/source_files.hpp"
+#include "parser/string_literal.hpp"
 #include "scad/utf8.hpp"
 
 namespace csgeval::scad {
@@ -346,7 +347,7 @@ void Lexer::scan_string(Lexeme& out) {
       const std::size_t digits = e == 'u' ? 4 : 6;
       const std::string hex(top().text, top().pos + 2, digits);
       const uint32_t code = uint32_t(std::strtoul(hex.c_str(), nullptr, 16));
-      s += (code != 0 && unichar_valid(code)) ? encode_utf8(code) : std::string(" ");
+      parser::append_code_point(s, long(code));
       advance(2 + digits);
     } else {
       advance(1);  // flex's default rule takes the lone backslash; what follows is ordinary text

@@ -163,7 +163,9 @@ ExpressionPtr ProgramParser::call(ExpressionPtr first) {
         c->name = as<LookupExpr>(*c->callee).name;
         c->display_name = session_.symbols.name(c->name);
       } else {
-        c->display_name = "(" + print_expression(session_.symbols, *c->callee) + ")";
+        c->display_name = '(';
+        c->display_name += print_expression(session_.symbols, *c->callee);
+        c->display_name += ')';
       }
       e = std::move(c);
     } else if (at('[')) {

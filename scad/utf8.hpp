@@ -1,6 +1,6 @@
 // UTF-8 as OpenSCAD 2021.01 handles it through glib: characters are stepped over by their lead byte
 // (g_utf8_next_char's table, even in invalid text), counted up to the first NUL (g_utf8_strlen),
-// decoded with g_utf8_get_char, encoded with g_unichar_to_utf8.
+// decoded with g_utf8_get_char (encoding: parser/string_literal.hpp's append_code_point).
 #pragma once
 
 #include <cstdint>
@@ -54,27 +54,6 @@ inline uint32_t utf8_decode(std::string_view s, std::size_t i) {
 
 // g_unichar_validate.
 inline bool unichar_valid(uint32_t c) { return c < 0x110000 && (c & 0xFFFFF800) != 0xD800; }
-
-// g_unichar_to_utf8.
-inline std::string encode_utf8(uint32_t c) {
-  std::string out;
-  if (c < 0x80) {
-    out += char(c);
-  } else if (c < 0x800) {
-    out += char(0xC0 | (c >> 6));
-    out += char(0x80 | (c & 0x3F));
-  } else if (c < 0x10000) {
-    out += char(0xE0 | (c >> 12));
-    out += char(0x80 | ((c >> 6) & 0x3F));
-    out += char(0x80 | (c & 0x3F));
-  } else {
-    out += char(0xF0 | (c >> 18));
-    out += char(0x80 | ((c >> 12) & 0x3F));
-    out += char(0x80 | ((c >> 6) & 0x3F));
-    out += char(0x80 | (c & 0x3F));
-  }
-  return out;
-}
 
 // g_utf8_validate(s, -1, NULL): well-formed UTF-8 up to the first NUL.
 bool utf8_valid(std::string_view s);

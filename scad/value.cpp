@@ -214,10 +214,11 @@ std::string Value::to_echo_string() const {
   return out;
 }
 
-std::string Value::to_quoted_string() const {
-  if (!is_string()) return to_string();
+std::string Value::to_quoted_string() const { return is_string() ? quote_string(string()) : to_string(); }
+
+std::string quote_string(const std::string& s) {
   std::string out = "\"";
-  for (char c : string()) {
+  for (char c : s) {
     switch (c) {
       case '\t': out += "\\t"; break;
       case '\n': out += "\\n"; break;

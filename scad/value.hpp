@@ -132,6 +132,9 @@ class Value {
   };
 };
 
+// A string in OpenSCAD's quotes and escapes (value.cc: QuotedString): only \t \n \r " \\.
+std::string quote_string(const std::string& s);
+
 struct StringObject : HeapObject {
   explicit StringObject(std::string s) : text(std::move(s)) {}
   std::string text;

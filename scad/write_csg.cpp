@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "parser/parse.hpp"
-#include "scad/expression_text.hpp"
+#include "scad/value.hpp"
 #include "scad/number_format.hpp"
 #include "scad/scad.hpp"
 

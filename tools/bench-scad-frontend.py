@@ -7,7 +7,6 @@ two alternate, best of --repeats each, in the same run; the ratio is openscad's 
   tools/bench-scad-frontend.py [--corpus DIR] [--examples DIR] [--repeats N] [--only TEXT ...]
 """
 
-import argparse
 import importlib.util
 import json
 import shutil
@@ -34,13 +33,8 @@ def best(cmd, cwd, repeats):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--examples", default="/usr/share/openscad/examples")
-    ap.add_argument("--corpus", default="")
-    ap.add_argument("--manifest", default=str(ROOT.parent / "shared" / "thingicsg" / "manifest.json"))
-    ap.add_argument("--build", default=str(ROOT / "build"))
+    ap = compare.model_arguments(__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--only", nargs="*", default=[])
     args = ap.parse_args()
     if not shutil.which("openscad"):
         print("skipped: openscad is not on PATH")

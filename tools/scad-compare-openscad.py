@@ -48,13 +48,19 @@ def models(examples, corpus, manifest):
     return out
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def model_arguments(description):
+    """The options that say which models (shared with tools/bench-scad-frontend.py)."""
+    ap = argparse.ArgumentParser(description=description)
     ap.add_argument("--examples", default="/usr/share/openscad/examples")
     ap.add_argument("--corpus", default="")
     ap.add_argument("--manifest", default=str(ROOT.parent / "shared" / "thingicsg" / "manifest.json"))
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--only", nargs="*", default=[])
+    return ap
+
+
+def main():
+    ap = model_arguments(__doc__.splitlines()[0])
     ap.add_argument("--report", default="")
     ap.add_argument("--expected", default=str(ROOT / "tests" / "scad" / "expected_differences.json"))
     ap.add_argument("--timeout", type=float, default=600)

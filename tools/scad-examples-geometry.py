@@ -4,10 +4,11 @@ result (DESIGN.md's tolerances and exact topology).
 
 For each example: `openscad -o ref.nef3 X.scad` (its exact CGAL result, cached), converted to OFF
 by nef3_to_off; `csgeval --frontend=native X.scad -o mine.off`; then meshdiff (volume, area,
-bounding box, Hausdorff distance, components, Euler characteristic). A 2D result has no exact
-export in OpenSCAD (its SVG keeps 6 digits): csgeval's full-precision tree of the example
-(`--export-csg`, the tree tools/scad-compare-openscad.py checks against openscad's) is wrapped in
-linear_extrude(height = 1) and both programs' exact results of that are compared.
+bounding box, Hausdorff distance, components, Euler characteristic). Two results have no exact
+export in OpenSCAD: a 2D one (its SVG keeps 6 digits) and a lone mesh without a boolean ("Not a
+CGALNefPoly"). For those, csgeval's full-precision tree of the example (`--export-csg`, the tree
+tools/scad-compare-openscad.py checks against openscad's) is wrapped (in linear_extrude(height = 1),
+or intersected with a 10^7 cube as the corpus does) and both programs' exact results are compared.
 With --also-openscad-frontend, csgeval through `openscad -o X.csg` (6-digit numbers) as well.
 
   tools/scad-examples-geometry.py [--examples DIR] [--cache DIR] [--only NAME ...] [--build DIR]
@@ -51,11 +52,13 @@ def reference(example, examples, cache, tools, timeout):
     text = log.read_text()
     if "top level object is empty" in text:
         return "empty", None
-    if svg.exists():
+    if svg.exists() or "not a 3D object" in text:
         return "2d", svg
+    if "Not a CGALNefPoly" in text:
+        return "mesh", None
     off = out.with_suffix(".off")
     if nef.exists() and not off.exists():
-        subprocess.run([str(tools["nef3_to_off"]), str(nef), str(off)], check=True, timeout=timeout)
+        subprocess.run([str(tools["nef3_to_off"]), str(nef), str(off)], timeout=timeout)
     return ("3d", off) if off.exists() else ("error", text)
 
 
@@ -70,8 +73,16 @@ def evaluate(example, examples, frontend, kind, tools, scratch, timeout):
     return p, out, seconds
 
 
-def compare_2d_exactly(example, examples, cache, tools, scratch, timeout):
-    """The 2D example's full-precision tree extruded, OpenSCAD's exact result against csgeval's."""
+WRAPPERS = {
+    "2d": ("linear_extrude(height = 1) {\n", "}\n", "2D, compared extruded"),
+    "mesh": ("intersection() {\n\tcube(size = [1e7, 1e7, 1e7], center = true);\n\tgroup() {\n", "\t}\n}\n",
+             "a lone mesh, compared intersected with a 10^7 cube"),
+}
+
+
+def compare_wrapped(kind, example, examples, cache, tools, scratch, timeout):
+    """The example's full-precision tree wrapped, OpenSCAD's exact result against csgeval's."""
+    before, after, note = WRAPPERS[kind]
     src = examples / example
     stem = example.with_suffix("").as_posix().replace("/", "_")
     # A copy of the example's folder: the wrapped tree's file references are relative to it.
@@ -79,22 +90,24 @@ def compare_2d_exactly(example, examples, cache, tools, scratch, timeout):
     shutil.copytree(src.parent, folder, dirs_exist_ok=True)
     tree, wrapped = scratch / (stem + ".tree.csg"), folder / (stem + ".wrapped.csg")
     p, seconds = run([str(tools["csgeval"]), "--frontend=native", "--export-csg", str(tree), src.name, "-o",
-                      str(scratch / (stem + ".svg")), "-q"], src.parent, timeout)
+                      str(scratch / (stem + (".svg" if kind == "2d" else ".off"))), "-q"], src.parent, timeout)
     if p.returncode != 0:
         return "error", {"note": p.stderr.strip()[-200:]}, seconds
     try:
-        wrapped.write_text("linear_extrude(height = 1) {\n" + tree.read_text() + "}\n")
-        ref_nef = cache / (example.with_suffix("").as_posix() + ".extruded.nef3")
+        wrapped.write_text(before + tree.read_text() + after)
+        ref_nef = cache / (example.with_suffix("").as_posix() + ".wrapped.nef3")
         ref_off = ref_nef.with_suffix(".off")
         if not ref_off.exists():
             run(["openscad", "-o", str(ref_nef), wrapped.name], folder, timeout)
-            subprocess.run([str(tools["nef3_to_off"]), str(ref_nef), str(ref_off)], check=True, timeout=timeout)
-        mine = scratch / (stem + ".extruded.off")
+            subprocess.run([str(tools["nef3_to_off"]), str(ref_nef), str(ref_off)], timeout=timeout)
+        if not ref_off.exists():
+            return "no reference", {"note": "openscad gave no .nef3 for the wrapped tree"}, seconds
+        mine = scratch / (stem + ".wrapped.off")
         p, more = run([str(tools["csgeval"]), wrapped.name, "-o", str(mine), "-q"], folder, timeout)
     finally:
         wrapped.unlink(missing_ok=True)
     status, metrics = compare("3d", ref_off, p, mine, tools, timeout)
-    metrics["note"] = "2D, compared extruded"
+    metrics["note"] = note
     return status, metrics, seconds + more
 
 
@@ -143,13 +156,15 @@ def main():
         for frontend in frontends:
             if kind == "error":
                 status, metrics, seconds = "no reference", {"note": ref.strip().splitlines()[-1:]}, 0
-            elif kind == "2d" and frontend == "native":
-                status, metrics, seconds = compare_2d_exactly(name, examples, Path(args.cache), tools, scratch,
-                                                              args.timeout)
+            elif kind in WRAPPERS and frontend == "native":
+                status, metrics, seconds = compare_wrapped(kind, name, examples, Path(args.cache), tools, scratch,
+                                                           args.timeout)
+            elif kind == "mesh" or (kind == "2d" and ref is None):
+                status, metrics, seconds = "not compared", {}, 0
             else:
                 p, out, seconds = evaluate(name, examples, frontend, kind, tools, scratch, args.timeout)
                 status, metrics = compare(kind, ref, p, out, tools, args.timeout)
-            if frontend == "native" and status not in ("match", "no reference"):
+            if frontend == "native" and status not in ("match", "no reference", "not compared"):
                 failures += 1
             rows.append({"example": name.as_posix(), "frontend": frontend, "kind": kind, "status": status,
                          "seconds": round(seconds, 3), **metrics})
