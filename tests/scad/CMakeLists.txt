@@ -5,6 +5,9 @@ csgeval_add_gtest(scad_test
     api_test.cpp
     feature_test.cpp
   LIBS csgeval_scad)
+target_sources(scad_test PRIVATE cli_frontend_test.cpp)
+target_compile_definitions(scad_test PRIVATE CSGEVAL_CLI_PATH="$<TARGET_FILE:csgeval>")
+add_dependencies(scad_test csgeval)
 
 # nef3_to_off: OpenSCAD's exact .nef3 result as OFF, for tools/scad-examples-geometry.py.
 add_executable(nef3_to_off nef3_to_off.cpp)

@@ -1,0 +1,97 @@
+// The CLI's front end options: --frontend, --export-csg, --csg-digits, and for the native front
+// end -D, -p/-P, --hardwarnings; its messages on stderr; errors with file:line:col.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tests/scad/scad_support.hpp"
+
+namespace csgeval::scad::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Cli {
+  int status;
+  std::string out, err;
+};
+
+class CliFrontend : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "csgeval-cli-frontend-XXXXXX").string();
+    folder_ = mkdtemp(pattern.data());
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  void write(const std::string& name, const std::string& text) { std::ofstream(folder_ / name) << text; }
+
+  Cli run(const std::string& arguments) {
+    const std::string command = "cd '" + folder_.string() + "' && " + CSGEVAL_CLI_PATH + " " + arguments +
+                                " > out.txt 2> err.txt";
+    const int raw = std::system(command.c_str());
+    return {WEXITSTATUS(raw), read_text(folder_ / "out.txt"), read_text(folder_ / "err.txt")};
+  }
+
+  fs::path folder_;
+};
+
+TEST_F(CliFrontend, ExportsCsgAsOpenscadWritesIt) {
+  write("m.scad", "echo(\"hi\"); rotate(120) cube(1/3);");
+  const Cli r = run("--frontend=native --export-csg - --csg-digits 6 m.scad");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "multmatrix([[-0.5, -0.866025, 0, 0], [0.866025, -0.5, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) {\n"
+            "\tcube(size = [0.333333, 0.333333, 0.333333], center = false);\n}\n\n");
+  EXPECT_EQ(r.err, "ECHO: \"hi\"\n");
+}
+
+TEST_F(CliFrontend, ExportsCsgAtFullPrecision) {
+  write("m.scad", "translate([1/3, 0, 0]) cube(1);");
+  const Cli r = run("--frontend=native --export-csg m.csg m.scad");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_text(folder_ / "m.csg").find("0.3333333333333333"), std::string::npos);
+}
+
+TEST_F(CliFrontend, RendersAScadFile) {
+  write("m.scad", "$fn = 8; difference() { cube(2, center = true); sphere(1.2); }");
+  const Cli r = run("--frontend=native m.scad -o m.off -q");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_text(folder_ / "m.off").rfind("OFF", 0), 0u);
+}
+
+TEST_F(CliFrontend, DefinesAndHardWarnings) {
+  write("m.scad", "size = 1; echo(size); cube(size);");
+  Cli r = run("--frontend=native -D size=4 -D 'extra=[1, 2]' --export-csg - m.scad");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "ECHO: 4\n");
+  EXPECT_NE(r.out.find("cube(size = [4, 4, 4]"), std::string::npos);
+  write("w.scad", "x = nope; cube(1);");
+  r = run("--frontend=native --hardwarnings --export-csg - --csg-digits 6 w.scad");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out, "\n");  // the evaluation stopped: an empty tree, as OpenSCAD writes it
+  EXPECT_EQ(r.err, "WARNING: Ignoring unknown variable 'nope' in file w.scad, line 1\n");
+}
+
+TEST_F(CliFrontend, SyntaxErrorsNameTheirPlace) {
+  write("bad.scad", "a = 1;\nb = [1 2];\n");
+  const Cli r = run("--frontend=native bad.scad -o x.stl");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("ERROR: Parser error: syntax error in file bad.scad, line 2\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("csgeval: bad.scad:2:8: Parser error: syntax error\n"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder_ / "x.stl"));
+}
+
+TEST_F(CliFrontend, BadUsage) {
+  write("m.scad", "cube(1);");
+  EXPECT_EQ(run("--frontend=nope m.scad -o x.stl").status, 2);
+  EXPECT_EQ(run("--csg-digits 3 --frontend=native m.scad -o x.stl").status, 2);
+  EXPECT_EQ(run("-D x=1 m.scad -o x.stl").status, 2);  // -D needs the native front end
+}
+
+}  // namespace
+}  // namespace csgeval::scad::testing
