@@ -7,8 +7,8 @@ by nef3_to_off; `csgeval --frontend=native X.scad -o mine.off`; then meshdiff (v
 bounding box, Hausdorff distance, components, Euler characteristic). Two results have no exact
 export in OpenSCAD: a 2D one (its SVG keeps 6 digits) and a lone mesh without a boolean ("Not a
 CGALNefPoly"). For those, csgeval's full-precision tree of the example (`--export-csg`, the tree
-tools/scad-compare-openscad.py checks against openscad's) is wrapped (in linear_extrude(height = 1),
-or intersected with a 10^7 cube as the corpus does) and both programs' exact results are compared.
+tools/scad-compare-openscad.py checks against openscad's) is wrapped (extruded by 1 for a 2D result,
+and intersected with a 10^7 cube as the corpus does) and both programs' exact results are compared.
 With --also-openscad-frontend, csgeval through `openscad -o X.csg` (6-digit numbers) as well.
 
   tools/scad-examples-geometry.py [--examples DIR] [--cache DIR] [--only NAME ...] [--build DIR]
@@ -73,8 +73,10 @@ def evaluate(example, examples, frontend, kind, tools, scratch, timeout):
     return p, out, seconds
 
 
+# A lone mesh is no Nef polyhedron in OpenSCAD ("Not a CGALNefPoly"): the cube makes it one.
 WRAPPERS = {
-    "2d": ("linear_extrude(height = 1) {\n", "}\n", "2D, compared extruded"),
+    "2d": ("intersection() {\n\tcube(size = [1e7, 1e7, 1e7], center = true);\n\tlinear_extrude(height = 1) {\n",
+           "\t}\n}\n", "2D, compared extruded"),
     "mesh": ("intersection() {\n\tcube(size = [1e7, 1e7, 1e7], center = true);\n\tgroup() {\n", "\t}\n}\n",
              "a lone mesh, compared intersected with a 10^7 cube"),
 }
