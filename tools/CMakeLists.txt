@@ -12,7 +12,7 @@ add_library(csgeval_cli STATIC
   cli/stats_json.cpp
   cli/subprocess.cpp
 )
-target_link_libraries(csgeval_cli PUBLIC csgeval_options csgeval_parser csgeval_engine PRIVATE CGAL::CGAL)
+target_link_libraries(csgeval_cli PUBLIC csgeval_options csgeval_parser csgeval_engine csgeval_scad PRIVATE CGAL::CGAL)
 
 add_executable(csgeval csgeval.cpp)
 target_link_libraries(csgeval PRIVATE csgeval_options csgeval_cli TBB::tbb)
