@@ -7,11 +7,13 @@ target_sources(csgeval_engine PRIVATE
   clipper_booleans.cpp
   convex_decomposition.cpp
   convexity.cpp
+  coplanar_hull.cpp
   cube.cpp
   cylinder.cpp
   degree_trig.cpp
   evaluate_2d.cpp
   evaluate_3d.cpp
+  exact_hull_3d.cpp
   extrusion_file.cpp
   font_lookup.cpp
   fragments.cpp
@@ -28,6 +30,7 @@ target_sources(csgeval_engine PRIVATE
   planarity.cpp
   polyhedron.cpp
   polyset.cpp
+  quickhull_3d.cpp
   projection.cpp
   quantize.cpp
   rotate_extrude.cpp
