@@ -86,11 +86,13 @@ Interpreter::Resolved Interpreter::resolve_arguments(const Context& call, const 
 
 void Interpreter::set_variables(Context* c, Context* call, const AssignmentList& parameters,
                                 const AssignmentList* optional, bool user_module) {
-  (void)user_module;  // OpenSCAD::parameterCheck is on: user modules warn like everything else
   for (const Assignment& p : parameters)
     set(c, p.name, p.expr ? evaluate(*p.expr, c->parent.get()) : Value());
   if (!call) return;
-  for (const auto& [name, expr] : resolve_arguments(*call, parameters, optional, false))
+  // Context::setVariables: a user module's unknown arguments are silent without
+  // OpenSCAD::parameterCheck (--check-parameters=false).
+  const bool silent = user_module && !session.options.parameter_check;
+  for (const auto& [name, expr] : resolve_arguments(*call, parameters, optional, silent))
     set(c, name, evaluate(*expr, call));
 }
 

@@ -64,6 +64,7 @@ std::optional<Node> linear_extrude(Interpreter& in, const Instantiation& inst, C
     in.message(MessageGroup::kDeprecated, Location{}, nullptr,
                "Support for reading files in linear_extrude will be removed in future releases. Use a child import() instead.");
     filename = lookup_file(in, file.string(), *inst.folder);
+    in.session.depend(filename);
   }
   double height = 100;
   if (!height_value.is_undef()) {
@@ -123,6 +124,7 @@ std::optional<Node> rotate_extrude(Interpreter& in, const Instantiation& inst, C
     in.message(MessageGroup::kDeprecated, Location{}, nullptr,
                "Support for reading files in rotate_extrude will be removed in future releases. Use a child import() instead.");
     filename = lookup_file(in, file.to_string(), *inst.folder);
+    in.session.depend(filename);
   }
   const std::string layername = layer.is_undef() ? "" : layer.to_string();
   int convexity = int(convexity_value.as_number());

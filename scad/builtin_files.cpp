@@ -50,6 +50,7 @@ std::optional<Node> import_file(Interpreter& in, const Instantiation& inst, Cont
     if (!old.is_undef()) in.message(MessageGroup::kDeprecated, Location{}, nullptr, "filename= is deprecated. Please use file=");
     filename = lookup_file(in, old.is_undef() ? "" : old.to_string(), *inst.folder);
   }
+  if (!filename.empty()) in.session.depend(filename);
   if (type == ImportType::kUnknown) type = type_of(filename);
   const double fn = get(in, c.get(), "$fn", false).as_number();
   const double fs = get(in, c.get(), "$fs", false).as_number();
@@ -110,6 +111,7 @@ std::optional<Node> surface(Interpreter& in, const Instantiation& inst, Context*
                    &in.names().parameters("surface/optional", {"center", "invert"}));
   const Value& file = get(in, c.get(), "file", false);
   const std::string filename = lookup_file(in, file.is_undef() ? "" : file.to_string(), *inst.folder);
+  in.session.depend(filename);  // surface.cc: even an empty name
   const Value& center = get(in, c.get(), "center", true);
   const Value& invert = get(in, c.get(), "invert", true);
   return NodeBuilder("surface", inst)

@@ -73,6 +73,7 @@ Value dxf_dim(Interpreter& in, Context* call) {
     in.warn(call->location, in.builtin_root.get(), "Can't open DXF file '" + a.raw_file + "'!");
     return Value();
   }
+  in.session.depend(a.file);
   for (const g::DxfData::Dimension& d : read(in, a).dimensions) {
     if (!a.name.empty() && d.name != a.name) continue;
     const auto& c = d.coords;
@@ -115,6 +116,7 @@ Value dxf_cross(Interpreter& in, Context* call) {
     in.warn(call->location, in.builtin_root.get(), "Can't open DXF file '" + a.raw_file + "'!");
     return Value();
   }
+  in.session.depend(a.file);
   const g::DxfData dxf = read(in, a);
   double c[4][2];
   std::size_t j = 0;

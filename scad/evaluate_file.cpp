@@ -46,16 +46,17 @@ void load_libraries(Session& session, FileModule& module) {
   }
 }
 
-}  // namespace
-
-namespace {
-
-Result evaluate_on_this_thread(const std::string& path, const Options& options) {
+// `text` is the main program's text (nullptr: read the file `path`; else `path` only names it,
+// as "<stdin>", in the current folder).
+Result evaluate_on_this_thread(const std::string& path, const std::string* text, const Options& options) {
   Session session(options);
   session.main_path = fs::absolute(fs::path(path)).string();
   session.main_folder = fs::path(session.main_path).parent_path().string();
-  std::string text = session.program_text(session.main_path);
-  std::unique_ptr<FileModule> main = parse_program(session, session.main_path, std::move(text), session.main_path);
+  // openscad.cc: the main file is a dependency as the command line names it; stdin is none.
+  if (!text) session.depend(path);
+  std::string program =
+      text ? *text + "\n\x03\n" + session.command_line_text : session.program_text(session.main_path);
+  std::unique_ptr<FileModule> main = parse_program(session, session.main_path, std::move(program), session.main_path);
   if (!main) {
     session.messages.log(MessageGroup::kPlain, Location{}, "", "Can't parse file '" + path + "'!\n");
     const Location at = session.syntax_error;
@@ -70,6 +71,7 @@ Result evaluate_on_this_thread(const std::string& path, const Options& options) 
   Result result;
   result.ast = to_ast(session, root_of(session, std::move(nodes)), path);
   result.messages = session.messages.lines();
+  result.dependencies = session.dependencies;
   return result;
 }
 
@@ -80,19 +82,19 @@ constexpr std::size_t kStackBytes = std::size_t(1) << 30;
 
 struct Job {
   const std::string* path;
+  const std::string* text;
   const Options* options;
   Result result;
   std::exception_ptr error;
 };
 
-}  // namespace
-
-Result evaluate_file(const std::string& path, const Options& options) {
-  Job job{&path, &options, {}, nullptr};
+// Runs the evaluation on a thread with kStackBytes of stack (on this one when none can be made).
+Result evaluate_on_a_large_stack(const std::string& path, const std::string* text, const Options& options) {
+  Job job{&path, text, &options, {}, nullptr};
   auto body = [](void* p) -> void* {
     Job* j = static_cast<Job*>(p);
     try {
-      j->result = evaluate_on_this_thread(*j->path, *j->options);
+      j->result = evaluate_on_this_thread(*j->path, j->text, *j->options);
     } catch (const std::bad_alloc&) {
       j->error = std::make_exception_ptr(Error(*j->path + ": out of memory while evaluating it"));
     } catch (...) {
@@ -110,6 +112,16 @@ Result evaluate_file(const std::string& path, const Options& options) {
   else body(&job);
   if (job.error) std::rethrow_exception(job.error);
   return std::move(job.result);
+}
+
+}  // namespace
+
+Result evaluate_file(const std::string& path, const Options& options) {
+  return evaluate_on_a_large_stack(path, nullptr, options);
+}
+
+Result evaluate_text(const std::string& name, std::string text, const Options& options) {
+  return evaluate_on_a_large_stack(name, &text, options);
 }
 
 }  // namespace csgeval::scad

@@ -19,7 +19,10 @@ ProgramParser::ProgramParser(Session& session, const std::string& path, std::str
                  [&session](const std::string& folder, const std::string& local, const std::vector<std::string>& open) {
                    return find_valid_path(folder, local, session.library_folders, &open);
                  },
-                 [](const std::string& p) { return Session::read_file(p); },
+                 [&session](const std::string& p) {
+                   session.depend(p);  // lexer.l's includefile: handle_dep before it opens the file
+                   return Session::read_file(p);
+                 },
                  [&session](const std::string& local) {
                    session.messages.log(MessageGroup::kWarning, Location{}, "",
                                         "Can't open include file '" + local + "'.");
@@ -105,6 +108,8 @@ void ProgramParser::use_statement(const Lexeme& use) {
   if (full.empty()) {
     session_.messages.log(MessageGroup::kWarning, Location{}, "", "Can't open library '" + use.text + "'.");
     full = use.text;
+  } else {
+    session_.depend(full);  // lexer.l: a use<> found is a dependency (a font too)
   }
   const std::string extension = fs::path(full).extension().string();
   if (extension == ".ttf" || extension == ".otf" || extension == ".TTF" || extension == ".OTF") return;

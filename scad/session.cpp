@@ -17,6 +17,12 @@ Session::Session(const Options& o) : options(o) {
   messages.set_sink(o.on_message);
 }
 
+void Session::depend(const std::string& path) {
+  if (!depended_.insert(path).second) return;
+  dependencies.push_back(path);
+  if (options.on_dependency) options.on_dependency(path);
+}
+
 std::string Session::read_file(const std::string& path) {
   struct Closer {
     void operator()(std::FILE* f) const { std::fclose(f); }

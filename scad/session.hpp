@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -35,10 +36,17 @@ class Session {
   // Used libraries by absolute path; null when the file did not parse.
   std::unordered_map<std::string, std::unique_ptr<FileModule>> libraries;
 
+  // handle_dep: records a file the model reads (once; Options::on_dependency is told).
+  void depend(const std::string& path);
+  std::vector<std::string> dependencies;
+
   // The file's bytes; throws csgeval::Error when it cannot be read.
   static std::string read_file(const std::string& path);
   // A file's text as OpenSCAD parses it: its bytes, "\n\x03\n", then the -D assignments.
   std::string program_text(const std::string& path) const;
+
+ private:
+  std::set<std::string> depended_;
 };
 
 }  // namespace csgeval::scad

@@ -1,5 +1,5 @@
-// scad::evaluate_file and scad::write_csg: full-precision numbers, locations in included files,
-// errors with file:line:col, and the number formats.
+// scad::evaluate_file, evaluate_text and write_csg: full-precision numbers, locations in included
+// files, errors with file:line:col, the files a model read, and the number formats.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,6 +113,33 @@ TEST(ScadApi, EvaluationErrorsLeaveAnEmptyTree) {
   const Result r = evaluate_file(f.write("t.scad", "cube(1);\nassert(false, \"stop\");\nsphere(1);\n").string());
   EXPECT_TRUE(r.ast.roots.empty());
   EXPECT_EQ(r.messages.at(0), "ERROR: Assertion 'false' failed: \"stop\" in file t.scad, line 2");
+}
+
+// handle_dep: each file once, in the order the model reads them, the main file as named; a
+// missing import is still a dependency (make may be asked to build it), a missing use<> is not.
+TEST(ScadApi, DependenciesAreTheFilesTheModelRead) {
+  Folder f;
+  f.write("inc.scad", "include <inc2.scad>\n");
+  f.write("inc2.scad", "a = 1;\n");
+  const fs::path main = f.write("t.scad", "include <inc.scad>\ninclude <inc.scad>\nuse <missing.scad>\n"
+                                          "import(\"p.stl\");\nimport(\"p.stl\");\n");
+  std::vector<std::string> told;
+  Options o;
+  o.on_dependency = [&told](const std::string& file) { told.push_back(file); };
+  const Result r = evaluate_file(main.string(), o);
+  const std::string folder = f.path.string();
+  EXPECT_EQ(r.dependencies, (std::vector<std::string>{main.string(), folder + "/inc.scad", folder + "/inc2.scad",
+                                                      folder + "/p.stl"}));
+  EXPECT_EQ(told, r.dependencies);
+}
+
+// A model that is no file (stdin): named as given, in the current folder, no dependency itself.
+TEST(ScadApi, TextIsEvaluatedUnderItsName) {
+  const Result r = evaluate_text("<stdin>", "x = nope; cube(1);");
+  EXPECT_EQ(r.messages.at(0), "WARNING: Ignoring unknown variable 'nope' in file <stdin>, line 1");
+  EXPECT_TRUE(r.dependencies.empty());
+  ASSERT_EQ(r.ast.roots.size(), 1u);
+  EXPECT_EQ(r.ast.roots[0].name, "cube");
 }
 
 // value.cc's format (double-conversion, 6 digits, ties up) and ostream's (%g, ties to even).
