@@ -5,6 +5,7 @@ add_library(csgeval_cli STATIC
   cli/dependencies.cpp
   cli/help_text.cpp
   cli/model_input.cpp
+  cli/native_input.cpp
   cli/openscad_messages.cpp
   cli/openscad_outputs.cpp
   cli/progress.cpp

@@ -1,6 +1,7 @@
 // csgeval: the command line over the library (engine/compile/evaluate_model.hpp, engine/io).
-// Reads a .csg (or, through openscad, a .scad) file, evaluates it, writes the solid to each
-// output; the outputs it does not make are handed to openscad. OpenSCAD 2021.01's command line.
+// Reads a .csg or a .scad file (csgeval's own OpenSCAD interpreter, or openscad's conversion with
+// --frontend=openscad), evaluates it, writes the solid to each output; the outputs it does not
+// make are handed to openscad. OpenSCAD 2021.01's command line.
 // Exit status: 0 success, 1 error (message on stderr), 2 bad usage.
 #include <pthread.h>
 #include <unistd.h>
@@ -31,6 +32,7 @@
 #include "tools/cli/command_line.hpp"
 #include "tools/cli/dependencies.hpp"
 #include "tools/cli/model_input.hpp"
+#include "tools/cli/native_input.hpp"
 #include "tools/cli/openscad_outputs.hpp"
 #include "tools/cli/progress.hpp"
 #include "tools/cli/stats_json.hpp"
@@ -122,11 +124,12 @@ void write_output(const csgeval::compile::Model& model, const csgeval::tools::Ou
   });
 }
 
-// -d: the last output (OpenSCAD writes the file once per output, the last one remains) depends
+// -d: the last output (OpenSCAD writes the file once per output, the last one remains; else
+// --export-csg's file) depends
 // on every file the model read; written, as OpenSCAD does, before the geometry is evaluated.
 void write_dependencies(const CommandLine& cl, const csgeval::tools::ModelInput& model) {
   if (!cl.deps_file) return;
-  const std::string& last = cl.outputs.back().file;
+  const std::string& last = cl.outputs.empty() ? *cl.export_csg : cl.outputs.back().file;
   csgeval::tools::write_dependency_file(*cl.deps_file, last == "-" ? "<stdout>" : last, model.dependencies);
 }
 
@@ -143,7 +146,7 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
     print_to_stdout(csgeval::tools::build_info());
     return kSuccess;
   }
-  const bool makes_any = cl.stats || cl.dump_ast ||
+  const bool makes_any = cl.stats || cl.dump_ast || cl.export_csg ||
                          std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return bool(o.format); });
   if (cl.animate || !makes_any) return csgeval::tools::run_all_with_openscad(cl) == 0 ? kSuccess : kFailure;
 
@@ -157,8 +160,9 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   const csgeval::tools::ModelInput input = csgeval::tools::read_model(cl, scratch.path, warnings);
   times.parse = seconds_since(t0);
   if (cl.dump_ast) print_to_stdout(csgeval::parser::to_csg(input.ast));
-  if (cl.outputs.empty() && !cl.stats) return kSuccess;
+  if (cl.export_csg) csgeval::tools::write_exported_csg(cl, input.ast);
   write_dependencies(cl, input);
+  if (cl.outputs.empty() && !cl.stats) return kSuccess;
 
   Written written = open_outputs(cl);
   csgeval::compile::ModelOptions options;
@@ -187,8 +191,8 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   if (cl.stats) {
     const std::string line =
         csgeval::tools::stats_json(input.name, model, stats, times, warnings.messages().size()) + "\n";
-    const bool result_on_stdout =
-        std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return o.file == "-"; });
+    const bool result_on_stdout = cl.export_csg == "-" || std::any_of(cl.outputs.begin(), cl.outputs.end(),
+                                                                    [](const auto& o) { return o.file == "-"; });
     if (result_on_stdout) std::fputs(line.c_str(), stderr);
     else print_to_stdout(line);
   }

@@ -27,7 +27,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "thingicsg"))
-import judge  # noqa: E402  (thingicsg/judge.py: meshdiff, svg_area, tolerances)
+from csgeval_regression import judge  # noqa: E402  (meshdiff, svg_area, tolerances)
 
 
 def run(cmd, cwd, timeout):

@@ -1,6 +1,7 @@
 // OpenSCAD 2021.01's command line on csgeval: each flag of `openscad --help`, the messages of a
-// .scad conversion passed through as openscad prints them, --hardwarnings, stdin, and the
-// outputs handed to openscad. The runs of openscad itself are few and small.
+// .scad model as openscad prints them (from the native front end, the default, and passed through
+// from openscad's conversion with --frontend=openscad), --hardwarnings, stdin, and the outputs
+// handed to openscad. The runs of openscad itself are few and small.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -39,6 +40,9 @@ std::vector<std::string> messages(const std::string& text) {
       if (line.starts_with(g)) out.push_back(line);
   return out;
 }
+
+// The .scad front ends: csgeval's own (the default) and openscad's conversion.
+const std::vector<std::string> kFrontends = {"", "--frontend=openscad "};
 
 // The files a make dependency file lists after its target, sorted.
 std::pair<std::string, std::set<std::string>> dependencies(const fs::path& deps) {
@@ -99,29 +103,38 @@ TEST_F(OpenscadCommandLine, StdinAsCsgAndAsScad) {
   const Outcome r = run_command("'" + kCli + "' - -o a.stl < m.csg", dir_.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(volume("a.stl"), 8);
-  need_openscad();
-  file("m.scad", "s = 3; cube(s);\n");
+  // A .scad on stdin, named <stdin> in messages as openscad names it.
+  file("m.scad", "s = 3; cube(s); echo(nope);\n");
   const Outcome scad = run_command("'" + kCli + "' - -o b.stl < m.scad", dir_.path());
   ASSERT_EQ(scad.exit_code, 0) << scad.err;
   EXPECT_EQ(volume("b.stl"), 27);
+  EXPECT_NE(scad.err.find("WARNING: Ignoring unknown variable 'nope' in file <stdin>, line 1"), std::string::npos)
+      << scad.err;
+  need_openscad();
+  const Outcome converted = run_command("'" + kCli + "' --frontend=openscad - -o c.stl < m.scad", dir_.path());
+  ASSERT_EQ(converted.exit_code, 0) << converted.err;
+  EXPECT_EQ(volume("c.stl"), 27);
+  EXPECT_EQ(messages(converted.err), messages(scad.err));
 }
 
-TEST_F(OpenscadCommandLine, DefinesAndParameterSetsReachOpenscad) {
-  need_openscad();
+TEST_F(OpenscadCommandLine, DefinesAndParameterSetsAsOpenscad) {
   file("m.scad", "w = 1; name = \"a\";\necho(name);\ncube([w, 1, 1]);\n");
   file("p.json", R"({"fileFormatVersion": "1", "parameterSets": {"wide": {"w": "5", "name": "b c"}}})");
-  const Outcome d = run("-D 'w=3' -D 'name=\"x y\"' -o a.stl m.scad");
-  ASSERT_EQ(d.exit_code, 0) << d.err;
-  EXPECT_EQ(volume("a.stl"), 3);
-  EXPECT_NE(d.err.find("ECHO: \"x y\""), std::string::npos) << d.err;
-  const Outcome p = run("-p p.json -P wide -o b.stl m.scad");
-  ASSERT_EQ(p.exit_code, 0) << p.err;
-  EXPECT_EQ(volume("b.stl"), 5);
-  EXPECT_NE(p.err.find("ECHO: \"b c\""), std::string::npos) << p.err;
-  // A .csg with -D goes through openscad too, so that -D's text is evaluated as openscad does.
   file("m.csg", kCube);
-  ASSERT_EQ(run("-D 'cube(5);' -o c.stl m.csg").exit_code, 0);
-  EXPECT_EQ(volume("c.stl"), 125);
+  for (const std::string& frontend : kFrontends) {
+    if (!frontend.empty()) need_openscad();
+    const Outcome d = run(frontend + "-D 'w=3' -D 'name=\"x y\"' -o a.stl m.scad");
+    ASSERT_EQ(d.exit_code, 0) << frontend << d.err;
+    EXPECT_EQ(volume("a.stl"), 3);
+    EXPECT_NE(d.err.find("ECHO: \"x y\""), std::string::npos) << d.err;
+    const Outcome p = run(frontend + "-p p.json -P wide -o b.stl m.scad");
+    ASSERT_EQ(p.exit_code, 0) << p.err;
+    EXPECT_EQ(volume("b.stl"), 5);
+    EXPECT_NE(p.err.find("ECHO: \"b c\""), std::string::npos) << p.err;
+    // A .csg with -D is evaluated as OpenSCAD's language too, so that -D's text is evaluated.
+    ASSERT_EQ(run(frontend + "-D 'cube(5);' -o c.stl m.csg").exit_code, 0);
+    EXPECT_EQ(volume("c.stl"), 125);
+  }
 }
 
 TEST_F(OpenscadCommandLine, DependencyFilesNameTheOutputAndEveryFileRead) {
@@ -136,45 +149,73 @@ TEST_F(OpenscadCommandLine, DependencyFilesNameTheOutputAndEveryFileRead) {
   ASSERT_EQ(run("n.csg -o b.stl -m 'cp part.off'").exit_code, 0);
   EXPECT_TRUE(fs::exists(path("made.off")));
   EXPECT_NEAR(volume("b.stl"), 1.0 / 6, 1e-12);
-  need_openscad();
   // For a .scad, the same list as openscad's own -d: the model, its use<>/include<> files, imports.
   file("lib.scad", "module m() { cube(2); }\n");
   file("inc.scad", "q = 1;\n");
   file("s.scad", "use <lib.scad>\ninclude <inc.scad>\nm();\nimport(\"part.off\");\n");
-  ASSERT_EQ(run("s.scad -o c.stl -o c.off -d c.deps").exit_code, 0);
+  const auto absolute = [&](const char* f) { return fs::absolute(path(f)).string(); };
+  const std::set<std::string> read = {"s.scad", absolute("lib.scad"), absolute("inc.scad"), absolute("part.off")};
+  for (const std::string& frontend : kFrontends) {
+    if (!frontend.empty()) need_openscad();
+    ASSERT_EQ(run(frontend + "s.scad -o c.stl -o c.off -d c.deps").exit_code, 0);
+    const auto mine = dependencies(path("c.deps"));
+    EXPECT_EQ(mine.first, "c.off:");  // the last output, as openscad's once-per-output file leaves it
+    EXPECT_EQ(mine.second, read) << frontend;
+    // --export-csg alone: its file is the target.
+    ASSERT_EQ(run(frontend + "s.scad --export-csg s.csg -d s.deps").exit_code, 0);
+    EXPECT_EQ(dependencies(path("s.deps")), std::make_pair(std::string("s.csg:"), read));
+  }
+  // The native front end runs -m's make for a missing import as the model asks for it.
+  file("t.scad", "include <inc.scad>\nimport(\"made2.off\");\n");
+  ASSERT_EQ(run("t.scad -o d.stl -m 'cp part.off'").exit_code, 0);
+  EXPECT_NEAR(volume("d.stl"), 1.0 / 6, 1e-12);
+  need_openscad();
   ASSERT_EQ(openscad("s.scad -o c.off -d ref.deps").exit_code, 0);
-  const auto mine = dependencies(path("c.deps")), ref = dependencies(path("ref.deps"));
-  EXPECT_EQ(mine.first, "c.off:");  // the last output, as openscad's once-per-output file leaves it
-  EXPECT_EQ(mine.second, ref.second);
-  EXPECT_EQ(mine.second.size(), 4u);
+  EXPECT_EQ(dependencies(path("ref.deps")).second, read);
 }
 
-TEST_F(OpenscadCommandLine, OpenscadMessagesComeThroughAsOpenscadPrintsThem) {
+TEST_F(OpenscadCommandLine, ScadMessagesComeAsOpenscadPrintsThem) {
   need_openscad();
   file("m.scad", "echo(\"hello\", 1 + 2);\ncube(q);\nassert(1 > 2, \"too small\");\nsphere(1);\n");
   // The failed assert() ends the evaluation: the top level is empty, for openscad as for csgeval.
   const Outcome ref = openscad("-o ref.stl m.scad");
-  const Outcome r = run("-o a.stl m.scad");
-  EXPECT_EQ(ref.exit_code, 1);
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_FALSE(fs::exists(path("a.stl")));
-  EXPECT_NE(r.err.find("csgeval: m.scad: the top level object is empty"), std::string::npos) << r.err;
-  EXPECT_EQ(messages(r.err), messages(ref.err));
-  EXPECT_NE(r.err.find("ECHO: \"hello\", 3"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("WARNING: Ignoring unknown variable 'q' in file m.scad, line 2"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("ERROR: Assertion '(1 > 2)' failed: \"too small\" in file m.scad, line 3"), std::string::npos)
-      << r.err;
-  // -q as OpenSCAD filters: errors only.
-  const Outcome q = run("-q -o b.stl m.scad");
   const Outcome qref = openscad("-q -o ref.stl m.scad");
-  EXPECT_EQ(messages(q.err), messages(qref.err));
-  EXPECT_EQ(messages(q.err).size(), 1u) << q.err;
-  // csgeval's own warnings about a .scad name it and say the position is in its converted .csg.
+  EXPECT_EQ(ref.exit_code, 1);
+  for (const std::string& frontend : kFrontends) {
+    const Outcome r = run(frontend + "-o a.stl m.scad");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_FALSE(fs::exists(path("a.stl")));
+    EXPECT_NE(r.err.find("csgeval: m.scad: the top level object is empty"), std::string::npos) << r.err;
+    EXPECT_EQ(messages(r.err), messages(ref.err)) << frontend;
+    EXPECT_NE(r.err.find("ECHO: \"hello\", 3"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("WARNING: Ignoring unknown variable 'q' in file m.scad, line 2"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("ERROR: Assertion '(1 > 2)' failed: \"too small\" in file m.scad, line 3"),
+              std::string::npos)
+        << r.err;
+    // -q as OpenSCAD filters: errors only.
+    const Outcome q = run(frontend + "-q -o b.stl m.scad");
+    EXPECT_EQ(messages(q.err), messages(qref.err));
+    EXPECT_EQ(messages(q.err).size(), 1u) << q.err;
+  }
+  // csgeval's own warnings about a .scad name its file and line; from openscad's conversion, they
+  // say the position is in the converted .csg.
   file("w.scad", "cube(1);\nsquare(1);\n");
   const Outcome w = run("-o w.stl w.scad");
-  EXPECT_NE(w.err.find("WARNING: w.scad (converted .csg):2:1: Ignoring 2D child object for 3D operation"),
+  EXPECT_NE(w.err.find("WARNING: w.scad:2:1: Ignoring 2D child object for 3D operation"), std::string::npos) << w.err;
+  const Outcome c = run("--frontend=openscad -o w.stl w.scad");
+  EXPECT_NE(c.err.find("WARNING: w.scad (converted .csg):2:1: Ignoring 2D child object for 3D operation"),
             std::string::npos)
-      << w.err;
+      << c.err;
+}
+
+TEST_F(OpenscadCommandLine, CheckParametersFalseSilencesUserModulesUnknownArguments) {
+  file("m.scad", "module m(a) { cube(a); }\nm(1, b = 2);\n");
+  const std::string warning = "WARNING: variable b not specified as parameter in file m.scad, line 2\n";
+  EXPECT_EQ(run("-o a.stl m.scad").err, warning);
+  EXPECT_EQ(run("--check-parameters=false -o a.stl m.scad").err, "");
+  need_openscad();
+  EXPECT_EQ(messages(openscad("--check-parameters=false -o ref.stl m.scad").err), std::vector<std::string>{});
+  EXPECT_EQ(messages(openscad("-o ref.stl m.scad").err), std::vector<std::string>{warning.substr(0, warning.size() - 1)});
 }
 
 TEST_F(OpenscadCommandLine, HardwarningsStopAtTheFirstWarningOfEitherStage) {
@@ -184,12 +225,18 @@ TEST_F(OpenscadCommandLine, HardwarningsStopAtTheFirstWarningOfEitherStage) {
   EXPECT_NE(r.err.find("WARNING: mixed.csg:3:2: Ignoring 2D child object"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("a.stl")));
   EXPECT_EQ(run("-o a.stl mixed.csg").exit_code, 0);
-  need_openscad();
-  file("m.scad", "cube(q);\n");
-  const Outcome s = run("--hardwarnings -q -o b.stl m.scad");
-  EXPECT_EQ(s.exit_code, 1);
-  EXPECT_NE(s.err.find("--hardwarnings"), std::string::npos) << s.err;
-  EXPECT_FALSE(fs::exists(path("b.stl")));
+  file("m.scad", "cube(q);\necho(\"after\");\n");
+  for (const std::string& frontend : kFrontends) {
+    if (!frontend.empty()) need_openscad();
+    const Outcome s = run(frontend + "--hardwarnings -q -o b.stl m.scad");
+    EXPECT_EQ(s.exit_code, 1);
+    EXPECT_NE(s.err.find("--hardwarnings"), std::string::npos) << s.err;
+    EXPECT_FALSE(fs::exists(path("b.stl")));
+    const Outcome t = run(frontend + "--hardwarnings -o b.stl m.scad");
+    EXPECT_EQ(t.exit_code, 1);
+    EXPECT_NE(t.err.find("WARNING: Ignoring unknown variable 'q'"), std::string::npos) << t.err;
+    EXPECT_EQ(t.err.find("ECHO"), std::string::npos) << t.err;  // the evaluation stopped there
+  }
 }
 
 TEST_F(OpenscadCommandLine, QuietKeepsErrorsAndHardwarningsIgnoresThem) {

@@ -155,21 +155,29 @@ TEST_F(CsgevalCli, UnsupportedNode) {
   expect_failure("--strict p.csg -o strict.stl", "p.csg:3:10: ", {"h.png", "out.stl", "p.csg", "u.csg"});
 }
 
-TEST_F(CsgevalCli, ScadInputNeedsOpenSCAD) {
+TEST_F(CsgevalCli, ScadInputIsNativeUnlessOpenscadIsAsked) {
   file("m.scad", "cube(1); translate([0.5, 0, 0]) cube(1);\n");
-  // Without openscad on PATH: a clear error, and nothing written.
-  const Outcome r = run_command("PATH=/nonexistent '" + kCli + "' m.scad -o out.stl", dir_.path());
+  // The native front end needs no openscad.
+  const Outcome native = run_command("PATH=/nonexistent '" + kCli + "' m.scad -o out.off", dir_.path());
+  ASSERT_EQ(native.exit_code, 0) << native.err;
+  EXPECT_EQ(signed_volume(io::read_mesh(path("out.off"))), 1.5);
+  file("bad.scad", "cube(;\n");
+  const Outcome syntax = run("bad.scad -o bad.off");
+  EXPECT_EQ(syntax.exit_code, 1);
+  EXPECT_NE(syntax.err.find("csgeval: bad.scad:1:6: Parser error: syntax error"), std::string::npos) << syntax.err;
+  EXPECT_FALSE(fs::exists(path("bad.off")));
+  // --frontend=openscad without openscad on PATH: a clear error, and nothing written.
+  const Outcome r = run_command("PATH=/nonexistent '" + kCli + "' --frontend=openscad m.scad -o out.stl", dir_.path());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("m.scad: reading a .scad file needs OpenSCAD 2021.01 ('openscad' on PATH, --openscad PATH or OPENSCAD=PATH)"), std::string::npos)
       << r.err;
-  EXPECT_EQ(files_in(dir_.path()), std::vector<std::string>{"m.scad"});
+  EXPECT_FALSE(fs::exists(path("out.stl")));
   if (!have_openscad()) GTEST_SKIP() << "openscad is not on PATH";
-  const Outcome ok = run("m.scad -o out.off");
+  const Outcome ok = run("--frontend=openscad m.scad -o out2.off");
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
-  EXPECT_EQ(signed_volume(io::read_mesh(path("out.off"))), 1.5);
+  EXPECT_EQ(signed_volume(io::read_mesh(path("out2.off"))), 1.5);
   // OpenSCAD's own errors come through.
-  file("bad.scad", "cube(;\n");
-  const Outcome bad = run("bad.scad -o bad.off");
+  const Outcome bad = run("--frontend=openscad bad.scad -o bad.off");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("openscad could not convert it to .csg"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(path("bad.off")));

@@ -5,7 +5,7 @@ csgeval_add_gtest(scad_test
     api_test.cpp
     feature_test.cpp
     parser_robustness_test.cpp
-  LIBS csgeval_scad)
+  LIBS csgeval_scad csgeval_engine)
 target_sources(scad_test PRIVATE cli_frontend_test.cpp)
 target_compile_definitions(scad_test PRIVATE CSGEVAL_CLI_PATH="$<TARGET_FILE:csgeval>")
 add_dependencies(scad_test csgeval)

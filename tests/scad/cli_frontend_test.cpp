@@ -1,5 +1,6 @@
-// The CLI's front end options: --frontend, --export-csg, --csg-digits, and for the native front
-// end -D, -p/-P, --hardwarnings; its messages on stderr; errors with file:line:col.
+// The CLI's front end options: --frontend (native, the default, or openscad), --export-csg,
+// --csg-digits, and for the native front end -D, --hardwarnings and -d; its messages on stderr;
+// errors with file:line:col; the example017 rendered as openscad renders it.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -8,6 +9,8 @@
 #include <fstream>
 #include <string>
 
+#include "engine/io/read_mesh.hpp"
+#include "engine/mesh/mesh_checks.hpp"
 #include "tests/scad/scad_support.hpp"
 
 namespace csgeval::scad::testing {
@@ -90,7 +93,45 @@ TEST_F(CliFrontend, BadUsage) {
   write("m.scad", "cube(1);");
   EXPECT_EQ(run("--frontend=nope m.scad -o x.stl").status, 2);
   EXPECT_EQ(run("--csg-digits 3 --frontend=native m.scad -o x.stl").status, 2);
-  EXPECT_EQ(run("-D x=1 m.scad -o x.stl").status, 2);  // -D needs the native front end
+  EXPECT_EQ(run("--export-csg - m.scad --export-format off -o -").status, 2);  // two outputs to stdout
+  EXPECT_EQ(run("--export-csg '' m.scad").status, 2);
+}
+
+// The example: OpenSCAD's bundled example017 (the tripod, its 120° and 240° legs in the
+// disc's slots). openscad renders it with Euler characteristic -14 and area 70066.19; through
+// openscad's 6-digit .csg the legs miss the slots' faces by ~1e-7 (-18, 70114.15). The default
+// front end keeps every number, as openscad's own render does.
+TEST_F(CliFrontend, TheDefaultFrontEndRendersExample017AsOpenscad) {
+  const fs::path example = "/usr/share/openscad/examples/Old/example017.scad";
+  if (!fs::exists(example)) GTEST_SKIP() << example << " is missing (Debian's openscad package)";
+  Cli r = run("-q '" + example.string() + "' -o native.off");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TriangleMesh native = io::read_mesh(folder_ / "native.off");
+  EXPECT_EQ(euler_characteristic(native), -14);
+  EXPECT_NEAR(surface_area(native), 70066.19, 0.01);
+  if (std::system("command -v openscad > /dev/null") != 0) GTEST_SKIP() << "openscad is not on PATH";
+  r = run("-q --frontend=openscad '" + example.string() + "' -o converted.off");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TriangleMesh converted = io::read_mesh(folder_ / "converted.off");
+  EXPECT_EQ(euler_characteristic(converted), -18);
+  EXPECT_NEAR(surface_area(converted), 70114.15, 0.01);
+}
+
+// -d: the files the model read, as OpenSCAD's handle_dep records them: the model as named, its
+// included files (also those an included file includes), used libraries, imports and surfaces.
+TEST_F(CliFrontend, DependenciesNameEveryFileTheModelRead) {
+  fs::create_directory(folder_ / "lib");
+  write("lib/outer.scad", "include <inner.scad>\nmodule outer() { inner(); }\n");
+  write("lib/inner.scad", "module inner() { cube(1); }\n");
+  write("lib/used.scad", "function f() = 2;\n");
+  write("h.dat", "1 2\n3 4\n");
+  write("m.scad", "include <lib/outer.scad>\nuse <lib/used.scad>\nouter();\nsurface(\"h.dat\");\n");
+  const Cli r = run("m.scad -o m.stl -d m.deps");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string folder = fs::canonical(folder_).string();
+  EXPECT_EQ(read_text(folder_ / "m.deps"), "m.stl: \\\n\tm.scad \\\n\t" + folder + "/lib/outer.scad \\\n\t" + folder +
+                                               "/lib/inner.scad \\\n\t" + folder + "/lib/used.scad \\\n\t" + folder +
+                                               "/h.dat\n");
 }
 
 }  // namespace

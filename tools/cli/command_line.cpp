@@ -38,7 +38,8 @@ constexpr Spec kSpecs[] = {
     {"binary", Kind::kFlag, false},        {"colors", Kind::kFlag, false},
     {"no-snap", Kind::kFlag, false},       {"stats", Kind::kFlag, false},
     {"threads", Kind::kValue, false},      {"dump-ast", Kind::kFlag, false},
-    {"output", Kind::kValue, false},
+    {"output", Kind::kValue, false},       {"frontend", Kind::kValue, false},
+    {"export-csg", Kind::kValue, false},   {"csg-digits", Kind::kValue, false},
 };
 
 const Spec* find_spec(std::string_view name, bool allow_prefix) {
@@ -142,6 +143,16 @@ void take(CommandLine& cl, const Spec& spec, const std::optional<std::string>& v
   else if (n == "check-parameters" || n == "check-parameter-ranges") {
     check_flag_value(std::string(n), v);
     if (n == "check-parameter-ranges") cl.check_parameter_ranges = v == "true";
+    else cl.check_parameters = v == "true";
+  } else if (n == "frontend") {
+    if (v != "native" && v != "openscad") throw UsageError{"--frontend is native or openscad, not '" + v + "'"};
+    cl.native_frontend = v == "native";
+  } else if (n == "export-csg") {
+    if (v.empty()) throw UsageError{"empty --export-csg file name"};
+    cl.export_csg = v;
+  } else if (n == "csg-digits") {
+    if (v != "0" && v != "6") throw UsageError{"--csg-digits is 0 or 6, not '" + v + "'"};
+    cl.csg_digits = v == "6" ? 6 : 0;
   }
   else if (n == "animate") cl.animate = positive_number(v, "--animate") > 0;
 }
@@ -181,9 +192,10 @@ void check_outputs(CommandLine& cl) {
     resolve_format(out, cl);
     to_stdout += out.file == "-";
   }
+  to_stdout += cl.export_csg == "-";
   if (to_stdout > 1) throw UsageError{"more than one output to stdout"};
   if (to_stdout && cl.dump_ast) throw UsageError{"--dump-ast and -o - both write to stdout"};
-  if (cl.deps_file && cl.outputs.empty()) throw UsageError{"-d needs an output file (-o FILE) to name"};
+  if (cl.deps_file && cl.outputs.empty() && !cl.export_csg) throw UsageError{"-d needs an output file (-o FILE) to name"};
 }
 
 }  // namespace
@@ -213,7 +225,8 @@ CommandLine parse_command_line(const std::vector<std::string_view>& args) {
   if (inputs.empty()) throw UsageError{"no input file"};
   if (inputs.size() > 1) throw UsageError{"more than one input file ('" + inputs[1] + "')"};
   cl.input = inputs[0];
-  if (cl.outputs.empty() && !cl.dump_ast && !cl.stats) throw UsageError{"no output file (-o FILE)"};
+  if (cl.outputs.empty() && !cl.dump_ast && !cl.stats && !cl.export_csg)
+    throw UsageError{"no output file (-o FILE)"};
   check_outputs(cl);
   return cl;
 }

@@ -25,6 +25,7 @@ struct CommandLine {
   bool stats = false, quiet = false, binary = false, no_snap = false, colors = false;
   bool hardwarnings = false;  // exit 1 at the first warning (openscad's, then csgeval's)
   bool check_parameter_ranges = false;  // --check-parameter-ranges=true
+  bool check_parameters = true;         // --check-parameters=false: user modules take unknown arguments silently
   bool strict = false;        // OpenSCAD's soft failures (a warning, the node empty) are errors
   int threads = 0;            // 0 = every core
   std::string input;          // "-" is stdin
@@ -43,6 +44,11 @@ struct CommandLine {
   std::vector<OpenscadOption> openscad_options;
   std::vector<std::string> notices;  // OpenSCAD's DEPRECATED messages about the options used
   std::string openscad;  // --openscad PATH (else $OPENSCAD, else `openscad` on PATH)
+  // The .scad front end: csgeval's own OpenSCAD 2021.01 interpreter (scad/, the default) or, with
+  // --frontend=openscad, openscad's conversion to .csg.
+  bool native_frontend = true;
+  std::optional<std::string> export_csg;  // --export-csg FILE ('-': stdout): the evaluated tree as .csg
+  int csg_digits = 0;  // --csg-digits: 0 full precision, 6 as OpenSCAD 2021.01 writes .csg
 };
 
 // Bad usage: the CLI prints it with a pointer to --help and exits 2.

@@ -1,5 +1,6 @@
 #include "tools/cli/model_input.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -8,6 +9,7 @@
 #include "parser/diagnostics.hpp"
 #include "parser/parse.hpp"
 #include "tools/cli/dependencies.hpp"
+#include "tools/cli/native_input.hpp"
 #include "tools/cli/scad_input.hpp"
 
 namespace csgeval::tools {
@@ -30,8 +32,15 @@ std::string read_file(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-bool needs_openscad(const CommandLine& cl) {
+// A .scad, or a .csg whose text -D or -p changes: evaluated as OpenSCAD's language.
+bool needs_the_language(const CommandLine& cl) {
   return is_scad_file(cl.input) || !cl.defines.empty() || !cl.parameter_file.empty();
+}
+
+// $preview: OpenSCAD's .csg export comes from its preview, a mesh from its render; true when no
+// geometry is asked for (--export-csg, --dump-ast, openscad's outputs).
+bool preview_only(const CommandLine& cl) {
+  return !cl.stats && std::none_of(cl.outputs.begin(), cl.outputs.end(), [](const Output& o) { return bool(o.format); });
 }
 
 }  // namespace
@@ -43,19 +52,20 @@ ModelInput read_model(const CommandLine& cl, const std::string& scratch, Warning
   m.folder = from_stdin ? fs::path(".") : fs::path(cl.input).parent_path();
   if (m.folder.empty()) m.folder = ".";
   if (from_stdin) m.stdin_copy = save_stdin(scratch);
-  bool through_openscad = needs_openscad(cl);
-  if (from_stdin && !through_openscad) {
+  bool through_language = needs_the_language(cl);
+  if (from_stdin && !through_language) {
     // OpenSCAD reads any input as its language, of which .csg is a part: a .csg is read here, and
-    // anything the .csg parser rejects goes to openscad as .scad.
+    // anything the .csg parser rejects is evaluated as .scad.
     try {
       m.ast = parser::parse(read_file(m.stdin_copy), m.name);
     } catch (const Error&) {
-      through_openscad = true;
+      through_language = true;
     }
   }
-  m.through_openscad = through_openscad;
-  if (through_openscad) {
-    ScadModel scad = read_through_openscad(cl, cl.input, m.stdin_copy, m.name);
+  if (through_language) {
+    m.through_openscad = !cl.native_frontend;
+    ScadModel scad = cl.native_frontend ? read_natively(cl, cl.input, m.stdin_copy, m.name, preview_only(cl))
+                                        : read_through_openscad(cl, cl.input, m.stdin_copy, m.name);
     m.ast = std::move(scad.ast);
     m.dependencies = std::move(scad.dependencies);
     return m;

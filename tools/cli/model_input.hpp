@@ -1,7 +1,7 @@
 // Reading the model a command line names: a .csg directly, a .scad (or a .csg with -D or -p,
-// whose text openscad must see) through the openscad front end, "-" from stdin (as .csg, else
-// as .scad through openscad); with the files it read, for -d, and -m's make run for the
-// missing ones.
+// whose text must be evaluated as OpenSCAD's language) through the native front end (or, with
+// --frontend=openscad, through openscad), "-" from stdin (as .csg, else as .scad); with the files
+// it read, for -d, and -m's make run for the missing ones.
 #pragma once
 
 #include <filesystem>

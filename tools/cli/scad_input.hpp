@@ -1,10 +1,9 @@
-// The openscad front end: OpenSCAD 2021.01 itself turns a .scad model into the .csg csgeval
-// reads (`openscad -o X.csg X.scad`), so the language is exactly OpenSCAD's, with the command
-// line's -D, -p/-P, -m, --check-parameters, --check-parameter-ranges, --enable and
+// The openscad front end (--frontend=openscad; the default is native_input.hpp): OpenSCAD
+// 2021.01 itself turns a .scad model into the .csg csgeval reads (`openscad -o X.csg X.scad`),
+// so the language is exactly OpenSCAD's, with the command line's -D, -p/-P, -m, --check-parameters, --check-parameter-ranges, --enable and
 // --hardwarnings passed on, its messages passed through (-q filtered as OpenSCAD filters), and
 // the files it read (its -d list) returned. Mind DESIGN.md's note: OpenSCAD's .csg keeps 6
 // significant digits, so results differ from a native OpenSCAD render by ~1e-6.
-// (A native .scad front end can replace this piece; --frontend=openscad would keep it.)
 #pragma once
 
 #include <string>
