@@ -133,6 +133,30 @@ void write_dependencies(const CommandLine& cl, const csgeval::tools::ModelInput&
   csgeval::tools::write_dependency_file(*cl.deps_file, last == "-" ? "<stdout>" : last, model.dependencies);
 }
 
+// -o X.csg from the native front end: the tree as OpenSCAD 2021.01 writes it (6 digits).
+bool written_as_csg(const CommandLine& cl, const csgeval::tools::Output& o) {
+  return !o.format && o.openscad_format == "csg" && csgeval::tools::writes_csg_itself(cl);
+}
+
+void write_csg_outputs(const CommandLine& cl, const csgeval::parser::Ast& ast) {
+  for (const csgeval::tools::Output& o : cl.outputs) {
+    if (!written_as_csg(cl, o)) continue;
+    CommandLine one = cl;
+    one.export_csg = o.file;
+    one.csg_digits = 6;
+    csgeval::tools::write_exported_csg(one, ast);
+  }
+}
+
+// The outputs openscad makes, run after csgeval's; 1 when one of them failed.
+int make_the_rest_with_openscad(const CommandLine& cl, const csgeval::tools::ModelInput& input) {
+  int status = kSuccess;
+  for (const csgeval::tools::Output& o : cl.outputs)
+    if (!o.format && !written_as_csg(cl, o) && csgeval::tools::make_with_openscad(cl, o, input.stdin_copy, false) != 0)
+      status = kFailure;
+  return status;
+}
+
 int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   if (cl.help) {
     print_to_stdout(csgeval::tools::kHelp);
@@ -146,8 +170,11 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
     print_to_stdout(csgeval::tools::build_info());
     return kSuccess;
   }
-  const bool makes_any = cl.stats || cl.dump_ast || cl.export_csg ||
-                         std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return bool(o.format); });
+  const bool evaluates_geometry =
+      cl.stats || std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return bool(o.format); });
+  const bool makes_any = evaluates_geometry || cl.dump_ast || cl.export_csg ||
+                         std::any_of(cl.outputs.begin(), cl.outputs.end(),
+                                     [&cl](const auto& o) { return written_as_csg(cl, o); });
   if (cl.animate || !makes_any) return csgeval::tools::run_all_with_openscad(cl) == 0 ? kSuccess : kFailure;
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -161,8 +188,9 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   times.parse = seconds_since(t0);
   if (cl.dump_ast) print_to_stdout(csgeval::parser::to_csg(input.ast));
   if (cl.export_csg) csgeval::tools::write_exported_csg(cl, input.ast);
+  write_csg_outputs(cl, input.ast);
   write_dependencies(cl, input);
-  if (cl.outputs.empty() && !cl.stats) return kSuccess;
+  if (!evaluates_geometry) return make_the_rest_with_openscad(cl, input);
 
   Written written = open_outputs(cl);
   csgeval::compile::ModelOptions options;
@@ -184,9 +212,7 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
     g_temporaries[k++][0] = 0;
   }
   times.write = seconds_since(t) - times.representable;
-  int status = kSuccess;
-  for (const csgeval::tools::Output& o : cl.outputs)
-    if (!o.format && csgeval::tools::make_with_openscad(cl, o, input.stdin_copy, false) != 0) status = kFailure;
+  const int status = make_the_rest_with_openscad(cl, input);
   times.total = seconds_since(t0);
   if (cl.stats) {
     const std::string line =

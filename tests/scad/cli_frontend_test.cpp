@@ -33,8 +33,9 @@ class CliFrontend : public ::testing::Test {
 
   void write(const std::string& name, const std::string& text) { std::ofstream(folder_ / name) << text; }
 
-  Cli run(const std::string& arguments) {
-    const std::string command = "cd '" + folder_.string() + "' && " + CSGEVAL_CLI_PATH + " " + arguments +
+  // `environment`: assignments for the command ("PATH=/nonexistent ").
+  Cli run(const std::string& arguments, const std::string& environment = "") {
+    const std::string command = "cd '" + folder_.string() + "' && " + environment + CSGEVAL_CLI_PATH + " " + arguments +
                                 " > out.txt 2> err.txt";
     const int raw = std::system(command.c_str());
     return {WEXITSTATUS(raw), read_text(folder_ / "out.txt"), read_text(folder_ / "err.txt")};
@@ -58,6 +59,22 @@ TEST_F(CliFrontend, ExportsCsgAtFullPrecision) {
   const Cli r = run("--frontend=native --export-csg m.csg m.scad");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(read_text(folder_ / "m.csg").find("0.3333333333333333"), std::string::npos);
+}
+
+// -o X.csg: written by csgeval itself from the native front end (no openscad needed), byte for
+// byte as openscad writes it, $preview true as in OpenSCAD's .csg export.
+TEST_F(CliFrontend, WritesCsgOutputsAsOpenscad) {
+  write("m.scad", "echo($preview); rotate(120) cube(1/3);");
+  const Cli r = run("-o m.csg m.scad", "PATH=/nonexistent ");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "ECHO: true\n");
+  EXPECT_EQ(read_text(folder_ / "m.csg"),
+            "multmatrix([[-0.5, -0.866025, 0, 0], [0.866025, -0.5, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) {\n"
+            "\tcube(size = [0.333333, 0.333333, 0.333333], center = false);\n}\n\n");
+  if (std::system("command -v openscad > /dev/null") != 0) GTEST_SKIP() << "openscad is not on PATH";
+  const std::string ref = (folder_ / "ref.csg").string();
+  ASSERT_EQ(std::system(("cd '" + folder_.string() + "' && openscad -q -o '" + ref + "' m.scad").c_str()), 0);
+  EXPECT_EQ(read_text(folder_ / "m.csg"), read_text(ref));
 }
 
 TEST_F(CliFrontend, RendersAScadFile) {

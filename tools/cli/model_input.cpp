@@ -38,12 +38,14 @@ bool needs_the_language(const CommandLine& cl) {
 }
 
 // $preview: OpenSCAD's .csg export comes from its preview, a mesh from its render; true when no
-// geometry is asked for (--export-csg, --dump-ast, openscad's outputs).
+// geometry is asked for (-o X.csg, --export-csg, --dump-ast, openscad's outputs).
 bool preview_only(const CommandLine& cl) {
   return !cl.stats && std::none_of(cl.outputs.begin(), cl.outputs.end(), [](const Output& o) { return bool(o.format); });
 }
 
 }  // namespace
+
+bool writes_csg_itself(const CommandLine& cl) { return cl.native_frontend && cl.input != "-" && needs_the_language(cl); }
 
 ModelInput read_model(const CommandLine& cl, const std::string& scratch, Warnings& warnings) {
   ModelInput m;

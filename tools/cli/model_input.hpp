@@ -23,6 +23,10 @@ struct ModelInput {
   bool through_openscad = false;  // converted by the openscad front end
 };
 
+// True when the model file is evaluated by the native front end (a .scad, or a .csg with -D or
+// -p): csgeval then writes `-o X.csg` itself, as OpenSCAD 2021.01 writes it.
+bool writes_csg_itself(const CommandLine& cl);
+
 // `scratch` is a folder for stdin's copy; warnings about reading the model go to `warnings`.
 // Throws csgeval::Error.
 ModelInput read_model(const CommandLine& cl, const std::string& scratch, Warnings& warnings);
