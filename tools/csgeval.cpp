@@ -125,8 +125,8 @@ void write_output(const csgeval::compile::Model& model, const csgeval::tools::Ou
 }
 
 // -d: the last output (OpenSCAD writes the file once per output, the last one remains; else
-// --export-csg's file) depends
-// on every file the model read; written, as OpenSCAD does, before the geometry is evaluated.
+// --export-csg's file) depends on every file the model read; written, as OpenSCAD does, before
+// the geometry is evaluated.
 void write_dependencies(const CommandLine& cl, const csgeval::tools::ModelInput& model) {
   if (!cl.deps_file) return;
   const std::string& last = cl.outputs.empty() ? *cl.export_csg : cl.outputs.back().file;
