@@ -6,17 +6,7 @@
 namespace csgeval::geometry {
 namespace {
 constexpr double kDeg2Rad = 0.017453292519943295769;
-}
 
-// A full circle gets $fn segments (at least 3) when $fn > 0; otherwise the finer of the $fa and
-// $fs limits, at least 5. Below the grid, or with a non-finite $fn, 3.
-int get_fragments_from_r(double r, const Resolution& res) {
-  if (r < kGridFine || std::isinf(res.fn) || std::isnan(res.fn)) return 3;
-  if (res.fn > 0.0) return static_cast<int>(res.fn >= 3 ? res.fn : 3);
-  return static_cast<int>(std::ceil(std::fmax(std::fmin(360.0 / res.fa, r * 2 * M_PI / res.fs), 5)));
-}
-
-namespace {
 double helix_arc_length(double r_sqr, double height, double twist) {
   const double t = twist * kDeg2Rad;
   const double c = height / t;
@@ -27,43 +17,64 @@ double archimedes_length(double a, double theta) {
 }
 }  // namespace
 
+// A full circle gets $fn segments (at least 3) when $fn > 0; otherwise the finer of the $fa and
+// $fs limits, at least 5. Below the grid, or with a non-finite $fn, 3.
+double fragments_from_r(double r, const Resolution& res) {
+  if (r < kGridFine || std::isinf(res.fn) || std::isnan(res.fn)) return 3;
+  if (res.fn > 0.0) return res.fn >= 3 ? std::trunc(res.fn) : 3;
+  return std::ceil(std::fmax(std::fmin(360.0 / res.fa, r * 2 * M_PI / res.fs), 5));
+}
+
 // At least 3 slices per 360 degrees of twist (180 per slice cannot be manifold).
-int get_helix_slices(double r_sqr, double height, double twist, const Resolution& res) {
+double helix_slices(double r_sqr, double height, double twist, const Resolution& res) {
   twist = std::fabs(twist);
-  const int min_slices = std::max(static_cast<int>(std::ceil(twist / 120.0)), 1);
+  const double min_slices = std::max(std::ceil(twist / 120.0), 1.0);
   if (std::sqrt(r_sqr) < kGridFine || std::isinf(res.fn) || std::isnan(res.fn)) return min_slices;
-  if (res.fn > 0.0) return std::max(static_cast<int>(std::ceil(twist / 360.0 * res.fn)), min_slices);
-  const int fa_slices = static_cast<int>(std::ceil(twist / res.fa));
-  const int fs_slices = static_cast<int>(std::ceil(helix_arc_length(r_sqr, height, twist) / res.fs));
+  if (res.fn > 0.0) return std::max(std::ceil(twist / 360.0 * res.fn), min_slices);
+  const double fa_slices = std::ceil(twist / res.fa);
+  const double fs_slices = std::ceil(helix_arc_length(r_sqr, height, twist) / res.fs);
   return std::max(std::min(fa_slices, fs_slices), min_slices);
 }
 
 // Twist with a uniform scale: the path of a vertex is a conical helix (an Archimedes spiral
 // in projection).
-int get_conical_helix_slices(double r_sqr, double height, double twist, double scale,
-                             const Resolution& res) {
+double conical_helix_slices(double r_sqr, double height, double twist, double scale, const Resolution& res) {
   twist = std::fabs(twist);
   const double r = std::sqrt(r_sqr);
-  const int min_slices = std::max(static_cast<int>(std::ceil(twist / 120.0)), 1);
+  const double min_slices = std::max(std::ceil(twist / 120.0), 1.0);
   if (r < kGridFine || std::isinf(res.fn) || std::isnan(res.fn)) return min_slices;
-  if (res.fn > 0.0) return std::max(static_cast<int>(std::ceil(twist * res.fn / 360)), min_slices);
+  if (res.fn > 0.0) return std::max(std::ceil(twist * res.fn / 360), min_slices);
   const double rads = twist * kDeg2Rad;
   const double angle_end = scale > 1 ? rads * scale / (scale - 1) : rads / (1 - scale);
   const double angle_start = angle_end - rads;
   const double a = r / angle_end;
   const double spiral = archimedes_length(a, angle_end) - archimedes_length(a, angle_start);
   const double total = std::sqrt(spiral * spiral + height * height);
-  const int fs_slices = static_cast<int>(std::ceil(total / res.fs));
-  const int fa_slices = static_cast<int>(std::ceil(twist / res.fa));
+  const double fs_slices = std::ceil(total / res.fs);
+  const double fa_slices = std::ceil(twist / res.fa);
   return std::max(std::min(fa_slices, fs_slices), min_slices);
 }
 
 // Non-uniform scale without twist: $fn slices, or the longest vertex path divided by $fs.
-int get_diagonal_slices(double delta_sqr, double height, const Resolution& res) {
-  constexpr int min_slices = 1;
+double diagonal_slices(double delta_sqr, double height, const Resolution& res) {
+  constexpr double min_slices = 1;
   if (std::sqrt(delta_sqr) < kGridFine || std::isinf(res.fn) || std::isnan(res.fn)) return min_slices;
-  if (res.fn > 0.0) return std::max(static_cast<int>(res.fn), min_slices);
-  return std::max(static_cast<int>(std::ceil(std::sqrt(delta_sqr + height * height) / res.fs)), min_slices);
+  if (res.fn > 0.0) return std::max(std::trunc(res.fn), min_slices);
+  return std::max(std::ceil(std::sqrt(delta_sqr + height * height) / res.fs), min_slices);
+}
+
+// OpenSCAD's int results. The nodes whose counts could leave int's range (sphere, cylinder,
+// circle, the extrusions, offset) are refused by the memory budget before they are meshed
+// (size_estimate.hpp): beyond int's range they would be over any budget.
+int get_fragments_from_r(double r, const Resolution& res) { return static_cast<int>(fragments_from_r(r, res)); }
+int get_helix_slices(double r_sqr, double height, double twist, const Resolution& res) {
+  return static_cast<int>(helix_slices(r_sqr, height, twist, res));
+}
+int get_conical_helix_slices(double r_sqr, double height, double twist, double scale, const Resolution& res) {
+  return static_cast<int>(conical_helix_slices(r_sqr, height, twist, scale, res));
+}
+int get_diagonal_slices(double delta_sqr, double height, const Resolution& res) {
+  return static_cast<int>(diagonal_slices(delta_sqr, height, res));
 }
 
 }  // namespace csgeval::geometry

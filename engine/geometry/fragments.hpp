@@ -13,6 +13,13 @@ struct Resolution {
   double fn = 0, fa = 12, fs = 2;
 };
 
+// The counts as exact integers in doubles, for any input (the memory budget's estimates), and
+// as OpenSCAD's ints (the meshing, once the budget has passed the node).
+double fragments_from_r(double r, const Resolution& res);
+double helix_slices(double r_sqr, double height, double twist, const Resolution& res);
+double conical_helix_slices(double r_sqr, double height, double twist, double scale, const Resolution& res);
+double diagonal_slices(double delta_sqr, double height, const Resolution& res);
+
 int get_fragments_from_r(double r, const Resolution& res);
 int get_helix_slices(double r_sqr, double height, double twist, const Resolution& res);
 int get_conical_helix_slices(double r_sqr, double height, double twist, double scale,

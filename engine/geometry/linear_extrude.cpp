@@ -78,6 +78,30 @@ void translate_z(PolySet& ps, double z) {
 
 }  // namespace
 
+// The slices given, else as many as the twist or the non-uniform scale needs (extrudePolygon).
+double linear_extrude_slices(const Polygon2d& poly, const LinearExtrude& node) {
+  if (node.slices > 0) return node.slices;
+  if (node.twist != 0) {
+    double max_r1_sqr = 0;
+    for (const Outline2d& o : poly.outlines)
+      for (const Vec2& v : o.vertices) max_r1_sqr = std::fmax(max_r1_sqr, Eigen::Vector2d(v.x, v.y).squaredNorm());
+    if ((node.scale_x == 1.0 && node.scale_y == 1.0) || node.scale_x != node.scale_y)
+      return helix_slices(max_r1_sqr, node.height, node.twist, node.res);
+    return conical_helix_slices(max_r1_sqr, node.height, node.twist, node.scale_x, node.res);
+  }
+  if (node.scale_x != node.scale_y) {
+    double max_delta_sqr = 0;
+    const Eigen::Vector2d scale(node.scale_x, node.scale_y);
+    for (const Outline2d& o : poly.outlines)
+      for (const Vec2& v : o.vertices) {
+        const Eigen::Vector2d w(v.x, v.y);
+        max_delta_sqr = std::fmax(max_delta_sqr, (w - w.cwiseProduct(scale)).squaredNorm());
+      }
+    return diagonal_slices(max_delta_sqr, node.height, node.res);
+  }
+  return 1;
+}
+
 PolySet linear_extrude(const Polygon2d& poly, const LinearExtrude& node) {
   PolySet ps;
   // A twist or a non-uniform scale makes a convex polygon into an unknown polyhedron.
@@ -106,30 +130,7 @@ PolySet linear_extrude(const Polygon2d& poly, const LinearExtrude& node) {
     ps.append(top);
   }
 
-  size_t slices;
-  if (node.slices > 0) {
-    slices = node.slices;
-  } else if (node.twist != 0) {
-    double max_r1_sqr = 0;
-    for (const Outline2d& o : poly.outlines)
-      for (const Vec2& v : o.vertices) max_r1_sqr = std::fmax(max_r1_sqr, Eigen::Vector2d(v.x, v.y).squaredNorm());
-    if ((node.scale_x == 1.0 && node.scale_y == 1.0) || node.scale_x != node.scale_y)
-      slices = (unsigned int)get_helix_slices(max_r1_sqr, node.height, node.twist, node.res);
-    else
-      slices = (unsigned int)get_conical_helix_slices(max_r1_sqr, node.height, node.twist, node.scale_x, node.res);
-  } else if (node.scale_x != node.scale_y) {
-    double max_delta_sqr = 0;
-    const Eigen::Vector2d scale(node.scale_x, node.scale_y);
-    for (const Outline2d& o : poly.outlines)
-      for (const Vec2& v : o.vertices) {
-        const Eigen::Vector2d w(v.x, v.y);
-        max_delta_sqr = std::fmax(max_delta_sqr, (w - w.cwiseProduct(scale)).squaredNorm());
-      }
-    slices = get_diagonal_slices(max_delta_sqr, node.height, node.res);
-  } else {
-    slices = 1;
-  }
-
+  const size_t slices = size_t(linear_extrude_slices(poly, node));
   for (unsigned int j = 0; j < slices; j++) {
     const double rot1 = node.twist * j / slices;
     const double rot2 = node.twist * (j + 1) / slices;

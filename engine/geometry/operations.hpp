@@ -92,6 +92,8 @@ struct LinearExtrude {
 };
 // GeometryEvaluator::extrudePolygon for a sanitized polygon.
 PolySet linear_extrude(const Polygon2d& polygon, const LinearExtrude& params);
+// How many slices it makes (an integer, for any input: the memory budget asks first).
+double linear_extrude_slices(const Polygon2d& polygon, const LinearExtrude& params);
 
 struct RotateExtrude {
   double angle = 360;
