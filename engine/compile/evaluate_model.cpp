@@ -6,6 +6,7 @@
 #include "engine/compile/compile.hpp"
 #include "engine/compile/shell_orientation.hpp"
 #include "engine/extract/boolean_functions.hpp"
+#include "engine/geometry/memory_budget.hpp"
 
 namespace csgeval::compile {
 
@@ -27,6 +28,12 @@ void add(ModelStats& total, const EvaluateStats& s) {
   total.seconds_merge += s.seconds_merge;
   total.seconds_round += s.seconds_round;
   ++total.boolean_calls;
+}
+
+Error out_of_memory_in_boolean(const geometry::Context& ctx, size_t operands, size_t triangles) {
+  return Error(ctx.file + ": ran out of memory in the boolean of " + geometry::operand_count(operands) + " (" +
+               geometry::short_number(double(triangles)) + " triangles; more than the machine has or the process may "
+               "use)");
 }
 
 double engine_seconds(const ModelStats& s) {
@@ -66,6 +73,7 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
     if (options.on_phase)
       options.on_phase(std::string(top_level ? "boolean" : "nested boolean") + " of " + std::to_string(operands.size()) +
                        " operands (" + std::to_string(triangles) + " triangles)");
+    geometry::check_boolean_budget(ctx, operands.size(), triangles);
     EvaluateStats es;
     try {
       TriangleMesh mesh = evaluate_boolean(operands, program.inside_function(), options.engine, &es);
@@ -89,6 +97,10 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
       throw Error(std::string("internal error in the arrangement: ") + e.what());
     } catch (const round::RoundingError& e) {
       throw Error(std::string("internal error in rounding to doubles: ") + e.what());
+    } catch (const std::bad_alloc&) {
+      throw out_of_memory_in_boolean(ctx, operands.size(), triangles);
+    } catch (const std::length_error&) {  // a std::vector asked for more than it can index
+      throw out_of_memory_in_boolean(ctx, operands.size(), triangles);
     }
   }
 }
@@ -114,7 +126,11 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   if (options.on_phase) options.on_phase("meshing");
   const auto t0 = std::chrono::steady_clock::now();
   Model model;
-  model.compiled = compile(ast, ctx, nest);
+  try {
+    model.compiled = compile(ast, ctx, nest);
+  } catch (const std::bad_alloc&) {  // outside any one node's meshing (those name their node)
+    throw Error(ast.file + ": ran out of memory while meshing (more than the machine has or the process may use)");
+  }
   model.dimension = model.compiled.dimension;
   stats.seconds_meshing = seconds_since(t0) - engine_seconds(stats);
   if (model.dimension == geometry::Dimension::k2) model.polygon = std::move(model.compiled.polygon);
@@ -129,6 +145,8 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
       EvaluateStats es;
       try {
         model.mesh = evaluate_boolean(result, extract::union_of(), options.engine, &es);
+      } catch (const std::bad_alloc&) {
+        throw Error(ast.file + ": ran out of memory while resolving nested shells");
       } catch (const std::exception& e) {
         throw Error(std::string("internal error while resolving nested shells: ") + e.what());
       }

@@ -25,6 +25,7 @@ target_sources(csgeval_engine PRIVATE
   import_stl.cpp
   import_svg.cpp
   linear_extrude.cpp
+  memory_budget.cpp
   minkowski.cpp
   node_support.cpp
   planarity.cpp
@@ -34,6 +35,7 @@ target_sources(csgeval_engine PRIVATE
   projection.cpp
   quantize.cpp
   rotate_extrude.cpp
+  size_estimate.cpp
   sphere.cpp
   square_circle.cpp
   surface.cpp

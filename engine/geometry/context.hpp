@@ -23,6 +23,9 @@ struct Options {
   // --check-parameter-ranges=true: OpenSCAD's range warnings ("sphere(r=-1)"), off by default
   // as OpenSCAD::rangeCheck is.
   bool range_check = false;
+  // The most memory the run may use, in bytes (--max-memory); 0 is the machine's memory. A node
+  // whose meshing would need more is refused before it is meshed (memory_budget.hpp).
+  double max_memory = 0;
 };
 
 struct Context {

@@ -4,8 +4,10 @@
 #include "engine/geometry/arguments.hpp"
 #include "engine/geometry/geometry.hpp"
 #include "engine/geometry/imports.hpp"
+#include "engine/geometry/memory_budget.hpp"
 #include "engine/geometry/node_support.hpp"
 #include "engine/geometry/projection.hpp"
+#include "engine/geometry/size_estimate.hpp"
 #include "engine/geometry/text.hpp"
 #include "engine/geometry/value_meshing.hpp"
 
@@ -52,6 +54,7 @@ Polygon2d circle(const Node& node, const Context& ctx) {
     r = *rv;
   }
   if (ctx.options.range_check && (!(r > 0) || !std::isfinite(r))) a.warn("circle(r=" + to_echo_string(Value(r)) + ")");
+  check_budget(ctx, node.location, describe_resolution(a, {"r", "d"}), circle_size(r, a.resolution()));
   return mesh_circle(r, a.resolution());
 }
 
@@ -108,6 +111,7 @@ Polygon2d offset_node(const Node& node, const Context& ctx) {
   const Resolution res = a.resolution();
   const auto child = union_2d_children(node, ctx);
   if (!child) return {};
+  if (join == JoinType::kRound) check_budget(ctx, node.location, describe_resolution(a, {"r"}), offset_size(*child, delta, res));
   return offset(*child, delta, join, res);
 }
 
@@ -144,9 +148,7 @@ Polygon2d resize_2d(const Node& node, const Context& ctx) {
   return *child;
 }
 
-}  // namespace
-
-Polygon2d evaluate_2d(const Node& node, const Context& ctx) {
+Polygon2d polygon_of(const Node& node, const Context& ctx) {
   const std::string& n = node.name;
   if (n == "square") return square(node, ctx);
   if (n == "circle") return circle(node, ctx);
@@ -159,11 +161,24 @@ Polygon2d evaluate_2d(const Node& node, const Context& ctx) {
   if (n == "minkowski") {
     const Children2d c = children_2d(node, ctx);
     if (c.ptrs.empty()) return {};
+    check_budget(ctx, node.location, "minkowski()", minkowski_2d_size(c.ptrs));
     return minkowski_2d(c.ptrs);
   }
   if (n == "resize") return resize_2d(node, ctx);
   if (is_set_operation(n)) return set_operation_2d(node, ctx);
   throw ctx.error(node, n + "(): not a 2D node");
+}
+
+}  // namespace
+
+Polygon2d evaluate_2d(const Node& node, const Context& ctx) {
+  try {
+    return polygon_of(node, ctx);
+  } catch (const std::bad_alloc&) {  // the innermost node that ran out says so; outer ones pass it on
+    throw out_of_memory(node, ctx);
+  } catch (const std::length_error&) {  // a std::vector asked for more than it can index
+    throw out_of_memory(node, ctx);
+  }
 }
 
 }  // namespace csgeval::geometry

@@ -6,7 +6,9 @@
 #include "engine/geometry/arguments.hpp"
 #include "engine/geometry/geometry.hpp"
 #include "engine/geometry/imports.hpp"
+#include "engine/geometry/memory_budget.hpp"
 #include "engine/geometry/node_support.hpp"
+#include "engine/geometry/size_estimate.hpp"
 #include "engine/geometry/value_meshing.hpp"
 
 namespace csgeval::geometry {
@@ -46,6 +48,7 @@ PolySet sphere(const Node& node, const Context& ctx) {
   const Arguments a(node, ctx, {"r"});
   const double r = radius(a, "d", "r").value_or(1);
   if (ctx.options.range_check && (!(r > 0) || !std::isfinite(r))) a.warn("sphere(r=" + to_echo_string(Value(r)) + ")");
+  check_budget(ctx, node.location, describe_resolution(a, {"r", "d"}), sphere_size(r, a.resolution()));
   return mesh_sphere(r, a.resolution());
 }
 
@@ -65,6 +68,8 @@ PolySet cylinder(const Node& node, const Context& ctx) {
     if (r1 < 0 || r2 < 0 || (r1 == 0 && r2 == 0) || !std::isfinite(r1) || !std::isfinite(r2))
       a.warn("cylinder(r1=" + to_echo_string(Value(r1)) + ", r2=" + to_echo_string(Value(r2)) + ", ...)");
   }
+  check_budget(ctx, node.location, describe_resolution(a, {"r", "r1", "r2", "d", "d1", "d2"}),
+               cylinder_size(r1, r2, a.resolution()));
   return mesh_cylinder(h, r1, r2, a.boolean("center", false), a.resolution());
 }
 
@@ -73,6 +78,7 @@ PolySet import_3d(const Node& node, const Context& ctx) {
   const auto path = import_path(a, ctx);
   if (!path) return PolySet{};
   const std::string ext = lower_extension(*path);
+  check_budget(ctx, node.location, describe_call(a, {"file"}), import_size(*path));
   PolySet ps;
   try {
     if (ext == ".stl") ps = import_stl(*path);
@@ -93,6 +99,7 @@ PolySet surface(const Node& node, const Context& ctx) {
   const Arguments a(node, ctx, {"file", "center", "convexity"});
   const auto path = surface_path(a, ctx);
   if (!path) return PolySet{};
+  check_budget(ctx, node.location, describe_call(a, {"file"}), surface_size(*path));
   try {
     return import_surface(*path, a.boolean("center", false), a.boolean("invert", false),
                           std::max(1, int(a.number("convexity", 1))));
@@ -128,13 +135,18 @@ PolySet linear_extrude_node(const Node& node, const Context& ctx) {
   p.convexity = std::max(1, int(a.number("convexity", 0)));
   p.scale_x = std::max(p.scale_x, 0.0);
   p.scale_y = std::max(p.scale_y, 0.0);
-  if (auto s = a.maybe_number("slices"); s && std::isfinite(*s)) p.slices = std::max(0, int(*s));
+  // static_cast<int> as OpenSCAD's x86-64 build does it: beyond int's range INT_MIN, not > 0,
+  // so not given.
+  if (auto s = a.maybe_number("slices"); s && std::isfinite(*s) && std::fabs(*s) < 2147483648.0)
+    p.slices = std::max(0, int(*s));
   if (auto t = a.maybe_number("twist"); t && std::isfinite(*t)) p.twist = *t;
   // A DXF file= is read with the extrusion's x scale as its scale (GeometryEvaluator), and the
   // children are then not used.
   auto child = extrusion_file_2d(a, ctx, p.scale_x);
   if (!child) child = union_2d_children(node, ctx);
   if (!child) return PolySet{};
+  check_budget(ctx, node.location, describe_call(a, {"height", "slices", "twist", "scale", "$fn", "$fa", "$fs"}),
+               linear_extrude_size(*child, p));
   return linear_extrude(*child, p);
 }
 
@@ -151,6 +163,7 @@ PolySet rotate_extrude_node(const Node& node, const Context& ctx) {
   auto child = extrusion_file_2d(a, ctx, scale);
   if (!child) child = union_2d_children(node, ctx);
   if (!child) return PolySet{};
+  check_budget(ctx, node.location, describe_call(a, {"angle", "$fn", "$fa", "$fs"}), rotate_extrude_size(*child, p));
   PolySet ps;
   std::string error;
   // GeometryEvaluator: its ERROR, and the extrusion is empty.
@@ -161,6 +174,7 @@ PolySet rotate_extrude_node(const Node& node, const Context& ctx) {
 PolySet hull_3d_node(const Node& node, const Context& ctx) {
   std::vector<Vec3> points;
   for (const PolySet& ps : children_3d(node, ctx)) points.insert(points.end(), ps.points.begin(), ps.points.end());
+  check_budget(ctx, node.location, "hull()", hull_points(double(points.size())));
   PolySet result;
   if (!hull_3d(points, result)) return PolySet{};
   return result;
@@ -219,7 +233,9 @@ bool is_geometry_node(const Node& node) {
   return std::find(std::begin(kNames), std::end(kNames), node.name) != std::end(kNames);
 }
 
-PolySet evaluate_polyset(const Node& node, const Context& ctx) {
+namespace {
+
+PolySet polyset_of(const Node& node, const Context& ctx) {
   const std::string& n = node.name;
   if (n == "cube") return cube(node, ctx);
   if (n == "sphere") return sphere(node, ctx);
@@ -234,6 +250,18 @@ PolySet evaluate_polyset(const Node& node, const Context& ctx) {
   if (n == "resize") return resize_3d_node(node, ctx);
   if (is_set_operation(n)) return set_operation_3d(node, ctx);
   throw ctx.error(node, n + "(): not a 3D geometry node");
+}
+
+}  // namespace
+
+PolySet evaluate_polyset(const Node& node, const Context& ctx) {
+  try {
+    return polyset_of(node, ctx);
+  } catch (const std::bad_alloc&) {  // the innermost node that ran out says so; outer ones pass it on
+    throw out_of_memory(node, ctx);
+  } catch (const std::length_error&) {  // a std::vector asked for more than it can index
+    throw out_of_memory(node, ctx);
+  }
 }
 
 }  // namespace csgeval::geometry

@@ -28,6 +28,12 @@ PolySet import_off(const std::filesystem::path& file) {
     text >> nf >> ne;
   }
   if (!text || nv < 0 || nf < 0) throw ImportFailure("bad OFF header");
+  // A vertex takes at least 6 characters ("0 0 0" and a blank): a header that claims more than
+  // the file can hold is not believed (nor allocated for).
+  const long characters = long(text.str().size());
+  if (nv > characters / 6)
+    throw ImportFailure("bad OFF header: " + std::to_string(nv) + " vertices cannot fit in " +
+                        std::to_string(characters) + " characters");
   std::vector<Vec3> v(nv);
   for (Vec3& p : v)
     if (!(text >> p.x >> p.y >> p.z)) throw ImportFailure("OFF file ends before its vertices");

@@ -7,6 +7,7 @@
 #include "engine/geometry/geometry.hpp"
 #include "engine/geometry/grid.hpp"
 #include "engine/geometry/node_support.hpp"
+#include "engine/geometry/size_estimate.hpp"
 
 namespace csgeval::geometry {
 
@@ -59,6 +60,7 @@ PolySet minkowski_3d_node(const parser::Node& node, const Context& ctx) {
   PolySet acc = std::move(kids[0]);
   for (size_t c = 1; c < kids.size(); ++c) {
     const std::vector<std::vector<Vec3>> pieces[2] = {convex_pieces(acc, ctx), convex_pieces(kids[c], ctx)};
+    check_budget(ctx, node.location, "minkowski()", minkowski_size(pieces[0], pieces[1]));
     std::vector<PolySet> parts;
     for (const std::vector<Vec3>& a : pieces[0])
       for (const std::vector<Vec3>& b : pieces[1]) {

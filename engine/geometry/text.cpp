@@ -8,6 +8,7 @@
 
 #include "engine/geometry/arguments.hpp"
 #include "engine/geometry/fragments.hpp"
+#include "engine/geometry/size_estimate.hpp"
 #include "engine/geometry/operations.hpp"
 
 namespace csgeval::geometry {
@@ -71,6 +72,7 @@ Polygon2d evaluate_text(const parser::Node& node, const Context& ctx) {
     throw a.error(std::isfinite(params.size) ? "spacing" : "size",
                   "size and spacing must be finite numbers (OpenSCAD 2021.01 aborts on such a text)");
   detect_properties(params);
+  check_budget(ctx, node.location, describe_resolution(a, {"size"}), text_size(params.text, double(params.segments)));
   const FontMatch font = match_font(params.font);
   if (!font.found) {
     a.warn("text(): no font matches \"" + font.requested + "\" (fontconfig); the text is empty");
