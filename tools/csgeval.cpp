@@ -130,27 +130,9 @@ void write_dependencies(const CommandLine& cl, const csgeval::tools::ModelInput&
   csgeval::tools::write_dependency_file(*cl.deps_file, last == "-" ? "<stdout>" : last, model.dependencies);
 }
 
-int run(const CommandLine& cl, csgeval::Warnings& warnings) {
-  if (cl.help) {
-    print_to_stdout(csgeval::tools::kHelp);
-    return kSuccess;
-  }
-  if (cl.version) {
-    print_to_stdout(std::string(csgeval::version_string()) + "\n");
-    return kSuccess;
-  }
-  if (cl.info) {
-    print_to_stdout(csgeval::tools::build_info());
-    return kSuccess;
-  }
-  const bool makes_any = cl.stats || cl.dump_ast ||
-                         std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return bool(o.format); });
-  if (cl.animate || !makes_any) return csgeval::tools::run_all_with_openscad(cl) == 0 ? kSuccess : kFailure;
-
-  const auto t0 = std::chrono::steady_clock::now();
-  std::optional<tbb::global_control> threads;
-  if (cl.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(cl.threads));
-  csgeval::tools::Progress progress(!cl.quiet);
+// Reads, evaluates and writes the model: the work after the command line.
+int render(const CommandLine& cl, csgeval::Warnings& warnings, csgeval::tools::Progress& progress,
+           std::chrono::steady_clock::time_point t0) {
   csgeval::tools::RunTimes times;
   csgeval::tools::TemporaryFolder scratch;
   progress.phase("reading");
@@ -164,6 +146,7 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
   csgeval::compile::ModelOptions options;
   options.geometry.snap_to_grid = !cl.no_snap;
   options.geometry.strict = cl.strict;  // --hardwarnings stops after evaluation, at a WARNING only
+  options.geometry.max_memory = cl.max_memory;
   // OpenSCAD's range warnings: for a .scad, openscad printed them while converting it.
   options.geometry.range_check = cl.check_parameter_ranges && !input.through_openscad;
   options.on_phase = [&progress](const std::string& what) { progress.phase(what); };
@@ -193,6 +176,37 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
     else print_to_stdout(line);
   }
   return status;
+}
+
+int run(const CommandLine& cl, csgeval::Warnings& warnings) {
+  if (cl.help) {
+    print_to_stdout(csgeval::tools::kHelp);
+    return kSuccess;
+  }
+  if (cl.version) {
+    print_to_stdout(std::string(csgeval::version_string()) + "\n");
+    return kSuccess;
+  }
+  if (cl.info) {
+    print_to_stdout(csgeval::tools::build_info());
+    return kSuccess;
+  }
+  const bool makes_any = cl.stats || cl.dump_ast ||
+                         std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return bool(o.format); });
+  if (cl.animate || !makes_any) return csgeval::tools::run_all_with_openscad(cl) == 0 ? kSuccess : kFailure;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<tbb::global_control> threads;
+  if (cl.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(cl.threads));
+  csgeval::tools::Progress progress(!cl.quiet);
+  try {
+    return render(cl, warnings, progress, t0);
+  } catch (const std::bad_alloc&) {  // the phases that name their node or boolean said so already
+    throw Error(cl.input + ": ran out of memory while " + progress.current() + " (more than the machine has or the " +
+                "process may use)");
+  } catch (const std::length_error&) {  // a std::vector asked for more than it can index
+    throw Error(cl.input + ": ran out of memory while " + progress.current() + " (more than a vector can hold)");
+  }
 }
 
 struct Job {

@@ -38,6 +38,7 @@ constexpr Spec kSpecs[] = {
     {"binary", Kind::kFlag, false},        {"colors", Kind::kFlag, false},
     {"no-snap", Kind::kFlag, false},       {"stats", Kind::kFlag, false},
     {"threads", Kind::kValue, false},      {"dump-ast", Kind::kFlag, false},
+    {"max-memory", Kind::kValue, false},
     {"output", Kind::kValue, false},
 };
 
@@ -99,6 +100,22 @@ int positive_number(const std::string& n, const char* option) {
   return v;
 }
 
+// A size in bytes: a number with an optional binary unit, K, M, G or T (KiB, MB, ... alike).
+double memory_size(const std::string& text, const char* option) {
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  std::string unit(r.ptr, text.data() + text.size());
+  std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return std::toupper(c); });
+  if (unit.ends_with("IB")) unit.resize(unit.size() - 2);
+  else if (unit.size() == 2 && unit.back() == 'B') unit.resize(1);
+  constexpr std::string_view kUnits = "KMGT";
+  const size_t power = unit.empty() ? 0 : unit.size() == 1 ? kUnits.find(unit[0]) + 1 : 0;
+  if (r.ec != std::errc() || !(v > 0) || (!unit.empty() && power == 0) || power > kUnits.size())
+    throw UsageError{std::string(option) + " needs a size such as 8G, 512M or 1.5GiB, not '" + text + "'"};
+  for (size_t p = 0; p < power; ++p) v *= 1024;
+  return v;
+}
+
 // OpenSCAD's flagConvert for --check-parameters and --check-parameter-ranges.
 void check_flag_value(const std::string& name, const std::string& value) {
   if (value != "true" && value != "false")
@@ -127,6 +144,7 @@ void take(CommandLine& cl, const Spec& spec, const std::optional<std::string>& v
   else if (n == "colors") cl.colors = true;
   else if (n == "no-snap") cl.no_snap = true;
   else if (n == "threads") cl.threads = positive_number(v, "--threads");
+  else if (n == "max-memory") cl.max_memory = memory_size(v, "--max-memory");
   else if (n == "openscad") cl.openscad = v;
   else if (n == "o" || n == "output" || n == "s" || n == "x") {
     if (v.empty()) throw UsageError{"empty output file name"};

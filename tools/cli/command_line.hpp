@@ -27,6 +27,7 @@ struct CommandLine {
   bool check_parameter_ranges = false;  // --check-parameter-ranges=true
   bool strict = false;        // OpenSCAD's soft failures (a warning, the node empty) are errors
   int threads = 0;            // 0 = every core
+  double max_memory = 0;      // --max-memory, in bytes; 0 = the machine's memory
   std::string input;          // "-" is stdin
   std::vector<Output> outputs;
   std::optional<std::string> export_format;  // --export-format, as given

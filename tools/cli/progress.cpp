@@ -26,6 +26,11 @@ void Progress::phase(std::string what) {
   phase_ = std::move(what);
 }
 
+std::string Progress::current() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return phase_;
+}
+
 void Progress::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (!wake_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stop_; })) {

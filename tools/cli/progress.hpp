@@ -19,6 +19,7 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
 
   void phase(std::string what);  // thread-safe
+  std::string current();         // the phase last set (thread-safe)
 
  private:
   void loop();
