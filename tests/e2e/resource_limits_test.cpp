@@ -95,6 +95,17 @@ TEST_F(ResourceLimits, HugeMinkowski) {
                  "budget (8 GiB; --max-memory)");
 }
 
+TEST_F(ResourceLimits, HugeHull) {
+  // Each sphere fits (300 fragments x 150 rings: 9x10^4 triangles, 44 MB); the hull of their ten
+  // triangle soups' 2.7x10^6 corners does not.
+  std::string csg = "hull() {\n";
+  for (int k = 0; k < 10; ++k)
+    csg += "\tmultmatrix([[1, 0, 0, " + std::to_string(k) + "], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) sphere($fn = 300);\n";
+  expect_refused(csg + "}\n", "--max-memory 64M",
+                 "csgeval: m.csg:1:1: hull(): would make 2.7x10^6 points (about 0.64 GiB), over the memory budget "
+                 "(0.062 GiB; --max-memory)");
+}
+
 TEST_F(ResourceLimits, HugeBoolean) {
   // Each sphere fits (3.2x10^4 triangles, 16 MB); the arrangement of both does not.
   expect_refused("union() {\n\tsphere($fn = 160);\n\tmultmatrix([[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) sphere($fn = 160);\n}\n", "--max-memory 24M",
