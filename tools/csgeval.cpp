@@ -96,8 +96,9 @@ Written open_outputs(const CommandLine& cl) {
   for (const csgeval::tools::Output& o : cl.outputs) {
     if (!o.format) continue;
     if (w.files.size() == kMaxTemporaries) throw Error("more than 64 outputs");
-    w.files.push_back(std::make_unique<io::OutputFile>(o.file));
-    std::strncpy(g_temporaries[w.files.size() - 1], w.files.back()->temporary().c_str(), 4095);
+    char* slot = g_temporaries[w.files.size()];
+    w.files.push_back(std::make_unique<io::OutputFile>(
+        o.file, [slot](const std::string& name) { std::strncpy(slot, name.c_str(), 4095); }));
   }
   return w;
 }

@@ -1,5 +1,6 @@
 #include "engine/io/output_file.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -24,22 +25,32 @@ Error cannot_write(const std::string& path, const std::string& why) {
 
 }  // namespace
 
-OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+OutputFile::OutputFile(std::string path, const std::function<void(const std::string&)>& before_creating)
+    : path_(std::move(path)) {
   if (path_ == "-") return;
   const fs::path target(path_);
   if (fs::is_directory(target)) throw cannot_write(path_, "it is a directory");
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string name = ".";  // (appended piecewise: GCC 12 warns falsely on "." + string)
-  name.append(target.filename().string()).append(".csgeval-XXXXXX");
-  std::string pattern = (dir / name).string();
-  const int fd = mkstemp(pattern.data());
-  if (fd < 0) throw cannot_write(path_, std::strerror(errno));
-  // mkstemp makes the file private; give it the mode a newly created file would have.
-  const mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-  close(fd);
-  temporary_ = pattern;
+  // A name of this process' own (mkstemp's would be known only once the file exists), created
+  // exclusively; a name left by an earlier process of the same id is passed over.
+  for (unsigned n = 0;; ++n) {
+    std::string name = ".";  // (appended piecewise: GCC 12 warns falsely on "." + string)
+    name.append(target.filename().string()).append(".csgeval-").append(std::to_string(getpid()));
+    name.append("-").append(std::to_string(n));
+    const std::string candidate = (dir / name).string();
+    if (before_creating) before_creating(candidate);
+    const int fd = open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);  // 0666 & ~umask
+    if (fd >= 0) {
+      close(fd);
+      temporary_ = candidate;
+      return;
+    }
+    const int error = errno;
+    if (error != EEXIST || n == 1000) {
+      if (before_creating) before_creating("");
+      throw cannot_write(path_, std::strerror(error));
+    }
+  }
 }
 
 OutputFile::~OutputFile() {

@@ -13,8 +13,10 @@ namespace csgeval::io {
 class OutputFile {
  public:
   // Creates the temporary file at once, so that an unwritable target fails before any work.
-  // Throws csgeval::Error "cannot write 'PATH': reason".
-  explicit OutputFile(std::string path);
+  // Throws csgeval::Error "cannot write 'PATH': reason". `before_creating` gets the temporary's
+  // name before the file exists (a signal handler that unlinks it then never misses a file
+  // that exists: a kill once the file is seen leaves nothing).
+  explicit OutputFile(std::string path, const std::function<void(const std::string&)>& before_creating = {});
   ~OutputFile();  // removes the temporary file unless committed
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;

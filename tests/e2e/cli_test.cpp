@@ -134,10 +134,13 @@ TEST_F(CsgevalCli, UnwritableOutput) {
   expect_failure("m.csg -o no/such/dir/out.stl", "cannot write 'no/such/dir/out.stl'", {"m.csg"});
   fs::create_directory(path("locked"));
   fs::permissions(path("locked"), fs::perms::owner_read | fs::perms::owner_exec);
-  if (geteuid() != 0) {  // root writes anywhere
-    expect_failure("m.csg -o locked/out.stl", "cannot write 'locked/out.stl': Permission denied", {"locked", "m.csg"});
-    EXPECT_TRUE(fs::is_empty(path("locked")));
-  }
+  // Root writes anywhere (CAP_DAC_OVERRIDE): as root (as CI runs), csgeval runs without the
+  // capabilities that pass over permissions, so that the folder's mode decides as for a user.
+  const std::string unprivileged = geteuid() == 0 ? "setpriv --bounding-set -dac_override,-dac_read_search " : "";
+  const Outcome r = run_command(unprivileged + "'" + kCli + "' m.csg -o locked/out.stl", dir_.path());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err, "csgeval: cannot write 'locked/out.stl': Permission denied\n");
+  EXPECT_TRUE(fs::is_empty(path("locked")));
   fs::permissions(path("locked"), fs::perms::owner_all);
   fs::create_directory(path("dir.stl"));
   expect_failure("m.csg -o dir.stl", "cannot write 'dir.stl': it is a directory", {"dir.stl", "locked", "m.csg"});
@@ -192,11 +195,11 @@ TEST_F(CsgevalCli, AKilledRunLeavesNoOutput) {
     execl(kCli.c_str(), kCli.c_str(), "-q", "slow.csg", "-o", "slow.stl", static_cast<char*>(nullptr));
     _exit(98);
   }
-  // Wait until the temporary output file exists (the run has started), then stop it.
-  for (int i = 0; i < 200 && files_in(dir_.path()).size() < 2; ++i)
+  // Wait until the temporary output file exists, then stop the run: csgeval names the file for
+  // its signal handler before it creates it, so the kill can come at once.
+  for (int i = 0; i < 3000 && files_in(dir_.path()).size() < 2; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_EQ(files_in(dir_.path()).size(), 2u);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   kill(pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);
