@@ -26,6 +26,12 @@ Box3 triangle_box(const TriangleMesh& mesh, const Triangle& t) {
   return b;
 }
 
+// Whether two triangles have the same three corners (in any order).
+template <typename Corners>
+bool same_corners(const Corners& a, const Corners& b) {
+  return std::is_permutation(std::begin(a), std::end(a), std::begin(b));
+}
+
 // True when the triangles meet at most in vertices they share (by index) or in an edge they
 // share, decided in a projection: a line through an edge of one has the other's corners on
 // its other side or on it, and those on it are that edge's own ends. The closed projected
@@ -33,6 +39,7 @@ Box3 triangle_box(const TriangleMesh& mesh, const Triangle& t) {
 // one on each non-degenerate projected triangle, so do the triangles. Exact 2D predicates on
 // well-separated points: this settles most pairs of neighbours without a 3D test.
 bool separated_in_projection(const TriangleMesh& mesh, const Triangle& t, const Triangle& u) {
+  if (same_corners(t, u)) return false;  // one on the other: not separated by any edge
   Vec3 tp[3] = {mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]};
   Vec3 up[3] = {mesh.vertices[u[0]], mesh.vertices[u[1]], mesh.vertices[u[2]]};
   // Any projection in which both triangles are non-degenerate will do: roughly t's dominant.
@@ -134,6 +141,12 @@ std::vector<std::pair<uint32_t, uint32_t>> find_self_intersections(const Triangl
   tbb::parallel_for(size_t(0), pairs.size(), [&](size_t i) {
     uint32_t t = soup_of[sub_of[pairs[i].first]], u = soup_of[sub_of[pairs[i].second]];
     if (t == ~0u || u == ~0u) return;
+    // The same three corners (either orientation): they meet in all of their area, more than a
+    // shared edge, though every point the triangle test reports is a shared corner.
+    if (same_corners(soup.triangles[t].v, soup.triangles[u].v)) {
+      bad[i] = 1;
+      return;
+    }
     TriangleIntersection r = intersect_triangles(soup, t, u);
     for (const IntersectionPoint& p : r.points) {
       bool shared = is_vertex(p.in_first) && is_vertex(p.in_second) &&

@@ -3,10 +3,14 @@ target_link_libraries(csgeval_test_arrangement PUBLIC csgeval_engine csgeval_opt
 
 csgeval_add_gtest(arrangement_tests
   SOURCES named_cases_test.cpp cdt_test.cpp determinism_test.cpp recipe_collinear_test.cpp
-    box_intersection_test.cpp self_intersections_test.cpp winding_vector_test.cpp coplanar_merge_test.cpp
-  LIBS csgeval_test_arrangement)
-
-# The CGAL Nef oracle: heavy headers, one translation unit.
-csgeval_add_gtest(oracle_tests
-  SOURCES oracle_test.cpp nef_oracle.cpp
+    box_intersection_test.cpp self_intersections_test.cpp rational_self_intersections.cpp winding_vector_test.cpp
+    coplanar_merge_test.cpp
   LIBS csgeval_test_arrangement CGAL::CGAL)
+
+# CGAL Nef over Gmpq (one heavy translation unit), for the oracle tests and the geometry fuzzer.
+add_library(csgeval_test_nef STATIC nef_oracle.cpp)
+target_link_libraries(csgeval_test_nef PUBLIC csgeval_engine csgeval_options CGAL::CGAL)
+
+csgeval_add_gtest(oracle_tests
+  SOURCES oracle_test.cpp
+  LIBS csgeval_test_nef csgeval_test_arrangement)

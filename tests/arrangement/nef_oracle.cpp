@@ -5,6 +5,7 @@
 #include <CGAL/Nef_polyhedron_3.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_incremental_builder_3.h>
+#include <CGAL/convex_hull_3.h>
 
 #include <stdexcept>
 
@@ -93,5 +94,68 @@ mpq_class nef_volume(const std::vector<TriangleMesh>& solids, NefOperation op) {
   mpq_class v = volume_of(result);
   return v < 0 ? mpq_class(-v) : v;  // the facet-cycle orientation convention does not matter
 }
+
+struct ExactSolid::Nef {
+  testing::Nef nef;
+};
+
+namespace {
+std::shared_ptr<const ExactSolid::Nef> regularized(Nef n) {
+  return std::make_shared<const ExactSolid::Nef>(ExactSolid::Nef{n.regularization()});
+}
+}  // namespace
+
+ExactSolid::ExactSolid() : nef_(std::make_shared<const Nef>()) {}
+ExactSolid::ExactSolid(const TriangleMesh& closed_mesh) : nef_(regularized(nef_of(closed_mesh))) {}
+
+ExactSolid ExactSolid::hull(const std::vector<ExactSolid>& solids) {
+  std::vector<Kernel::Point_3> points;
+  for (const ExactSolid& s : solids)
+    for (auto v = s.nef_->nef.vertices_begin(); v != s.nef_->nef.vertices_end(); ++v) points.push_back(v->point());
+  ExactSolid out;
+  if (points.size() < 4) return out;
+  Polyhedron p;
+  CGAL::convex_hull_3(points.begin(), points.end(), p);
+  if (!p.is_closed() || p.size_of_vertices() < 4) return out;  // coplanar points: no volume
+  out.nef_ = regularized(testing::Nef(p));
+  return out;
+}
+
+ExactSolid ExactSolid::joined(const ExactSolid& other) const {
+  ExactSolid out;
+  out.nef_ = regularized(nef_->nef + other.nef_->nef);
+  return out;
+}
+ExactSolid ExactSolid::intersected(const ExactSolid& other) const {
+  ExactSolid out;
+  out.nef_ = regularized(nef_->nef * other.nef_->nef);
+  return out;
+}
+ExactSolid ExactSolid::subtracted(const ExactSolid& other) const {
+  ExactSolid out;
+  out.nef_ = regularized(nef_->nef - other.nef_->nef);
+  return out;
+}
+
+mpq_class ExactSolid::volume() const {
+  const mpq_class v = volume_of(nef_->nef);
+  return v < 0 ? mpq_class(-v) : v;
+}
+
+bool ExactSolid::empty() const { return nef_->nef.is_empty(); }
+
+bool ExactSolid::vertices_on_grid(int bits) const {
+  mpq_class scale = 1;
+  mpq_mul_2exp(scale.get_mpq_t(), scale.get_mpq_t(), mp_bitcnt_t(bits));
+  const auto on_grid = [&](const CGAL::Gmpq& q) {
+    const mpq_class scaled = to_mpq(q) * scale;
+    return scaled.get_den() == 1;
+  };
+  for (auto v = nef_->nef.vertices_begin(); v != nef_->nef.vertices_end(); ++v)
+    if (!on_grid(v->point().x()) || !on_grid(v->point().y()) || !on_grid(v->point().z())) return false;
+  return true;
+}
+
+size_t ExactSolid::vertex_count() const { return nef_->nef.number_of_vertices(); }
 
 }  // namespace csgeval::testing

@@ -1,7 +1,7 @@
-// The rounding's exact self-intersection test against a brute force that runs the full
-// triangle-triangle test on every pair: named neighbour configurations (the projection
-// shortcut decides those), and random meshes on a coarse grid, where shared edges, folds,
-// coplanar neighbours and vertices on faces are common.
+// The rounding's exact self-intersection test against a brute force that intersects every pair
+// in exact rational arithmetic (CGAL's, not the engine's triangle test): named neighbour
+// configurations (the projection shortcut decides those), and random meshes on a coarse grid,
+// where shared edges, folds, coplanar neighbours and vertices on faces are common.
 #include "engine/round/self_intersections.hpp"
 
 #include <gtest/gtest.h>
@@ -10,34 +10,15 @@
 #include <map>
 #include <random>
 
-#include "engine/arrangement/soup.hpp"
-#include "engine/arrangement/triangle_intersection.hpp"
+#include "tests/arrangement/rational_self_intersections.hpp"
 
 namespace csgeval::round {
 namespace {
 
 using Pairs = std::vector<std::pair<uint32_t, uint32_t>>;
 
-// Every pair of non-degenerate triangles that meets other than in shared corners.
-Pairs brute_force(const TriangleMesh& mesh) {
-  arrangement::Soup soup = arrangement::make_soup(std::span<const TriangleMesh>(&mesh, 1));
-  Pairs out;
-  for (uint32_t s = 0; s < soup.triangles.size(); ++s)
-    for (uint32_t r = s + 1; r < soup.triangles.size(); ++r) {
-      arrangement::TriangleIntersection x = arrangement::intersect_triangles(soup, s, r);
-      for (const arrangement::IntersectionPoint& p : x.points) {
-        bool shared = arrangement::is_vertex(p.in_first) && arrangement::is_vertex(p.in_second) &&
-                      soup.triangles[s].v[p.in_first] == soup.triangles[r].v[p.in_second];
-        if (!shared) {
-          uint32_t a = soup.triangles[s].source, b = soup.triangles[r].source;
-          out.push_back({std::min(a, b), std::max(a, b)});
-          break;
-        }
-      }
-    }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+// The oracle: CGAL's exact rational intersection of every pair (rational_self_intersections.hpp).
+Pairs brute_force(const TriangleMesh& mesh) { return test::rational_self_intersections(mesh); }
 
 Pairs found(const TriangleMesh& mesh) {
   Pairs p = find_self_intersections(mesh);
@@ -76,6 +57,13 @@ TEST(SelfIntersections, NeighbourConfigurations) {
   TriangleMesh duplicate_corner = two_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}}, {0, 1, 2},
                                                 {3, 4, 2});
   EXPECT_EQ(found(duplicate_corner), brute_force(duplicate_corner));
+  // The same triangle twice, either way round: they meet in all their area (the rational oracle
+  // found the engine's test missing this: every point it reported was a shared corner).
+  TriangleMesh back_to_back = two_triangles({{0, 2, 1}, {0, 0, 1}, {3, 3, 1}}, {0, 1, 2}, {1, 0, 2});
+  EXPECT_EQ(found(back_to_back), (Pairs{{0, 1}}));
+  TriangleMesh twice = two_triangles({{0, 2, 1}, {0, 0, 1}, {3, 3, 1}}, {0, 1, 2}, {1, 2, 0});
+  EXPECT_EQ(found(twice), (Pairs{{0, 1}}));
+  EXPECT_EQ(brute_force(twice), (Pairs{{0, 1}}));
 }
 
 // Random triangles over few grid points, in a plane now and then: every kind of contact.
@@ -98,7 +86,7 @@ TriangleMesh random_mesh(std::mt19937& rng, bool planar) {
   return m;
 }
 
-TEST(SelfIntersections, MatchesTheFullTestOnEveryPair) {
+TEST(SelfIntersections, MatchesRationalIntersectionsOnEveryPair) {
   std::mt19937 rng(11);
   size_t with_intersections = 0;
   for (int i = 0; i < 3000; ++i) {
