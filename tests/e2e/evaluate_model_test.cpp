@@ -49,7 +49,7 @@ TEST(EvaluateModel, KeepsAClosedOperandThatOpenSCADDrops) {
   EXPECT_NEAR(signed_volume(e.model.mesh), 1 + 2.0 / 6, 1e-15);
   expect_valid(e.model.mesh);
   // The evidence that OpenSCAD's result misses it: only the cube is left there.
-  if (!have_openscad()) return;
+  if (!have_openscad()) GTEST_SKIP() << "openscad is not on PATH: OpenSCAD's side not checked";
   TempDir dir;
   std::string log;
   const TriangleMesh ref = openscad_result(

@@ -2,6 +2,7 @@
 csgeval_add_gtest(geometry_tests
   SOURCES
     reference.cpp
+    nef_faces.cpp
     primitives_vs_openscad_test.cpp
     extrusions_2d_vs_openscad_test.cpp
     imports_vs_openscad_test.cpp
@@ -21,6 +22,7 @@ target_compile_definitions(bench_meshing PRIVATE
 csgeval_add_gtest(text_tests
   SOURCES
     reference.cpp
+    nef_faces.cpp
     text_vs_openscad_test.cpp
     text_corpus_test.cpp
     text_test.cpp

@@ -13,6 +13,7 @@ namespace {
 void expect_both_empty(Harness& h, const Node& node) {
   std::string log;
   EXPECT_TRUE(h.reference(node, &log).empty()) << to_csg(node) << log;
+  if (::testing::Test::IsSkipped()) return;
   EXPECT_TRUE(evaluate_polyset(node, h.ctx).empty()) << to_csg(node);
 }
 
@@ -124,6 +125,7 @@ TEST(BadInput, MissingImportFileNamesTheFileAndTheLine) {
   }
   std::string log;
   EXPECT_TRUE(h.reference(call("import", {arg("file", str((h.folder / "no_such_file.stl").string()))}), &log).empty());
+  if (::testing::Test::IsSkipped()) return;
   EXPECT_NE(log.find("Can't open import file"), std::string::npos) << log;
 }
 
@@ -144,7 +146,8 @@ TEST(BadInput, CorruptStlIsASoftFailure) {
   }
   std::string log;
   EXPECT_TRUE(h.reference(n, &log).empty());
-  EXPECT_NE(log.find("STL line 4, can't parse vertex line 'vertex 0 0 zero'"), std::string::npos) << log;
+  if (!::testing::Test::IsSkipped())
+    EXPECT_NE(log.find("STL line 4, can't parse vertex line 'vertex 0 0 zero'"), std::string::npos) << log;
   // Garbage that is neither binary nor ASCII STL.
   std::ofstream(h.folder / "garbage.stl") << "this is not an stl file at all";
   EXPECT_THROW(evaluate_polyset(call("import", {arg("file", str((h.folder / "garbage.stl").string()))}), h.ctx), Error);
@@ -169,6 +172,7 @@ TEST(BadInput, RotateExtrudeProfileCrossingTheAxis) {
   EXPECT_NE(message.find(expected), std::string::npos) << message;
   std::string log;
   EXPECT_TRUE(h.reference(n, &log).empty());
+  if (::testing::Test::IsSkipped()) return;
   EXPECT_NE(log.find(expected), std::string::npos) << log;
 }
 

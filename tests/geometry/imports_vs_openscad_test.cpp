@@ -197,6 +197,7 @@ TEST(MeshFilesVsOpenscad, AmfAnd3mf) {
   for (const char* ext : {"amf", "3mf"}) {
     SCOPED_TRACE(ext);
     const OpenscadRun r = run_openscad(scad, ext, h.folder.string());
+    if (::testing::Test::IsSkipped()) return;
     ASSERT_FALSE(r.file.empty()) << r.output;
     const auto file = h.folder / (std::string("solid.") + ext);
     std::ofstream(file, std::ios::binary) << r.file;

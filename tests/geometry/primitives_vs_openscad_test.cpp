@@ -49,6 +49,7 @@ TEST(SphereVsOpenscad, RadiusBelowTheGridGivesThreeFragments) {
   // 3 fragments, 2 rings: the snapped points are few and may collapse; both sides agree.
   const Node s = sphere(0.9e-6, 0);
   const auto ref = h.reference(s);
+  if (::testing::Test::IsSkipped()) return;
   EXPECT_EQ(h.ours(s), ref) << describe(h.ours(s), ref);
 }
 

@@ -21,7 +21,8 @@ struct OpenscadRun {
 };
 
 // Runs `openscad -o <tmp>.<ext> <tmp>.csg` on `csg` text written to `folder` (default: a fresh
-// temporary folder). Fails the test (ADD_FAILURE) when openscad is not on PATH.
+// temporary folder). Skips the test (GTEST_SKIP, with the reason) when openscad is not on PATH:
+// the caller then checks nothing against the empty result (::testing::Test::IsSkipped()).
 OpenscadRun run_openscad(const std::string& csg, const std::string& ext, const std::string& folder = "");
 
 // A scratch folder of this process (ctest runs tests in parallel processes: fixed file names
