@@ -2,6 +2,7 @@
 
 #include <CGAL/Cartesian.h>
 #include <CGAL/Gmpq.h>
+#include <CGAL/IO/Nef_polyhedron_iostream_3.h>
 #include <CGAL/Nef_polyhedron_3.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
