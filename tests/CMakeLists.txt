@@ -14,8 +14,13 @@ function(csgeval_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
-foreach(part parser kernel arrangement geometry e2e thingicsg bench)
+foreach(part parser kernel arrangement geometry geometry_fuzz e2e thingicsg bench)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# The ASan+UBSan build (build-asan/) and the suite run on it (tools/sanitize.sh; about an hour
+# on 2 cores, see README.md): only with `ctest -C sanitize -L sanitize`.
+add_test(NAME sanitize CONFIGURATIONS sanitize COMMAND "${PROJECT_SOURCE_DIR}/tools/sanitize.sh")
+set_tests_properties(sanitize PROPERTIES TIMEOUT 14400 LABELS sanitize)
