@@ -172,13 +172,7 @@ Polygon2d polygon_of(const Node& node, const Context& ctx) {
 }  // namespace
 
 Polygon2d evaluate_2d(const Node& node, const Context& ctx) {
-  try {
-    return polygon_of(node, ctx);
-  } catch (const std::bad_alloc&) {  // the innermost node that ran out says so; outer ones pass it on
-    throw out_of_memory(node, ctx);
-  } catch (const std::length_error&) {  // a std::vector asked for more than it can index
-    throw out_of_memory(node, ctx);
-  }
+  return naming_out_of_memory(node, ctx, [&] { return polygon_of(node, ctx); });
 }
 
 }  // namespace csgeval::geometry

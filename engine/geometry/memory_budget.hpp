@@ -4,6 +4,8 @@
 // out of memory (a bare std::bad_alloc, or worse, the other processes' memory).
 #pragma once
 
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include "engine/geometry/context.hpp"
@@ -56,5 +58,18 @@ void check_boolean_budget(const Context& ctx, size_t operands, size_t triangles)
 // The Error for a std::bad_alloc while `node` was being meshed: "file:line:col: node(): ran out
 // of memory while meshing it ...".
 Error out_of_memory(const parser::Node& node, const Context& ctx);
+
+// `mesh()`, with a std::bad_alloc (or a std::vector asked for more than it can index) in it
+// thrown as out_of_memory(node): the innermost node that ran out says so, outer ones pass it on.
+template <typename Mesh>
+auto naming_out_of_memory(const parser::Node& node, const Context& ctx, Mesh&& mesh) {
+  try {
+    return mesh();
+  } catch (const std::bad_alloc&) {
+    throw out_of_memory(node, ctx);
+  } catch (const std::length_error&) {
+    throw out_of_memory(node, ctx);
+  }
+}
 
 }  // namespace csgeval::geometry
