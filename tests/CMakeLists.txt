@@ -20,7 +20,7 @@ foreach(part parser kernel arrangement geometry geometry_fuzz e2e thingicsg benc
   endif()
 endforeach()
 
-# The ASan+UBSan build (build-asan/) and the suite run on it (tools/sanitize.sh; about an hour
-# on 2 cores, see README.md): only with `ctest -C sanitize -L sanitize`.
+# The ASan+UBSan build (build-asan/) and the suite run on it (tools/sanitize.sh: a fresh build and
+# a slow suite, see README.md): only with `ctest -C sanitize -L sanitize`.
 add_test(NAME sanitize CONFIGURATIONS sanitize COMMAND "${PROJECT_SOURCE_DIR}/tools/sanitize.sh")
 set_tests_properties(sanitize PROPERTIES TIMEOUT 14400 LABELS sanitize)
