@@ -17,7 +17,10 @@ TriangleMesh evaluate_boolean(std::span<const TriangleMesh> operands, const extr
   EvaluateStats local;
   EvaluateStats& stats = stats_out ? *stats_out : local;
   auto t0 = std::chrono::steady_clock::now();
-  arrangement::Arrangement arr = arrangement::build_arrangement(operands, {options.clean_operands});
+  arrangement::ArrangementOptions arrangement_options;
+  arrangement_options.clean_operands = options.clean_operands;
+  if (options.formula) arrangement_options.formula = &*options.formula;
+  arrangement::Arrangement arr = arrangement::build_arrangement(operands, arrangement_options);
   stats.arrangement = arr.stats;
   stats.seconds_arrangement = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();

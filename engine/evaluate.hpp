@@ -2,6 +2,7 @@
 // their winding numbers, in one arrangement, one extraction, one rounding.
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include "engine/arrangement/arrangement.hpp"
@@ -15,6 +16,8 @@ struct EvaluateOptions {
   bool merge_coplanar = true;  // Lévy 2.2.4
   // Operands known free of self-intersections and T-junctions (see ArrangementOptions).
   std::vector<bool> clean_operands;
+  // `inside` as a formula (the compiled Program's): enables culling.
+  std::optional<arrangement::BooleanFormula> formula;
 };
 
 struct EvaluateStats {

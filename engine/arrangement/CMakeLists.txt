@@ -1,5 +1,9 @@
 target_sources(csgeval_engine PRIVATE
   soup.cpp
+  segment_trace.cpp
+  operand_checks.cpp
+  boolean_formula.cpp
+  cull_tree.cpp
   point_key.cpp
   lazy_point.cpp
   recipe_collinear.cpp
@@ -7,6 +11,7 @@ target_sources(csgeval_engine PRIVATE
   triangle_intersection.cpp
   planar_oracle.cpp
   triangle_remesh.cpp
+  corefine_parts.cpp
   corefine.cpp
   face_merge.cpp
   edge_fans.cpp

@@ -6,6 +6,7 @@
 #include "engine/arrangement/corefine.hpp"
 #include "engine/arrangement/edge_fans.hpp"
 #include "engine/arrangement/face_merge.hpp"
+#include "engine/arrangement/operand_checks.hpp"
 #include "engine/arrangement/patches.hpp"
 
 namespace csgeval::arrangement {
@@ -20,14 +21,21 @@ double lap(std::chrono::steady_clock::time_point& t) {
   return s;
 }
 
-Arrangement build(std::span<const TriangleMesh> operands, const std::vector<bool>& clean_operands) {
+// `claimed`: operands the caller says are clean; the others are clean when proven so.
+Arrangement build(std::span<const TriangleMesh> operands, const std::vector<bool>& claimed) {
   Arrangement arr;
   auto t = std::chrono::steady_clock::now();
   arr.soup = std::make_unique<Soup>(make_soup(operands));
   arr.stats.input_triangles = arr.soup->triangles.size();
+  const std::vector<OperandFacts> facts = check_operands(*arr.soup);
+  std::vector<bool> clean(facts.size());
+  for (size_t i = 0; i < facts.size(); ++i) {
+    clean[i] = facts[i].clean || (i < claimed.size() && claimed[i]);
+    arr.stats.clean_operands += clean[i];
+  }
   arr.stats.seconds_soup = lap(t);
   {
-    Corefinement co = corefine(*arr.soup, clean_operands);
+    Corefinement co = corefine(*arr.soup, clean);
     arr.stats.seconds_corefine = lap(t);
     arr.stats.candidate_pairs = co.stats.candidate_pairs;
     arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
@@ -52,13 +60,13 @@ Arrangement build(std::span<const TriangleMesh> operands, const std::vector<bool
 Arrangement build_arrangement(std::span<const TriangleMesh> operands, const ArrangementOptions& options) {
   bool trusting = false;
   for (bool c : options.clean_operands) trusting |= c;
-  if (!trusting) return build(operands, {});
+  if (!trusting) return build(operands, {});  // only what is proven
   try {
     return build(operands, options.clean_operands);
   } catch (const NotClosedError&) {
   } catch (const ArrangementError&) {
   }
-  // An operand flagged clean was not (it had self-intersections or T-junctions).
+  // An operand claimed clean was not (it had self-intersections or T-junctions).
   return build(operands, {});
 }
 

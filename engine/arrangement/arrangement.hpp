@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/arrangement/boolean_formula.hpp"
 #include "engine/arrangement/lazy_point.hpp"
 #include "engine/arrangement/soup.hpp"
 #include "engine/arrangement/winding_vector.hpp"
@@ -59,6 +60,7 @@ struct Cell {
 
 struct ArrangementStats {
   size_t input_triangles = 0;
+  size_t clean_operands = 0;  // proven (or claimed) free of self-intersections: own pairs not tested
   size_t candidate_pairs = 0;
   size_t intersecting_pairs = 0;
   size_t remeshed_triangles = 0;
@@ -84,10 +86,14 @@ struct Arrangement {
 };
 
 struct ArrangementOptions {
-  // Operands known to be free of self-intersections and T-junctions (OpenSCAD's primitives
-  // are): pairs of their own triangles are not tested, which is most of the work. When the
-  // result shows the claim was wrong, the arrangement is built again testing every pair.
+  // Operands known to be free of self-intersections and T-junctions: pairs of their own
+  // triangles are not tested, which is most of the work. (Operands proven clean, see
+  // operand_checks.hpp, need no claim.) When the result shows a claim was wrong, the
+  // arrangement is built again without the claims.
   std::vector<bool> clean_operands;
+  // The boolean function to be extracted, when known as a formula: geometry that cannot be on
+  // its result's boundary is culled before co-refinement (cull_tree.hpp).
+  const BooleanFormula* formula = nullptr;
 };
 
 // Builds the arrangement of the operands (each a PWN triangle mesh). Throws NotClosedError.

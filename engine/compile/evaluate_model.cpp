@@ -67,8 +67,10 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
       options.on_phase(std::string(top_level ? "boolean" : "nested boolean") + " of " + std::to_string(operands.size()) +
                        " operands (" + std::to_string(triangles) + " triangles)");
     EvaluateStats es;
+    EvaluateOptions engine = options.engine;
+    engine.formula = program.formula();
     try {
-      TriangleMesh mesh = evaluate_boolean(operands, program.inside_function(), options.engine, &es);
+      TriangleMesh mesh = evaluate_boolean(operands, program.inside_function(), engine, &es);
       add(stats, es);
       if (top_level) stats.top = es;
       return mesh;

@@ -126,4 +126,20 @@ extract::InsideFunction Program::inside_function() const {
   return [this](const arrangement::WindingVector& w) { return evaluate(w); };
 }
 
+arrangement::BooleanFormula Program::formula() const {
+  using F = arrangement::BooleanFormula;
+  if (nodes_.empty()) return F::constant(false);
+  std::vector<F::Node> out;
+  out.reserve(nodes_.size());
+  for (const Node& n : nodes_) {
+    switch (n.op) {
+      case Op::kLeaf: out.push_back({F::Op::kLeaf, 0, n.operand}); break;
+      case Op::kUnion: out.push_back({F::Op::kUnion, n.arity, 0}); break;
+      case Op::kIntersection: out.push_back({F::Op::kIntersection, n.arity, 0}); break;
+      case Op::kDifference: out.push_back({F::Op::kDifference, n.arity, 0}); break;
+    }
+  }
+  return F(std::move(out));
+}
+
 }  // namespace csgeval::compile

@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "engine/arrangement/boolean_formula.hpp"
 #include "engine/arrangement/winding_vector.hpp"
 #include "engine/extract/extract.hpp"
 
@@ -62,6 +63,8 @@ class Program {
 
   // Binds evaluate() (the Program must outlive the function).
   extract::InsideFunction inside_function() const;
+  // The same function as a formula the arrangement can fold (culling).
+  arrangement::BooleanFormula formula() const;
 
  private:
   std::vector<Node> nodes_;

@@ -1,0 +1,66 @@
+// The steps of co-refinement that the full and the culled co-refinement share (Lévy 2.1):
+// the exact intersections of candidate pairs, the plan of re-triangulations (coplanar
+// overlapping triangles grouped, each intersection's points and segments added to the
+// triangles it cuts), and the assembly of their results over one table of distinct vertices.
+#pragma once
+
+#include <functional>
+#include <set>
+#include <vector>
+
+#include "engine/arrangement/box_intersection.hpp"
+#include "engine/arrangement/corefine.hpp"
+#include "engine/arrangement/triangle_intersection.hpp"
+#include "engine/arrangement/triangle_remesh.hpp"
+#include "engine/arrangement/union_find.hpp"
+
+namespace csgeval::arrangement::detail {
+
+// The exact intersection of every pair, in parallel.
+std::vector<TriangleIntersection> intersect_pairs(const Soup& soup, const PairList& pairs);
+
+// The construction of an intersection point of triangles t and u.
+PointKey key_of(const Soup& soup, uint32_t t, uint32_t u, const IntersectionPoint& ip, bool coplanar);
+
+// The vertices of edge simplex e of t.
+std::array<uint32_t, 2> edge_vertices(const SoupTriangle& t, uint8_t e);
+
+// Which triangles are re-triangulated, and with what.
+class RemeshPlan {
+ public:
+  // Groups the triangles of the coplanar pairs that overlap (more than in shared corners).
+  RemeshPlan(const Soup& soup, uint32_t triangle_count, const PairList& pairs,
+             const std::vector<TriangleIntersection>& hits);
+
+  int slot(uint32_t t) const { return slot_[t]; }
+  const std::vector<int>& slots() const { return slot_; }
+  bool same_group(uint32_t t, uint32_t u) const { return slot_[t] >= 0 && slot_[t] == slot_[u]; }
+  // The input re-triangulating t (its group's, created on first use).
+  RemeshInput& input_for(uint32_t t);
+  // A non-coplanar partner meets group member `self` along one of its own edges that lies in
+  // the group's plane and is an edge of the group: the group's triangulation has that whole
+  // edge as a constraint already, with every crossing on it.
+  bool along_group_edge(uint32_t self, uint32_t other, const TriangleIntersection& r) const;
+  // Adds what the intersection `r` of (t, u), with point keys `keys`, puts into each of t and
+  // u (unless along a group edge); false when it adds nothing.
+  bool add_pair(uint32_t t, uint32_t u, const TriangleIntersection& r, const std::vector<PointKey>& keys);
+  std::vector<RemeshInput>& inputs() { return inputs_; }
+  const std::vector<RemeshInput>& inputs() const { return inputs_; }
+
+ private:
+  const Soup& soup_;
+  UnionFind groups_;
+  std::vector<int> slot_, group_slot_;
+  std::vector<RemeshInput> inputs_;
+  size_t group_count_ = 0;                                   // the first inputs are the groups'
+  std::vector<std::set<std::pair<uint32_t, uint32_t>>> group_edges_;  // by slot, for groups
+  RemeshInput scratch_t_, scratch_u_;
+};
+
+// The corefinement from re-triangulated inputs: one global table of distinct points in
+// lexicographic order, and the faces. Triangles without an input (slot < 0) among the first
+// `triangle_count` are kept whole when `whole(t)`.
+Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPlan& plan,
+                      const std::vector<RemeshOutput>& outputs, const std::function<bool(uint32_t)>& whole);
+
+}  // namespace csgeval::arrangement::detail

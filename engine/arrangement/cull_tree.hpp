@@ -1,0 +1,97 @@
+// Output-sensitive culling before co-refinement (after Trettner et al., EMBER, 4.1-4.5): an
+// adaptive kd-tree of closed boxes over the soup. In a box, an operand whose triangles do not
+// enter it has a constant winding number there; substituting the constant inside flags into
+// the boolean formula and folding leaves the operands the function depends on in the box. A box
+// where the formula becomes constant holds nothing of the result; elsewhere only the triangles
+// of the operands it still depends on are kept (the others cannot be on the result's boundary
+// there). Every box carries a reference point with the exact winding numbers of those operands,
+// traced from its parent's reference point through the triangles of the parent (which hold every
+// triangle the segment can meet), so no classification depends on geometry that was dropped.
+//
+// Split planes lie at coordinates no soup vertex has: no triangle lies in a box's face, and no
+// vertex on one.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/arrangement/boolean_formula.hpp"
+#include "engine/arrangement/box_intersection.hpp"
+#include "engine/arrangement/soup.hpp"
+#include "engine/arrangement/winding_vector.hpp"
+#include "kernel/exact_point.hpp"
+
+namespace csgeval::arrangement {
+
+struct CullOptions {
+  uint32_t leaf_triangles = 24;  // a box with at most this many kept triangles is not split
+  uint32_t max_depth = 48;
+  uint32_t nodes_per_triangle = 512;  // the tree's size limit
+};
+
+// Thrown when no reference point can be found for a box (the caller builds the arrangement
+// without culling).
+class CullingFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CullStats {
+  size_t nodes = 0, leaves = 0, dead_leaves = 0;  // dead: the function is constant there
+  size_t kept_incidences = 0;                      // (leaf, kept triangle) pairs
+  size_t dropped_triangles = 0;                    // kept in no leaf at all
+};
+
+class CullTree {
+ public:
+  static constexpr uint32_t kNone = UINT32_MAX;
+  struct Node {
+    Box3 box;
+    int axis = -1;  // -1: a leaf
+    double split = 0;
+    uint32_t child[2] = {kNone, kNone};
+    uint32_t leaf = kNone;
+  };
+  struct Leaf {
+    Box3 box;
+    std::vector<uint32_t> triangles;  // kept here, ascending
+    BooleanFormula formula;           // the function restricted to the box
+    Vec3 reference{};                 // inside the box, on none of its kept triangles
+    WindingVector winding;            // there, for the formula's operands
+  };
+
+  std::vector<Node> nodes;  // nodes[0] is the root
+  std::vector<Leaf> leaves;
+  CullStats stats;
+
+  // The leaves that keep soup triangle t (ascending) and the boxes where it was dropped.
+  std::span<const uint32_t> kept_leaves(uint32_t t) const {
+    return {kept_.data() + kept_start_[t], kept_start_[t + 1] - kept_start_[t]};
+  }
+  std::span<const Box3> dropped_boxes(uint32_t t) const {
+    return {dropped_.data() + dropped_start_[t], dropped_start_[t + 1] - dropped_start_[t]};
+  }
+  bool keeps(uint32_t leaf, uint32_t t) const;
+  // The leaf holding a point (on a split plane: the lower side), given its box and, for when
+  // the box cannot decide, its exact coordinates.
+  uint32_t locate(const kernel::IntervalPoint3& box, const kernel::ExactPoint3* exact) const;
+  // The same, computing the exact coordinates only when the box cannot decide.
+  uint32_t locate(const kernel::IntervalPoint3& box, const std::function<const kernel::ExactPoint3&()>& exact) const;
+  // Every leaf whose closed box contains the point.
+  void leaves_containing(const kernel::IntervalPoint3& box, const kernel::ExactPoint3& exact,
+                         std::vector<uint32_t>& out) const;
+
+ private:
+  friend CullTree build_cull_tree(const Soup&, const BooleanFormula&, const CullOptions&);
+  std::vector<uint32_t> kept_start_, kept_;
+  std::vector<uint32_t> dropped_start_;
+  std::vector<Box3> dropped_;
+};
+
+// Precondition: every operand of the soup is closed (operand_checks.hpp).
+CullTree build_cull_tree(const Soup& soup, const BooleanFormula& formula, const CullOptions& options = {});
+
+}  // namespace csgeval::arrangement
