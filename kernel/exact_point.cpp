@@ -66,6 +66,15 @@ ExactPoint3 centroid(const ExactPoint3& a, const ExactPoint3& b, const ExactPoin
   return m;
 }
 
+ExactPoint3 weighted_point(const ExactPoint3& a, const ExactPoint3& b, const ExactPoint3& c, unsigned ka, unsigned kb,
+                           unsigned kc) {
+  ExactPoint3 m;
+  const mpz_class bc = b.w * c.w, ac = a.w * c.w, ab = a.w * b.w;
+  for (int k = 0; k < 3; ++k) m.x[k] = ka * (a.x[k] * bc) + kb * (b.x[k] * ac) + kc * (c.x[k] * ab);
+  m.w = (ka + kb + kc) * (a.w * bc);
+  return m;
+}
+
 mpq_class coordinate(const ExactPoint3& p, int k) {
   mpq_class q(p.x[k], p.w);
   q.canonicalize();

@@ -39,6 +39,9 @@ std::array<mpz_class, 3> integer_vector(const std::array<BigFloat, 3>& v);
 ExactPoint3 translated(const ExactPoint3& p, Vec3 d);
 // (a + b + c) / 3, exactly.
 ExactPoint3 centroid(const ExactPoint3& a, const ExactPoint3& b, const ExactPoint3& c);
+// (ka a + kb b + kc c) / (ka + kb + kc) for positive integer weights, exactly.
+ExactPoint3 weighted_point(const ExactPoint3& a, const ExactPoint3& b, const ExactPoint3& c, unsigned ka, unsigned kb,
+                           unsigned kc);
 // Cartesian coordinate k as a rational.
 mpq_class coordinate(const ExactPoint3& p, int k);
 // The tightest enclosure of an exact point.

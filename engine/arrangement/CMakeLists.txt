@@ -4,6 +4,9 @@ target_sources(csgeval_engine PRIVATE
   operand_checks.cpp
   boolean_formula.cpp
   cull_tree.cpp
+  cull_clip.cpp
+  culled_corefine.cpp
+  patch_classification.cpp
   point_key.cpp
   lazy_point.cpp
   recipe_collinear.cpp

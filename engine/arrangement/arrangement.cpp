@@ -1,17 +1,26 @@
 #include "engine/arrangement/arrangement.hpp"
 
 #include <chrono>
+#include <cstdlib>
+#include <optional>
 
 #include "engine/arrangement/cells.hpp"
 #include "engine/arrangement/corefine.hpp"
+#include "engine/arrangement/cull_tree.hpp"
+#include "engine/arrangement/culled_corefine.hpp"
 #include "engine/arrangement/edge_fans.hpp"
 #include "engine/arrangement/face_merge.hpp"
 #include "engine/arrangement/operand_checks.hpp"
+#include "engine/arrangement/patch_classification.hpp"
 #include "engine/arrangement/patches.hpp"
 
 namespace csgeval::arrangement {
 
 namespace {
+
+// Culling pays when it leaves fewer candidate pairs than this share of the full arrangement's
+// (its boxes, cuts and classification cost more per pair).
+constexpr double kCullingGain = 0.6;
 
 // Seconds since `t`, which is then reset to now.
 double lap(std::chrono::steady_clock::time_point& t) {
@@ -21,30 +30,49 @@ double lap(std::chrono::steady_clock::time_point& t) {
   return s;
 }
 
-// `claimed`: operands the caller says are clean; the others are clean when proven so.
-Arrangement build(std::span<const TriangleMesh> operands, const std::vector<bool>& claimed) {
-  Arrangement arr;
+// The soup and what is known of its operands. `claimed`: operands the caller says are clean;
+// the others are clean when proven so.
+struct Prepared {
+  std::unique_ptr<Soup> soup;
+  std::vector<bool> clean;
+  bool all_closed = true;
+  ArrangementStats stats;
+};
+
+Prepared prepare(std::span<const TriangleMesh> operands, const std::vector<bool>& claimed) {
+  Prepared p;
   auto t = std::chrono::steady_clock::now();
-  arr.soup = std::make_unique<Soup>(make_soup(operands));
-  arr.stats.input_triangles = arr.soup->triangles.size();
-  const std::vector<OperandFacts> facts = check_operands(*arr.soup);
-  std::vector<bool> clean(facts.size());
+  p.soup = std::make_unique<Soup>(make_soup(operands));
+  p.stats.input_triangles = p.soup->triangles.size();
+  const std::vector<OperandFacts> facts = check_operands(*p.soup);
+  p.clean.resize(facts.size());
   for (size_t i = 0; i < facts.size(); ++i) {
-    clean[i] = facts[i].clean || (i < claimed.size() && claimed[i]);
-    arr.stats.clean_operands += clean[i];
+    p.clean[i] = facts[i].clean || (i < claimed.size() && claimed[i]);
+    p.stats.clean_operands += p.clean[i];
+    p.all_closed &= facts[i].closed;
   }
-  arr.stats.seconds_soup = lap(t);
-  {
-    Corefinement co = corefine(*arr.soup, clean);
-    arr.stats.seconds_corefine = lap(t);
-    arr.stats.candidate_pairs = co.stats.candidate_pairs;
-    arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
-    arr.stats.remeshed_triangles = co.stats.remeshed_triangles;
-    arr.vertices = std::move(co.vertices);
-    arr.faces = merge_faces(co.faces, uint32_t(arr.vertices.size()));
-  }  // the co-refined faces go now: later phases reuse their memory
+  p.stats.seconds_soup = lap(t);
+  return p;
+}
+
+void take_corefinement(Arrangement& arr, Corefinement co, std::chrono::steady_clock::time_point& t) {
+  arr.stats.seconds_corefine = lap(t);
+  arr.stats.candidate_pairs = co.stats.candidate_pairs;
+  arr.stats.intersecting_pairs = co.stats.intersecting_pairs;
+  arr.stats.remeshed_triangles = co.stats.remeshed_triangles;
+  arr.vertices = std::move(co.vertices);
+  arr.faces = merge_faces(co.faces, uint32_t(arr.vertices.size()));
   arr.stats.faces = arr.faces.size();
   arr.stats.seconds_faces = lap(t);
+}
+
+// The full arrangement: closed surfaces, cells and winding numbers (Zhou 5).
+Arrangement build_full(Prepared p, const PairList* pairs) {
+  Arrangement arr;
+  arr.stats = p.stats;
+  arr.soup = std::move(p.soup);
+  auto t = std::chrono::steady_clock::now();
+  take_corefinement(arr, corefine(*arr.soup, p.clean, pairs), t);  // its faces go on return
   EdgeFans fans = build_edge_fans(arr.faces, uint32_t(arr.vertices.size()));
   check_closed(fans, arr.faces);
   arr.stats.seconds_fans = lap(t);
@@ -55,19 +83,76 @@ Arrangement build(std::span<const TriangleMesh> operands, const std::vector<bool
   return arr;
 }
 
+// The culled arrangement (cull_tree.hpp), or nullopt when culling would not pay (it leaves
+// most candidate pairs: `full_pairs` then holds them) or meets a configuration it does not
+// handle; `p.soup` is then as it was.
+std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula, const ArrangementOptions& options,
+                                      PairList& full_pairs) {
+  Soup& soup = *p.soup;
+  const size_t triangles = soup.triangles.size(), vertices = soup.vertices.size();
+  auto t = std::chrono::steady_clock::now();
+  Arrangement arr;
+  arr.stats = p.stats;
+  try {
+    const CullTree tree = build_cull_tree(soup, formula, options.cull);
+    arr.stats.seconds_cull = p.stats.seconds_cull = lap(t);
+    arr.stats.cull_leaves = tree.stats.leaves;
+    arr.stats.cull_dead_leaves = tree.stats.dead_leaves;
+    arr.stats.kept_incidences = tree.stats.kept_incidences;
+    arr.stats.culled_triangles = tree.stats.dropped_triangles;
+    CulledCorefineStats cs;
+    const auto worth_it = [&](size_t culled_pairs) {
+      if (options.always_cull) return true;
+      full_pairs = candidate_pairs(soup, p.clean);
+      return double(culled_pairs) < kCullingGain * double(full_pairs.size());
+    };
+    std::optional<Corefinement> co = corefine_culled(soup, tree, p.clean, worth_it, &cs);
+    if (!co) {
+      soup.triangles.resize(triangles);
+      soup.vertices.resize(vertices);
+      return std::nullopt;
+    }
+    arr.stats.wall_segments = cs.wall_segments;
+    take_corefinement(arr, std::move(*co), t);
+    co.reset();
+    EdgeFans fans = build_edge_fans(arr.faces, uint32_t(arr.vertices.size()));
+    arr.stats.seconds_fans = lap(t);
+    arr.soup = std::move(p.soup);
+    arr.patches = build_patches(arr.faces, fans, true);
+    arr.stats.seconds_patches = lap(t);
+    classify_patches(arr, tree);
+    arr.stats.seconds_cells = lap(t);
+  } catch (const CullingFailed&) {
+    if (!p.soup) p.soup = std::move(arr.soup);
+    p.soup->triangles.resize(triangles);
+    p.soup->vertices.resize(vertices);
+    full_pairs.clear();
+    return std::nullopt;
+  }
+  arr.stats.culled = true;
+  return arr;
+}
+
 }  // namespace
 
 Arrangement build_arrangement(std::span<const TriangleMesh> operands, const ArrangementOptions& options) {
   bool trusting = false;
   for (bool c : options.clean_operands) trusting |= c;
-  if (!trusting) return build(operands, {});  // only what is proven
   try {
-    return build(operands, options.clean_operands);
+    Prepared p = prepare(operands, options.clean_operands);
+    PairList pairs;
+    if (options.formula && !options.formula->is_constant() && p.all_closed && !std::getenv("CSGEVAL_NO_CULL"))
+      if (std::optional<Arrangement> culled = try_culled(p, *options.formula, options, pairs))
+        return std::move(*culled);
+    return build_full(std::move(p), pairs.empty() ? nullptr : &pairs);
   } catch (const NotClosedError&) {
+    if (!trusting) throw;
   } catch (const ArrangementError&) {
+    if (!trusting) throw;
   }
-  // An operand claimed clean was not (it had self-intersections or T-junctions).
-  return build(operands, {});
+  // An operand claimed clean was not (it had self-intersections or T-junctions): only what is
+  // proven now.
+  return build_full(prepare(operands, {}), nullptr);
 }
 
 }  // namespace csgeval::arrangement

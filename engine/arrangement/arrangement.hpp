@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/arrangement/boolean_formula.hpp"
+#include "engine/arrangement/cull_tree.hpp"
 #include "engine/arrangement/lazy_point.hpp"
 #include "engine/arrangement/soup.hpp"
 #include "engine/arrangement/winding_vector.hpp"
@@ -51,6 +52,8 @@ struct Patch {
   WindingVector jump;  // in the patch's orientation
   uint32_t component = 0;
   uint32_t front_cell = 0, back_cell = 0;  // the cells its normal points to / away from
+  // Culled arrangements: the function's value on each side, classified directly (no cells).
+  bool front_inside = false, back_inside = false;
 };
 
 struct Cell {
@@ -67,9 +70,14 @@ struct ArrangementStats {
   size_t faces = 0;
   size_t nonmanifold_edges = 0;
   size_t components = 0;
-  // Seconds per phase (for --stats and the benchmarks).
-  double seconds_soup = 0, seconds_corefine = 0, seconds_faces = 0, seconds_fans = 0, seconds_patches = 0,
-         seconds_cells = 0;
+  // Culling (cull_tree.hpp): whether it applied, the tree's leaves (dead ones: the function is
+  // constant there), (leaf, kept triangle) incidences, triangles kept nowhere, cuts at walls.
+  bool culled = false;
+  size_t cull_leaves = 0, cull_dead_leaves = 0, kept_incidences = 0, culled_triangles = 0, wall_segments = 0;
+  // Seconds per phase (for --stats and the benchmarks); seconds_cells: cells and winding
+  // numbers, or the culled patches' classification.
+  double seconds_soup = 0, seconds_cull = 0, seconds_corefine = 0, seconds_faces = 0, seconds_fans = 0,
+         seconds_patches = 0, seconds_cells = 0;
 };
 
 struct Arrangement {
@@ -79,6 +87,7 @@ struct Arrangement {
   std::vector<Patch> patches;
   std::vector<Cell> cells;
   uint32_t component_count = 0;
+  bool classified = false;  // culled: patches carry their sides' values, there are no cells
   ArrangementStats stats;
 
   // Distinct regions of space: each component's unbounded cell is a cell of what surrounds it.
@@ -94,6 +103,10 @@ struct ArrangementOptions {
   // The boolean function to be extracted, when known as a formula: geometry that cannot be on
   // its result's boundary is culled before co-refinement (cull_tree.hpp).
   const BooleanFormula* formula = nullptr;
+  // The culling tree's parameters (tests: small leaves, deep trees), and culling even where it
+  // would not pay (tests).
+  CullOptions cull = CullOptions::from_environment();
+  bool always_cull = false;
 };
 
 // Builds the arrangement of the operands (each a PWN triangle mesh). Throws NotClosedError.

@@ -1,6 +1,5 @@
 #include "engine/arrangement/boolean_formula.hpp"
 
-#include <optional>
 #include <stdexcept>
 
 namespace csgeval::arrangement {
@@ -113,56 +112,6 @@ BooleanFormula BooleanFormula::fold_flags(const std::vector<int8_t>& leaf_flags)
   if (stack.size() != 1) throw std::logic_error("BooleanFormula: malformed postfix");
   if (stack[0].constant >= 0) return constant(stack[0].constant == 1);
   return BooleanFormula(std::move(out));
-}
-
-std::vector<int8_t> BooleanFormula::sibling_flags(const std::vector<std::pair<uint32_t, bool>>& classes) const {
-  std::vector<int8_t> flags(nodes_.size(), -1);
-  std::vector<size_t> roots;  // subtree roots, as postfix positions
-  struct Seen {
-    uint32_t cls;
-    bool polarity;
-  };
-  std::vector<Seen> seen;
-  for (size_t i = 0; i < nodes_.size(); ++i) {
-    const Node& n = nodes_[i];
-    if (n.op == Op::kLeaf || n.op == Op::kFalse || n.op == Op::kTrue) {
-      roots.push_back(i);
-      continue;
-    }
-    const size_t first = roots.size() - n.arity;
-    if (n.op == Op::kUnion || n.op == Op::kIntersection || n.op == Op::kDifference) {
-      // Union: a repeat is neutral (false), a complement absorbing (true); intersection the
-      // reverse; a difference's subtrahends act as a union, against its minuend as below.
-      seen.clear();
-      const bool difference = n.op == Op::kDifference;
-      const int8_t neutral = n.op == Op::kIntersection ? 1 : 0;
-      std::optional<Seen> minuend;
-      for (size_t k = first; k < roots.size(); ++k) {
-        const size_t c = roots[k];
-        if (nodes_[c].op != Op::kLeaf || classes[c].first == UINT32_MAX) continue;
-        const Seen here{classes[c].first, classes[c].second};
-        if (difference && k == first) {
-          minuend = here;
-          continue;
-        }
-        if (difference && minuend && minuend->cls == here.cls) {
-          flags[c] = minuend->polarity == here.polarity ? 1 : 0;  // m - m = empty; m - not m = m
-          continue;
-        }
-        bool done = false;
-        for (const Seen& s : seen)
-          if (s.cls == here.cls) {
-            flags[c] = int8_t(s.polarity == here.polarity ? neutral : 1 - neutral);
-            done = true;
-            break;
-          }
-        if (!done) seen.push_back(here);
-      }
-    }
-    roots.resize(first);
-    roots.push_back(i);
-  }
-  return flags;
 }
 
 bool BooleanFormula::evaluate(const WindingVector& w) const {

@@ -51,24 +51,11 @@ class BooleanFormula {
     return fold_flags(flags);
   }
 
-  // Operands known to be the same half-space indicator in a region (class ids; polarity: the
-  // indicator or its complement): duplicates among the leaf children of one operation fold
-  // away (x or x = x, x or not x = true, a difference's subtrahend equal to its minuend, ...).
-  // `cls(op)` gives (class, polarity), class UINT32_MAX for none.
-  template <class Class>
-  BooleanFormula merge_equivalent_siblings(Class cls) const {
-    std::vector<std::pair<uint32_t, bool>> classes(nodes_.size(), {UINT32_MAX, false});
-    for (size_t i = 0; i < nodes_.size(); ++i)
-      if (nodes_[i].op == Op::kLeaf) classes[i] = cls(nodes_[i].operand);
-    return fold_flags(sibling_flags(classes));
-  }
-
   // Value for the winding numbers w (entries of the operands it depends on).
   bool evaluate(const WindingVector& w) const;
 
  private:
   BooleanFormula fold_flags(const std::vector<int8_t>& leaf_flags) const;
-  std::vector<int8_t> sibling_flags(const std::vector<std::pair<uint32_t, bool>>& classes) const;
   std::vector<Node> nodes_{Node{}};
 };
 

@@ -32,6 +32,8 @@ std::vector<Box3> triangle_boxes(const Soup& soup) {
   return boxes;
 }
 
+}  // namespace
+
 // Candidate pairs: one box tree per operand; operands whose bounds meet are traversed against
 // each other, and each operand against itself unless it is known clean.
 PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operands) {
@@ -91,10 +93,8 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
   return all;
 }
 
-}  // namespace
-
-Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands) {
-  const PairList pairs = candidate_pairs(soup, clean_operands);
+Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands, const PairList* given) {
+  const PairList pairs = given ? *given : candidate_pairs(soup, clean_operands);
   const std::vector<TriangleIntersection> hits = detail::intersect_pairs(soup, pairs);
   const uint32_t n = uint32_t(soup.triangles.size());
   detail::RemeshPlan plan(soup, n, pairs, hits);

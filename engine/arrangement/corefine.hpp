@@ -33,7 +33,13 @@ struct Corefinement {
   CorefineStats stats;
 };
 
-// Pairs of triangles of one operand flagged in `clean_operands` are not intersected.
-Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands = {});
+// Candidate pairs: triangles whose boxes meet, except pairs within an operand flagged in
+// `clean_operands`.
+std::vector<std::pair<uint32_t, uint32_t>> candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operands);
+
+// Pairs of triangles of one operand flagged in `clean_operands` are not intersected. `pairs`:
+// the candidate pairs when already found.
+Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands = {},
+                      const std::vector<std::pair<uint32_t, uint32_t>>* pairs = nullptr);
 
 }  // namespace csgeval::arrangement

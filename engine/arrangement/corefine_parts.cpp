@@ -88,13 +88,22 @@ std::vector<TriangleIntersection> intersect_pairs(const Soup& soup, const PairLi
 }
 
 RemeshPlan::RemeshPlan(const Soup& soup, uint32_t triangle_count, const PairList& pairs,
-                       const std::vector<TriangleIntersection>& hits)
+                       const std::vector<TriangleIntersection>& hits, bool identical)
     : soup_(soup), groups_(triangle_count), slot_(triangle_count, -1), group_slot_(triangle_count, -1) {
   // Coplanar triangles that overlap (more than shared corners) are remeshed as one group.
   for (size_t i = 0; i < pairs.size(); ++i) {
     const TriangleIntersection& r = hits[i];
     if (!r.coplanar) continue;
     auto [t, u] = pairs[i];
+    if (identical && r.points.size() == 3 && r.segments.size() == 3) {
+      std::array<uint32_t, 3> a = soup.triangles[t].v, b = soup.triangles[u].v;
+      std::sort(a.begin(), a.end());
+      std::sort(b.begin(), b.end());
+      if (a == b) {
+        groups_.unite(t, u);
+        continue;
+      }
+    }
     for (const IntersectionPoint& ip : r.points) {
       bool shared = is_vertex(ip.in_first) && is_vertex(ip.in_second) &&
                     soup.triangles[t].v[ip.in_first] == soup.triangles[u].v[ip.in_second];

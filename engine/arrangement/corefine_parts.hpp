@@ -28,9 +28,11 @@ std::array<uint32_t, 2> edge_vertices(const SoupTriangle& t, uint8_t e);
 // Which triangles are re-triangulated, and with what.
 class RemeshPlan {
  public:
-  // Groups the triangles of the coplanar pairs that overlap (more than in shared corners).
+  // Groups the triangles of the coplanar pairs that overlap (more than in shared corners), and
+  // with `identical`, copies of one triangle too (the full arrangement merges their equal
+  // faces; culled, a copy may be cut where the other is not).
   RemeshPlan(const Soup& soup, uint32_t triangle_count, const PairList& pairs,
-             const std::vector<TriangleIntersection>& hits);
+             const std::vector<TriangleIntersection>& hits, bool identical = false);
 
   int slot(uint32_t t) const { return slot_[t]; }
   const std::vector<int>& slots() const { return slot_; }

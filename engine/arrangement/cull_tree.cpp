@@ -3,7 +3,9 @@
 #include <tbb/task_group.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 
@@ -66,20 +68,32 @@ bool contains(const Box3& b, Vec3 p) {
   return true;
 }
 
-// Conservative: false only when the triangle certainly misses the closed box (separated by an
-// axis or by the triangle's plane, decided exactly).
-bool overlaps(const Soup& soup, const Box3& tb, uint32_t t, const Box3& box) {
+// A triangle's plane in doubles: its normal and a bound on how far n.(p - a) computed with it
+// can be from the exact value, relative to the extent involved.
+struct ApproximatePlane {
+  Vec3 a, n;
+  double scale;  // |b - a| |c - a| (componentwise maxima): the size of n's error terms
+};
+
+ApproximatePlane approximate_plane(const Soup& soup, uint32_t t) {
+  const Vec3 a = soup.corner(t, 0), u = soup.corner(t, 1) - a, v = soup.corner(t, 2) - a;
+  auto inf = [](Vec3 x) { return std::max({std::fabs(x.x), std::fabs(x.y), std::fabs(x.z)}); };
+  return {a, cross(u, v), inf(u) * inf(v)};
+}
+
+// Conservative: false only when the triangle certainly misses the closed box -- separated by
+// an axis, or by its plane with a margin far beyond any rounding (1e-10 relative).
+bool overlaps(const ApproximatePlane& plane, const Box3& tb, const Box3& box) {
   if (!boxes_intersect(tb, box)) return false;
   if (contains(box, tb)) return true;
-  const Vec3 a = soup.corner(t, 0), b = soup.corner(t, 1), c = soup.corner(t, 2);
-  bool pos = false, neg = false;
-  for (int i = 0; i < 8 && !(pos && neg); ++i) {
-    const Vec3 q{(i & 1) ? box.hi[0] : box.lo[0], (i & 2) ? box.hi[1] : box.lo[1], (i & 4) ? box.hi[2] : box.lo[2]};
-    const Sign s = kernel::orient3d(a, b, c, q);
-    pos |= s != Sign::Negative;
-    neg |= s != Sign::Positive;
+  double d = 0, r = 0, reach = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double centre = 0.5 * (box.lo[k] + box.hi[k]) - plane.a[k], half = 0.5 * (box.hi[k] - box.lo[k]);
+    d += plane.n[k] * centre;
+    r += std::fabs(plane.n[k]) * half;
+    reach = std::max(reach, std::fabs(centre) + half);
   }
-  return pos && neg;
+  return std::fabs(d) - r <= 1e-10 * 3 * plane.scale * reach;
 }
 
 // Points of a low-discrepancy sequence (the plastic number's R3 sequence) strictly inside a box.
@@ -95,34 +109,6 @@ std::optional<Vec3> candidate(const Box3& b, int attempt) {
   }
   return p;
 }
-
-// Operands whose triangles in a box all lie in one plane P (Trettner et al. handle coplanar
-// stacks by their classification; here they simplify the formula): such an operand's
-// multiplicity on P within the box is constant (its edges there cancel within P), so its
-// winding number takes one value on each side of P -- a constant when both are inside or both
-// outside, else P's half-space or its complement.
-struct PlanarOperands {
-  struct Entry {
-    uint32_t op;
-    int8_t constant;   // 0 / 1, or -1
-    uint32_t cls;      // the plane's class (when not constant)
-    bool polarity;     // inside on the reference point's side of the plane
-  };
-  std::vector<Entry> entries;  // by operand
-  const Entry* find(uint32_t op) const {
-    auto it = std::lower_bound(entries.begin(), entries.end(), op, [](const Entry& e, uint32_t o) { return e.op < o; });
-    return it != entries.end() && it->op == op ? &*it : nullptr;
-  }
-  int8_t constant_of(uint32_t op) const {
-    const Entry* e = find(op);
-    return e ? e->constant : -1;
-  }
-  std::pair<uint32_t, bool> class_of(uint32_t op) const {
-    const Entry* e = find(op);
-    if (!e || e->constant >= 0) return {UINT32_MAX, false};
-    return {e->cls, e->polarity};
-  }
-};
 
 // A box of the recursion and what it inherits.
 struct Task {
@@ -149,17 +135,27 @@ class Builder {
  public:
   Builder(const Soup& soup, const CullOptions& options) : soup_(soup), options_(options), coordinates_(soup) {
     boxes_.resize(soup.triangles.size());
-    for (uint32_t t = 0; t < boxes_.size(); ++t) boxes_[t] = triangle_box(soup, t);
+    planes_.resize(soup.triangles.size());
+    for (uint32_t t = 0; t < boxes_.size(); ++t) {
+      boxes_[t] = triangle_box(soup, t);
+      planes_[t] = approximate_plane(soup, t);
+    }
   }
 
   // The task of a box inside `parent` (throws CullingFailed when no reference point is found).
-  Task child_task(const Task& parent, const Box3& box) const {
+  Task child_task(const Task& parent, const Box3& box, int axis) const {
     Task c;
     c.box = box;
     c.depth = parent.depth + 1;
+    // The parent's triangles met by the half: those on its side of the split plane as they
+    // are (they met the parent), those across it tested.
     std::vector<uint32_t> inside;
-    for (uint32_t t : parent.triangles)
-      if (overlaps(soup_, boxes_[t], t, box)) inside.push_back(t);
+    inside.reserve(parent.triangles.size());
+    for (uint32_t t : parent.triangles) {
+      const Box3& tb = boxes_[t];
+      if (tb.hi[axis] < box.lo[axis] || tb.lo[axis] > box.hi[axis]) continue;
+      if ((tb.lo[axis] >= box.lo[axis] && tb.hi[axis] <= box.hi[axis]) || overlaps(planes_[t], tb, box)) inside.push_back(t);
+    }
     // A reference point inside the box: the parent's when it lies there, else one traced from
     // it through the parent's triangles (the segment stays in the parent's box).
     if (contains(box, parent.reference)) {
@@ -181,21 +177,17 @@ class Builder {
       }
       if (!found) throw CullingFailed("no reference point found for a culling box");
     }
-    // Operands that no longer enter the box are constant there; so are those whose triangles
-    // there lie in one plane and cancel; operands whose triangles there lie in one plane and
-    // do not cancel are that plane's half-space (or its complement), equal to each other.
+    // Operands that no longer enter the box are constant there. (Triangles ascend, so operands
+    // come in runs.)
     std::vector<uint32_t> entering;
-    for (uint32_t t : inside) entering.push_back(soup_.triangles[t].operand);
-    std::sort(entering.begin(), entering.end());
-    entering.erase(std::unique(entering.begin(), entering.end()), entering.end());
-    const PlanarOperands planar = planar_operands(c, inside, entering);
-    c.formula = parent.formula
-                    .fold([&](uint32_t op) {
-                      if (const int8_t k = planar.constant_of(op); k >= 0) return int(k);
-                      if (std::binary_search(entering.begin(), entering.end(), op)) return -1;
-                      return c.winding[op] != 0 ? 1 : 0;
-                    })
-                    .merge_equivalent_siblings([&](uint32_t op) { return planar.class_of(op); });
+    for (uint32_t t : inside) {
+      const uint32_t op = soup_.triangles[t].operand;
+      if (entering.empty() || entering.back() != op) entering.push_back(op);
+    }
+    c.formula = parent.formula.fold([&](uint32_t op) {
+      if (std::binary_search(entering.begin(), entering.end(), op)) return -1;
+      return c.winding[op] != 0 ? 1 : 0;
+    });
     std::vector<uint32_t> depends = c.formula.is_constant() ? std::vector<uint32_t>{} : c.formula.operands();
     std::sort(depends.begin(), depends.end());
     for (uint32_t t : inside)
@@ -209,6 +201,10 @@ class Builder {
   }
 
   std::unique_ptr<Built> build(Task task) const {
+    // A tree that keeps most triangles in very many boxes (crossing stacks of large coplanar
+    // triangles, say) costs more than it saves: given up. (The count only grows, so whichever
+    // thread passes the limit, the outcome is the same.)
+    if ((work_ += task.triangles.size() + 1) > work_limit_) throw CullingFailed("culling would not pay");
     auto b = std::make_unique<Built>();
     b->box = task.box;
     const bool single = !task.formula.is_constant() && task.formula.operands().size() == 1;
@@ -225,7 +221,7 @@ class Builder {
     Box3 lo = task.box, hi = task.box;
     lo.hi[b->axis] = b->split;
     hi.lo[b->axis] = b->split;
-    Task left = child_task(task, lo), right = child_task(task, hi);
+    Task left = child_task(task, lo, b->axis), right = child_task(task, hi, b->axis);
     // Splits that change nothing (coincident stacks of triangles, the fan around a vertex) gain
     // nothing: after one round over the axes without change the box stays a leaf. The node
     // budget is shared out by triangle counts (deterministic: no global counter).
@@ -288,71 +284,6 @@ class Builder {
   }
 
  private:
-  bool coplanar_with(uint32_t t, uint32_t plane) const {
-    const Vec3 a = soup_.corner(plane, 0), b = soup_.corner(plane, 1), c = soup_.corner(plane, 2);
-    for (int k = 0; k < 3; ++k)
-      if (kernel::orient3d(a, b, c, soup_.corner(t, k)) != Sign::Zero) return false;
-    return true;
-  }
-
-  // The planar operands of box task `c` (its reference point set) among `entering`.
-  PlanarOperands planar_operands(const Task& c, const std::vector<uint32_t>& inside,
-                                 const std::vector<uint32_t>& entering) const {
-    PlanarOperands out;
-    if (entering.size() < 2) return out;
-    // Each entering operand's triangles, and whether they share the first one's plane.
-    std::vector<std::vector<uint32_t>> of(entering.size());
-    for (uint32_t t : inside)
-      of[size_t(std::lower_bound(entering.begin(), entering.end(), soup_.triangles[t].operand) - entering.begin())]
-          .push_back(t);
-    struct Plane {
-      uint32_t triangle;                 // a triangle of it
-      std::vector<size_t> members;       // indices into `entering`
-    };
-    std::vector<Plane> planes;
-    for (size_t i = 0; i < entering.size(); ++i) {
-      bool planar = true;
-      for (size_t j = 1; j < of[i].size() && planar; ++j) planar = coplanar_with(of[i][j], of[i][0]);
-      if (!planar) continue;
-      bool placed = false;
-      for (Plane& p : planes)
-        if (coplanar_with(of[i][0], p.triangle)) {
-          p.members.push_back(i);
-          placed = true;
-          break;
-        }
-      if (!placed) planes.push_back({of[i][0], {i}});
-    }
-    for (uint32_t cls = 0; cls < planes.size(); ++cls) {
-      const Plane& p = planes[cls];
-      // A point across the plane from the reference point, and the members' winding numbers
-      // there, traced through their own triangles (they are all the box holds of them).
-      const Vec3 a = soup_.corner(p.triangle, 0), b = soup_.corner(p.triangle, 1), cc = soup_.corner(p.triangle, 2);
-      const Sign side = kernel::orient3d(a, b, cc, c.reference);
-      if (side == Sign::Zero) continue;
-      std::vector<uint32_t> ts;
-      for (size_t i : p.members) ts.insert(ts.end(), of[i].begin(), of[i].end());
-      std::optional<WindingVector> across;
-      for (int attempt = 0; attempt < 64 && !across; ++attempt) {
-        const std::optional<Vec3> y = candidate(c.box, attempt + 101);
-        if (!y) break;
-        if (kernel::orient3d(a, b, cc, *y) != (side == Sign::Positive ? Sign::Negative : Sign::Positive)) continue;
-        WindingVector change;
-        if (trace_segment(soup_, ts, TracePoint{c.reference}, TracePoint{*y}, change) != Trace::Counted) continue;
-        across = c.winding;
-        across->add(change);
-      }
-      if (!across) continue;
-      for (size_t i : p.members) {
-        const uint32_t op = entering[i];
-        const bool here = c.winding[op] != 0, there = (*across)[op] != 0;
-        out.entries.push_back({op, here == there ? int8_t(here) : int8_t(-1), cls, here});
-      }
-    }
-    std::sort(out.entries.begin(), out.entries.end(), [](const auto& x, const auto& y) { return x.op < y.op; });
-    return out;
-  }
-
   // The split plane: on each axis the middle (moved off vertex coordinates); the axis whose
   // split copies the fewest triangles' boxes into both halves (features constant along an axis,
   // like a vertical band, get boxes long along it), ties to the longest side.
@@ -379,6 +310,11 @@ class Builder {
   const CullOptions& options_;
   VertexCoordinates coordinates_;
   std::vector<Box3> boxes_;
+  std::vector<ApproximatePlane> planes_;
+
+ public:
+  mutable std::atomic<size_t> work_{0};
+  size_t work_limit_ = 0;
 };
 
 // Preorder numbering of the built tree.
@@ -419,6 +355,13 @@ Sign compare_with(const kernel::IntervalPoint3& box, const kernel::ExactPoint3* 
 }
 
 }  // namespace
+
+CullOptions CullOptions::from_environment() {
+  CullOptions o;
+  if (const char* v = std::getenv("CSGEVAL_CULL_LEAF")) o.leaf_triangles = uint32_t(std::atoi(v));
+  if (const char* v = std::getenv("CSGEVAL_CULL_BUDGET")) o.nodes_per_triangle = uint32_t(std::atoi(v));
+  return o;
+}
 
 bool CullTree::keeps(uint32_t leaf, uint32_t t) const {
   const std::vector<uint32_t>& ts = leaves[leaf].triangles;
@@ -466,8 +409,10 @@ void CullTree::leaves_containing(const kernel::IntervalPoint3& box, const kernel
 }
 
 CullTree build_cull_tree(const Soup& soup, const BooleanFormula& formula, const CullOptions& options) {
-  const Builder builder(soup, options);
+  Builder builder(soup, options);
+  builder.work_limit_ = size_t(options.work_per_triangle) * soup.triangles.size() + 100000;
   std::unique_ptr<Built> root = builder.build(builder.root_task(formula));
+
   CullTree tree;
   std::vector<std::pair<uint32_t, Box3>> drops;
   flatten(*root, tree, drops);

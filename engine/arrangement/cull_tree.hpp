@@ -7,6 +7,9 @@
 // there). Every box carries a reference point with the exact winding numbers of those operands,
 // traced from its parent's reference point through the triangles of the parent (which hold every
 // triangle the segment can meet), so no classification depends on geometry that was dropped.
+// (Coplanar stacks -- many operands' faces in one plane -- are not simplified: where one
+// operand's face stands for the others in one box and another's in the next, their cuts along
+// the shared face would not match.)
 //
 // Split planes lie at coordinates no soup vertex has: no triangle lies in a box's face, and no
 // vertex on one.
@@ -29,7 +32,9 @@ namespace csgeval::arrangement {
 struct CullOptions {
   uint32_t leaf_triangles = 24;  // a box with at most this many kept triangles is not split
   uint32_t max_depth = 48;
+  static CullOptions from_environment();  // (experiments) CSGEVAL_CULL_LEAF, CSGEVAL_CULL_BUDGET
   uint32_t nodes_per_triangle = 512;  // the tree's size limit
+  uint32_t work_per_triangle = 100;   // (box, triangle) visits before culling is given up
 };
 
 // Thrown when no reference point can be found for a box (the caller builds the arrangement

@@ -56,12 +56,14 @@ class OrientedSets {
 
 }  // namespace
 
-std::vector<Patch> build_patches(std::vector<ArrangementFace>& faces, const EdgeFans& fans) {
+std::vector<Patch> build_patches(std::vector<ArrangementFace>& faces, const EdgeFans& fans, bool open) {
   const uint32_t n = uint32_t(faces.size());
   OrientedSets sets(n);
   for (const EdgeFan& fan : fans.fans) {
     if (fan.end - fan.begin != 2) continue;
     const FanEntry &x = fans.entries[fan.begin], &y = fans.entries[fan.begin + 1];
+    // Surfaces ending in the edge (culled ones) leave two faces that are not one surface.
+    if (open && !faces[x.face].jump.cancels(faces[y.face].jump, x.forward == y.forward)) continue;
     // Consistent orientation runs the shared edge in opposite directions.
     if (!sets.join(x.face, y.face, x.forward == y.forward ? 1 : 0)) throw ArrangementError("non-orientable patch");
   }

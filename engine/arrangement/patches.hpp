@@ -10,7 +10,8 @@
 
 namespace csgeval::arrangement {
 
-// Sets faces[f].patch and faces[f].flipped.
-std::vector<Patch> build_patches(std::vector<ArrangementFace>& faces, const EdgeFans& fans);
+// Sets faces[f].patch and faces[f].flipped. `open`: the faces of a culled arrangement, whose
+// surfaces may end in an edge; two faces there join only when their jumps cancel.
+std::vector<Patch> build_patches(std::vector<ArrangementFace>& faces, const EdgeFans& fans, bool open = false);
 
 }  // namespace csgeval::arrangement

@@ -21,7 +21,7 @@ class Orient {
     if (!p.box) return kernel::orient3d(a, b, c, p.input);
     Sign s = kernel::orient3d(kernel::interval_point(a), kernel::interval_point(b), kernel::interval_point(c), *p.box);
     if (s != Sign::Zero) return s;
-    return kernel::orient3d(kernel::exact_point(a), kernel::exact_point(b), kernel::exact_point(c), *p.exact);
+    return kernel::orient3d(kernel::exact_point(a), kernel::exact_point(b), kernel::exact_point(c), (*p.exact)());
   }
   // Sign of orient3d(x, y, a, b).
   Sign line(Vec3 a, Vec3 b) const {
@@ -33,7 +33,7 @@ class Orient {
 
  private:
   static kernel::IntervalPoint3 box(const TracePoint& p) { return p.box ? *p.box : kernel::interval_point(p.input); }
-  static kernel::ExactPoint3 exact(const TracePoint& p) { return p.exact ? *p.exact : kernel::exact_point(p.input); }
+  static kernel::ExactPoint3 exact(const TracePoint& p) { return p.box ? (*p.exact)() : kernel::exact_point(p.input); }
   const TracePoint &x_, &y_;
 };
 

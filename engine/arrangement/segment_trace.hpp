@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <span>
 
@@ -23,7 +24,7 @@ enum class Trace { Counted, Degenerate };
 struct TracePoint {
   Vec3 input{};
   const kernel::IntervalPoint3* box = nullptr;  // null: `input` is the point
-  const kernel::ExactPoint3* exact = nullptr;
+  const std::function<const kernel::ExactPoint3&()>* exact = nullptr;  // computed when asked
 };
 
 struct TraceOptions {

@@ -200,6 +200,25 @@ std::vector<PointKey> spatially_sorted(const Soup& soup, std::vector<PointKey> k
   return out;
 }
 
+// Whether a leaf keeping one of the covering input triangles holds the triangle (its centroid;
+// the kept regions' boundaries are constraints, so a triangle lies on one side of them).
+template <class Tri>
+bool kept_by_culling(const CullTree& tree, const TriangleGeometry& geometry, const Tri& t,
+                     const std::vector<uint32_t>& covering) {
+  if (covering.empty()) return false;
+  const LazyPoint &p = geometry.point(t.v[0]), &q = geometry.point(t.v[1]), &r = geometry.point(t.v[2]);
+  kernel::IntervalPoint3 c;
+  for (int k = 0; k < 3; ++k) c.c[k] = (p.box().c[k] + q.box().c[k] + r.box().c[k]) / kernel::Interval(3.0);
+  std::optional<kernel::ExactPoint3> exact;
+  const uint32_t leaf = tree.locate(c, [&]() -> const kernel::ExactPoint3& {
+    if (!exact) exact = kernel::centroid(p.exact(), q.exact(), r.exact());
+    return *exact;
+  });
+  for (uint32_t member : covering)
+    if (tree.keeps(leaf, member)) return true;
+  return false;
+}
+
 }  // namespace
 
 RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
@@ -234,11 +253,12 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
     vertex_of.insert(key, v);
     return v;
   };
-  if (group)
+  const bool member_edges = group && !input.group_edges_given;
+  if (member_edges)
     for (uint32_t t : input.triangles)
       for (uint32_t v : soup.triangles[t].v) vertex_for(vertex_key(v));
   for (const PointKey& p : spatially_sorted(soup, input.points, geometry.axis())) vertex_for(p);
-  if (group)
+  if (member_edges)
     for (uint32_t t : input.triangles) {
       const SoupTriangle& tri = soup.triangles[t];
       for (int k = 0; k < 3; ++k) {
@@ -258,9 +278,12 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
   const auto& tris = cdt->triangles();
   std::vector<char> keep(tris.size(), 1);
   std::vector<WindingVector> jumps(tris.size());
+  std::vector<std::vector<uint32_t>> covered_by;  // for culling: the input triangles covering each
+  if (input.culling) covered_by.resize(tris.size());
   if (!group) {
     WindingVector unit = WindingVector::unit(soup.triangles[plane].operand, 1);
     for (auto& j : jumps) j = unit;
+    for (auto& c : covered_by) c = {plane};
   } else {
     Coverage coverage(soup, input.triangles, geometry.axis());
     Sign frame = coverage.orientation(0);  // output triangles are oriented like `plane`
@@ -270,12 +293,17 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
         keep[i] = 0;  // touches the bounding triangle
         continue;
       }
-      for (size_t g : coverage.covering(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2])))
+      for (size_t g : coverage.covering(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2]))) {
         jumps[i].add(WindingVector::unit(soup.triangles[input.triangles[g]].operand,
                                          coverage.orientation(g) == frame ? 1 : -1));
+        if (input.culling) covered_by[i].push_back(input.triangles[g]);
+      }
       keep[i] = !jumps[i].is_zero();
     }
   }
+  if (input.culling)
+    for (size_t i = 0; i < tris.size(); ++i)
+      if (keep[i]) keep[i] = kept_by_culling(*input.culling, geometry, tris[i], covered_by[i]);
   collect(geometry, tris, keep, std::move(jumps), out);
   return out;
 }

@@ -9,6 +9,7 @@
 #include <array>
 #include <vector>
 
+#include "engine/arrangement/cull_tree.hpp"
 #include "engine/arrangement/point_key.hpp"
 #include "engine/arrangement/soup.hpp"
 #include "engine/arrangement/winding_vector.hpp"
@@ -31,6 +32,11 @@ struct RemeshInput {
   std::vector<uint32_t> triangles;           // one triangle, or a group of overlapping coplanar ones
   std::vector<PointKey> points;              // may repeat; may include corners
   std::vector<ConstraintSegment> segments;
+  // Culling: only triangles in the leaves that keep an input triangle covering them are made,
+  // and a group's member edges (with their vertices) come as segments, over the members' kept
+  // regions only.
+  const CullTree* culling = nullptr;
+  bool group_edges_given = false;
 };
 
 struct RemeshOutput {

@@ -8,7 +8,9 @@ std::vector<std::array<uint32_t, 3>> extract_boundary(const arrangement::Arrange
   for (size_t c = 0; c < arr.cells.size(); ++c) cell_inside[c] = inside(arr.cells[c].winding) ? 1 : 0;
   std::vector<std::array<uint32_t, 3>> out;
   for (const arrangement::Patch& p : arr.patches) {
-    bool back = cell_inside[p.back_cell], front = cell_inside[p.front_cell];
+    // A culled arrangement's patches carry their sides' values (of the same function).
+    bool back = arr.classified ? p.back_inside : cell_inside[p.back_cell];
+    bool front = arr.classified ? p.front_inside : cell_inside[p.front_cell];
     if (back == front) continue;
     for (uint32_t f : p.faces) {
       const arrangement::ArrangementFace& face = arr.faces[f];

@@ -9,5 +9,5 @@ csgeval_add_gtest(arrangement_tests
 
 # The CGAL Nef oracle: heavy headers, one translation unit.
 csgeval_add_gtest(oracle_tests
-  SOURCES oracle_test.cpp nef_oracle.cpp
+  SOURCES oracle_test.cpp culling_test.cpp nef_oracle.cpp
   LIBS csgeval_test_arrangement CGAL::CGAL)

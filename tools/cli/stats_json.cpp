@@ -34,12 +34,28 @@ std::string stats_json(const std::string& input, const compile::Model& model, co
   const arrangement::ArrangementStats& a = s.top.arrangement;
   JsonObject arr;
   arr.integer("input_triangles", int64_t(a.input_triangles))
+      .integer("clean_operands", int64_t(a.clean_operands))
+      .boolean("culled", a.culled)
+      .integer("cull_leaves", int64_t(a.cull_leaves))
+      .integer("cull_dead_leaves", int64_t(a.cull_dead_leaves))
+      .integer("kept_incidences", int64_t(a.kept_incidences))
+      .integer("culled_triangles", int64_t(a.culled_triangles))
+      .integer("wall_segments", int64_t(a.wall_segments))
       .integer("candidate_pairs", int64_t(a.candidate_pairs))
       .integer("intersecting_pairs", int64_t(a.intersecting_pairs))
       .integer("remeshed_triangles", int64_t(a.remeshed_triangles))
       .integer("faces", int64_t(a.faces))
       .integer("nonmanifold_edges", int64_t(a.nonmanifold_edges))
       .integer("components", int64_t(a.components));
+  JsonObject phases;  // the top-level arrangement's phases
+  phases.number("soup", a.seconds_soup)
+      .number("cull", a.seconds_cull)
+      .number("corefine", a.seconds_corefine)
+      .number("faces", a.seconds_faces)
+      .number("fans", a.seconds_fans)
+      .number("patches", a.seconds_patches)
+      .number("cells", a.seconds_cells);
+  arr.object("seconds", phases);
   JsonObject rounding;
   rounding.integer("merged_vertices", int64_t(s.top.rounding.merged_vertices))
       .integer("flips", int64_t(s.top.rounding.flips))

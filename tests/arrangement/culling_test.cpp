@@ -1,0 +1,186 @@
+// Culling before co-refinement gives the same exact solid as the full arrangement: on random
+// configurations (most on a lattice: coplanar faces, shared edges and vertices, copies, nested
+// shells) under random read-once formulas, and on named cases -- an operand swallowed whole by a
+// union, nested differences, an intersection with a far operand, solids touching along a face,
+// an edge or a vertex where the tree's boxes are cut. The trees are forced deep (a few triangles
+// per box) so that many cuts cross the solids. Union, intersection and difference are also
+// checked against CGAL's Nef polyhedra over rationals.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cstring>
+#include <random>
+
+#include "engine/arrangement/arrangement.hpp"
+#include "engine/evaluate.hpp"
+#include "engine/extract/extract.hpp"
+#include "exact_result.hpp"
+#include "nef_oracle.hpp"
+#include "random_configurations.hpp"
+
+namespace csgeval::testing {
+namespace {
+
+using arrangement::BooleanFormula;
+using F = BooleanFormula;
+
+F formula_of(F::Op op, uint32_t n) {
+  std::vector<F::Node> nodes;
+  for (uint32_t i = 0; i < n; ++i) nodes.push_back({F::Op::kLeaf, 0, i});
+  nodes.push_back({op, n, 0});
+  return F(std::move(nodes));
+}
+
+// A random read-once formula over operands 0..n-1 (each once), in postfix.
+void random_formula(std::mt19937_64& rng, std::vector<uint32_t> ops, std::vector<F::Node>& out) {
+  if (ops.size() == 1) {
+    out.push_back({F::Op::kLeaf, 0, ops[0]});
+    return;
+  }
+  const size_t parts = std::min<size_t>(ops.size(), 2 + rng() % 2);
+  std::vector<std::vector<uint32_t>> groups(parts);
+  for (size_t i = 0; i < ops.size(); ++i) groups[i < parts ? i : rng() % parts].push_back(ops[i]);
+  for (auto& g : groups) random_formula(rng, g, out);
+  const F::Op kinds[3] = {F::Op::kUnion, F::Op::kIntersection, F::Op::kDifference};
+  out.push_back({kinds[rng() % 3], uint32_t(parts), 0});
+}
+
+F random_formula(std::mt19937_64& rng, uint32_t n) {
+  std::vector<uint32_t> ops(n);
+  for (uint32_t i = 0; i < n; ++i) ops[i] = i;
+  std::shuffle(ops.begin(), ops.end(), rng);
+  std::vector<F::Node> nodes;
+  random_formula(rng, ops, nodes);
+  return F(std::move(nodes));
+}
+
+extract::InsideFunction inside_of(const F& f) {
+  return [&f](const arrangement::WindingVector& w) { return f.evaluate(w); };
+}
+
+struct Both {
+  ExactResult full, culled;
+  bool was_culled = false;
+};
+
+// The function through the full arrangement and through a forced, deep culled one.
+Both evaluate_both(const std::vector<TriangleMesh>& solids, const F& f, uint32_t leaf_triangles = 3) {
+  Both b;
+  b.full = evaluate_exact(arrangement::build_arrangement(solids), inside_of(f));
+  arrangement::ArrangementOptions options;
+  options.formula = &f;
+  options.always_cull = true;
+  options.cull.leaf_triangles = leaf_triangles;
+  options.cull.work_per_triangle = 1u << 20;
+  const arrangement::Arrangement arr = arrangement::build_arrangement(solids, options);
+  b.was_culled = arr.stats.culled;
+  b.culled = evaluate_exact(arr, inside_of(f));
+  return b;
+}
+
+void expect_same(const Both& b, const std::string& what) {
+  EXPECT_EQ(b.culled.volume, b.full.volume) << what << ": culled " << b.culled.describe() << " / full "
+                                            << b.full.describe();
+  EXPECT_TRUE(b.culled.valid()) << what << ": " << b.culled.describe();
+  EXPECT_EQ(b.culled.components, b.full.components) << what;
+  EXPECT_EQ(b.culled.euler, b.full.euler) << what;
+}
+
+TEST(Culling, RandomConfigurationsMatchTheFullArrangement) {
+  size_t culled = 0;
+  for (uint64_t seed = 0; seed < 160; ++seed) {
+    const std::vector<TriangleMesh> solids = random_configuration(seed);
+    std::mt19937_64 rng(seed * 7 + 3);
+    const F f = random_formula(rng, uint32_t(solids.size()));
+    const Both b = evaluate_both(solids, f, 2 + uint32_t(seed % 4));
+    culled += b.was_culled;
+    expect_same(b, "seed " + std::to_string(seed));
+    if (HasFailure()) return;
+  }
+  EXPECT_GT(culled, 140u);  // the rest met a configuration culling hands back
+}
+
+TEST(Culling, UnionIntersectionDifferenceMatchNef) {
+  for (uint64_t seed = 1000; seed < 1060; ++seed) {
+    const std::vector<TriangleMesh> solids = random_configuration(seed);
+    const uint32_t n = uint32_t(solids.size());
+    const std::pair<F::Op, NefOperation> cases[] = {{F::Op::kUnion, NefOperation::Union},
+                                                    {F::Op::kIntersection, NefOperation::Intersection},
+                                                    {F::Op::kDifference, NefOperation::Difference}};
+    for (auto [op, nef] : cases) {
+      const F f = formula_of(op, n);
+      const Both b = evaluate_both(solids, f);
+      ASSERT_EQ(b.culled.volume, nef_volume(solids, nef)) << "seed " << seed << ": " << b.culled.describe();
+      ASSERT_TRUE(b.culled.valid()) << "seed " << seed;
+    }
+  }
+}
+
+TEST(Culling, NamedCases) {
+  // A union where one operand is swallowed whole by another.
+  {
+    const std::vector<TriangleMesh> s = {box({0, 0, 0}, {4, 4, 4}), box({1, 1, 1}, {2, 2, 2}),
+                                         box({3.5, 1, 1}, {5, 2, 2})};
+    const Both b = evaluate_both(s, formula_of(F::Op::kUnion, 3));
+    EXPECT_TRUE(b.was_culled);
+    expect_same(b, "swallowed");
+    EXPECT_EQ(b.culled.volume, mpq_class(64 + 1));  // the third box reaches 1 beyond the first
+  }
+  // Nested differences: (A - (B - (C - D))).
+  {
+    const std::vector<TriangleMesh> s = {box({0, 0, 0}, {8, 8, 8}), box({1, 1, 1}, {7, 7, 9}),
+                                         box({2, 2, 2}, {6, 6, 10}), box({3, 3, 3}, {5, 5, 11})};
+    const F f(std::vector<F::Node>{{F::Op::kLeaf, 0, 0},
+                                   {F::Op::kLeaf, 0, 1},
+                                   {F::Op::kLeaf, 0, 2},
+                                   {F::Op::kLeaf, 0, 3},
+                                   {F::Op::kDifference, 2, 0},
+                                   {F::Op::kDifference, 2, 0},
+                                   {F::Op::kDifference, 2, 0}});
+    const Both b = evaluate_both(s, f);
+    EXPECT_TRUE(b.was_culled);
+    expect_same(b, "nested differences");
+  }
+  // An intersection with a far operand: empty, found without co-refining anything.
+  {
+    const std::vector<TriangleMesh> s = {sphere({0, 0, 0}, 1, 16, 8), sphere({0.5, 0, 0}, 1, 16, 8),
+                                         box({10, 10, 10}, {11, 11, 11})};
+    const Both b = evaluate_both(s, formula_of(F::Op::kIntersection, 3));
+    EXPECT_TRUE(b.was_culled);
+    expect_same(b, "far intersection");
+    EXPECT_EQ(b.culled.volume, 0);
+  }
+  // Touching along a face, an edge and a vertex, with coplanar faces: the boxes of a deep tree
+  // cut through every contact.
+  {
+    const std::vector<TriangleMesh> s = {box({0, 0, 0}, {1, 1, 1}), box({1, 0, 0}, {2, 1, 1}),
+                                         box({1, 1, 0}, {2, 2, 1}), box({2, 2, 1}, {3, 3, 2}),
+                                         box({0.25, 0.25, 1}, {0.75, 0.75, 1.5})};
+    for (F::Op op : {F::Op::kUnion, F::Op::kDifference}) {
+      const Both b = evaluate_both(s, formula_of(op, uint32_t(s.size())), 2);
+      EXPECT_TRUE(b.was_culled);
+      expect_same(b, "touching");
+    }
+  }
+}
+
+TriangleMesh culled_mesh(const std::vector<TriangleMesh>& ops, const F& f, int threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  EvaluateOptions options;
+  options.formula = f;
+  return evaluate_boolean(ops, inside_of(f), options);
+}
+
+TEST(Culling, SameOutputForOneAndTwoThreads) {
+  std::vector<TriangleMesh> ops;
+  for (int i = 0; i < 12; ++i) ops.push_back(sphere({0.7 * i, 0.2 * (i % 3), 0.1 * i}, 1, 24, 12));
+  const F f = formula_of(F::Op::kUnion, uint32_t(ops.size()));
+  const TriangleMesh one = culled_mesh(ops, f, 1), two = culled_mesh(ops, f, 2);
+  ASSERT_FALSE(one.triangles.empty());
+  ASSERT_EQ(one.vertices.size(), two.vertices.size());
+  ASSERT_EQ(one.triangles, two.triangles);
+  EXPECT_EQ(std::memcmp(one.vertices.data(), two.vertices.data(), one.vertices.size() * sizeof(Vec3)), 0);
+}
+
+}  // namespace
+}  // namespace csgeval::testing
