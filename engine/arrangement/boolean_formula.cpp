@@ -12,6 +12,13 @@ BooleanFormula BooleanFormula::constant(bool value) {
   return f;
 }
 
+BooleanFormula BooleanFormula::flat(Op op, uint32_t n) {
+  std::vector<Node> nodes;
+  for (uint32_t i = 0; i < n; ++i) nodes.push_back({Op::kLeaf, 0, i});
+  nodes.push_back({op, n, 0});
+  return BooleanFormula(std::move(nodes));
+}
+
 BooleanFormula::BooleanFormula(std::vector<Node> postfix) : nodes_(std::move(postfix)) {
   if (nodes_.empty()) nodes_ = {Node{}};
 }

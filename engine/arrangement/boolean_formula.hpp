@@ -32,6 +32,8 @@ class BooleanFormula {
 
   BooleanFormula() = default;  // false
   static BooleanFormula constant(bool value);
+  // One operation over operands 0 .. n-1 (n >= 1).
+  static BooleanFormula flat(Op op, uint32_t n);
   // Precondition: postfix, each operand at most once, operations of arity >= 1.
   explicit BooleanFormula(std::vector<Node> postfix);
 

@@ -1,7 +1,9 @@
 // The boolean engine against CGAL's Polygon_mesh_processing::corefine_and_compute_union
-// (exact constructions kernel, chained for many operands) on the same inputs, in the same
-// run, both single-threaded: the union of two 20k-triangle spheres and of 20 overlapping
-// spheres (target: csgeval >= 3x faster). Also csgeval's peak memory per input triangle.
+// (exact constructions kernel, chained for many operands) and against the Manifold library (pip
+// manifold3d, run by python3: its batch union) on the same inputs, in the same run, all
+// single-threaded: the union of two 20k-triangle spheres and of 20 overlapping spheres (target:
+// csgeval >= 3x faster than CGAL). Also csgeval's peak memory per input triangle. Manifold is
+// reported as skipped when python3 cannot import manifold3d.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -33,6 +35,54 @@ Mesh to_cgal(const TriangleMesh& m) {
   for (Vec3 p : m.vertices) v.push_back(out.add_vertex(Kernel::Point_3(p.x, p.y, p.z)));
   for (const Triangle& t : m.triangles) out.add_face(v[t[0]], v[t[1]], v[t[2]]);
   return out;
+}
+
+// Manifold's best time for the union of the operands (python3, manifold3d, one thread), or a
+// negative value when it cannot be run.
+double manifold_seconds(const std::vector<TriangleMesh>& operands, int repeats) {
+  char dir[] = "/tmp/csgeval-bench-XXXXXX";
+  if (!mkdtemp(dir)) return -1;
+  const std::string base(dir);
+  for (size_t i = 0; i < operands.size(); ++i) {
+    std::FILE* f = std::fopen((base + "/" + std::to_string(i) + ".txt").c_str(), "w");
+    if (!f) return -1;
+    std::fprintf(f, "%zu %zu\n", operands[i].vertices.size(), operands[i].triangles.size());
+    for (Vec3 p : operands[i].vertices) std::fprintf(f, "%.17g %.17g %.17g\n", p.x, p.y, p.z);
+    for (const Triangle& t : operands[i].triangles) std::fprintf(f, "%u %u %u\n", t[0], t[1], t[2]);
+    std::fclose(f);
+  }
+  const std::string script = base + "/union.py";
+  if (std::FILE* f = std::fopen(script.c_str(), "w")) {
+    std::fprintf(f,
+                 "import sys, time, glob, numpy as np\n"
+                 "import manifold3d as m3\n"
+                 "m3.set_max_parallelism(1) if hasattr(m3, 'set_max_parallelism') else None\n"
+                 "meshes = []\n"
+                 "for p in sorted(glob.glob(sys.argv[1] + '/*.txt'), key=lambda s: int(s.split('/')[-1][:-4])):\n"
+                 "    with open(p) as f:\n"
+                 "        nv, nt = map(int, f.readline().split())\n"
+                 "        v = np.loadtxt(f, max_rows=nv, dtype=np.float64).reshape(-1, 3)\n"
+                 "        t = np.loadtxt(f, max_rows=nt, dtype=np.uint32).reshape(-1, 3)\n"
+                 "    meshes.append(m3.Mesh(vert_properties=v.astype(np.float32), tri_verts=t))\n"
+                 "best = 1e9\n"
+                 "for _ in range(int(sys.argv[2])):\n"
+                 "    t0 = time.perf_counter()\n"
+                 "    ms = [m3.Manifold(m) for m in meshes]\n"
+                 "    r = m3.Manifold.batch_boolean(ms, m3.OpType.Add)\n"
+                 "    r.num_tri()\n"
+                 "    best = min(best, time.perf_counter() - t0)\n"
+                 "print(best, r.num_tri(), r.volume())\n");
+    std::fclose(f);
+  }
+  const std::string cmd = "python3 " + script + " " + base + " " + std::to_string(repeats) + " 2>/dev/null";
+  double t = -1;
+  if (std::FILE* p = popen(cmd.c_str(), "r")) {
+    char line[256];
+    if (std::fgets(line, sizeof line, p)) t = std::atof(line);
+    if (pclose(p) != 0) t = -1;
+  }
+  std::system(("rm -rf " + base).c_str());
+  return t > 0 ? t : -1;
 }
 
 template <class F>
@@ -74,6 +124,7 @@ void compare(const char* name, const std::vector<TriangleMesh>& operands) {
   // Like CGAL's corefinement, trust that each input sphere is free of self-intersections.
   EvaluateOptions options;
   options.clean_operands.assign(operands.size(), true);
+  options.formula = arrangement::BooleanFormula::flat(arrangement::BooleanFormula::Op::kUnion, uint32_t(operands.size()));
   TriangleMesh ours;
   EvaluateStats stats;
   auto run_ours = [&] { ours = evaluate_boolean(operands, extract::union_of(), options, &stats); };
@@ -102,11 +153,19 @@ void compare(const char* name, const std::vector<TriangleMesh>& operands) {
               t_ours, stats.seconds_arrangement, stats.seconds_extract, stats.seconds_merge, stats.seconds_round,
               ours.triangles.size(), signed_volume(ours));
   const auto& a = stats.arrangement;
-  std::printf("    arrangement phases: soup %.3f, corefine %.3f, faces %.3f, fans %.3f, patches %.3f, cells %.3f\n",
-              a.seconds_soup, a.seconds_corefine, a.seconds_faces, a.seconds_fans, a.seconds_patches, a.seconds_cells);
+  std::printf("    arrangement phases: soup %.3f, cull %.3f, corefine %.3f, faces %.3f, fans %.3f, patches %.3f, cells %.3f"
+              " (%s; %zu faces for %zu output triangles)\n",
+              a.seconds_soup, a.seconds_cull, a.seconds_corefine, a.seconds_faces, a.seconds_fans, a.seconds_patches,
+              a.seconds_cells, a.culled ? "culled" : "not culled", a.faces, ours.triangles.size());
   std::printf("  CGAL corefine_and_compute_union (Epeck, chained) %.3f s, %zu faces, volume %.9g\n", t_cgal,
               size_t(cgal.number_of_faces()), v_cgal);
   std::printf("  ratio CGAL / csgeval = %.2fx (target >= 3x; best of %d each, alternating)\n", t_cgal / t_ours, kRepeats);
+  const double t_manifold = manifold_seconds(operands, kRepeats);
+  if (t_manifold > 0)
+    std::printf("  Manifold (manifold3d, batch union, float vertices) %.3f s: ratio Manifold / csgeval = %.2fx\n",
+                t_manifold, t_manifold / t_ours);
+  else
+    std::printf("  Manifold: skipped (python3 cannot import manifold3d)\n");
   std::printf("  csgeval peak memory growth %.1f MB = %.0f bytes per input triangle\n", (rss_after - rss_before) / 1024.0,
               (rss_after - rss_before) * 1024.0 / double(input_triangles));
 }
@@ -121,6 +180,7 @@ int main(int argc, char** argv) {
                                       testing::sphere({0.37, 0.21, 0.13}, 1, 100, 101)};
     EvaluateOptions options;
     options.clean_operands.assign(spheres.size(), true);
+    options.formula = arrangement::BooleanFormula::flat(arrangement::BooleanFormula::Op::kUnion, 2);
     double best[10];
     std::fill(best, best + 10, 1e9);
     double best_total = 1e9, sum_total = 0;
