@@ -7,11 +7,14 @@ target_sources(csgeval_engine PRIVATE
   clipper_booleans.cpp
   convex_decomposition.cpp
   convexity.cpp
+  coplanar_hull.cpp
   cube.cpp
   cylinder.cpp
   degree_trig.cpp
   evaluate_2d.cpp
   evaluate_3d.cpp
+  exact_hull_3d.cpp
+  extrusion_file.cpp
   font_lookup.cpp
   fragments.cpp
   glyph_outline.cpp
@@ -27,16 +30,19 @@ target_sources(csgeval_engine PRIVATE
   planarity.cpp
   polyhedron.cpp
   polyset.cpp
+  quickhull_3d.cpp
   projection.cpp
   quantize.cpp
   rotate_extrude.cpp
   sphere.cpp
   square_circle.cpp
   surface.cpp
+  surface_png.cpp
   text.cpp
   text_layout.cpp
   transform.cpp
   triangulate.cpp
+  unknown_variables.cpp
 )
 target_link_libraries(csgeval_engine PRIVATE CGAL::CGAL PkgConfig::PC_POLYCLIPPING
                                              PkgConfig::PC_GMPXX PkgConfig::PC_GMP Eigen3::Eigen)
@@ -46,3 +52,8 @@ target_link_libraries(csgeval_engine PRIVATE Freetype::Freetype PkgConfig::PC_HA
 # libzip.so.4); the shared library itself is all that is needed.
 target_include_directories(csgeval_engine PRIVATE ${PC_LIB3MF_INCLUDE_DIRS})
 target_link_libraries(csgeval_engine PRIVATE ${pkgcfg_lib_PC_LIB3MF_3MF})
+# surface()'s PNG heightmaps (OpenSCAD 2021.01 decodes them with lodepng; libpng decodes the same
+# pixels with its expand/strip-16 transformations).
+find_package(PNG QUIET)
+csgeval_require(PNG_FOUND libpng-dev "libpng")
+target_link_libraries(csgeval_engine PRIVATE PNG::PNG)

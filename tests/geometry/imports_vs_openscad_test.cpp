@@ -47,6 +47,37 @@ TEST(DxfVsOpenscad, CorpusLayersOriginsAndScales) {
   EXPECT_BOTH_REJECT(h, extrude(import_node(slot)));
 }
 
+// The deprecated file= of the extrusions (OpenSCAD's example009.scad uses both): the DXF read
+// with the extrusion's scale, which linear_extrude also applies to the top (GeometryEvaluator).
+TEST(DxfVsOpenscad, ExtrusionsReadTheirFile) {
+  REQUIRE_CORPUS();
+  Harness h;
+  const std::string f = (kCorpus / "OpenSCAD" / "example009.dxf").string();
+  EXPECT_SAME_VERTICES(h, call("linear_extrude", {arg("file", str(f)), arg("layer", str("body")), arg("height", num(22)),
+                                                  arg("center", boolean(true)), arg("convexity", num(10)), arg("twist", num(-2))}));
+  EXPECT_SAME_VERTICES(h, call("linear_extrude", {arg("file", str(f)), arg("layer", str("fan_top")), arg("height", num(5)),
+                                                  arg("scale", num(0.5)), arg("origin", vec({0, 0}))}));
+  EXPECT_SAME_VERTICES(h, call("rotate_extrude", {arg("file", str(f)), arg("layer", str("fan_side")), arg("origin", vec({0, -40})),
+                                                  arg("convexity", num(10)), arg("$fn", num(16))}));
+  EXPECT_TRUE(h.warned("Support for reading files in linear_extrude will be removed"));
+}
+
+// PNG heightmaps (tests/geometry/data, written by hand): 8-bit gray with a gAMA chunk (ignored,
+// as lodepng ignores it), RGB, a 2-bit palette, 16-bit gray (high bytes), each plain and inverted.
+TEST(SurfaceVsOpenscad, PngHeightmaps) {
+  Harness h;
+  const std::string d = std::string(CSGEVAL_SOURCE_DIR) + "/tests/geometry/data/";
+  for (const char* f : {"gray8.png", "rgb8.png", "palette2.png", "gray16.png"})
+    for (bool invert : {false, true}) {
+      SCOPED_TRACE(std::string(f) + (invert ? " inverted" : ""));
+      EXPECT_SAME_VERTICES(h, call("surface", {arg("file", str(d + f)), arg("center", boolean(true)), arg("invert", boolean(invert))}));
+    }
+  // A PNG signature before garbage: OpenSCAD's warning, nothing.
+  std::ofstream(h.folder / "bad.png") << std::string("\x89PNG\r\n\x1a\n", 8) << "not an image";
+  EXPECT_TRUE(evaluate_polyset(call("surface", {arg("file", str((h.folder / "bad.png").string()))}), h.ctx).empty());
+  EXPECT_TRUE(h.warned("Can't read PNG image '"));
+}
+
 TEST(StlVsOpenscad, CorpusFiles) {
   REQUIRE_CORPUS();
   Harness h;
