@@ -20,6 +20,8 @@ TriangleMesh evaluate_boolean(std::span<const TriangleMesh> operands, const extr
   arrangement::ArrangementOptions arrangement_options;
   arrangement_options.clean_operands = options.clean_operands;
   if (options.formula) arrangement_options.formula = &*options.formula;
+  arrangement_options.cull = options.cull;
+  arrangement_options.always_cull = options.always_cull;
   arrangement::Arrangement arr = arrangement::build_arrangement(operands, arrangement_options);
   stats.arrangement = arr.stats;
   stats.seconds_arrangement = seconds_since(t0);

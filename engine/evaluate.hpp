@@ -18,6 +18,9 @@ struct EvaluateOptions {
   std::vector<bool> clean_operands;
   // `inside` as a formula (the compiled Program's): enables culling.
   std::optional<arrangement::BooleanFormula> formula;
+  // Culling's parameters, and culling even where it would not pay (tests).
+  arrangement::CullOptions cull = arrangement::CullOptions::from_environment();
+  bool always_cull = false;
 };
 
 struct EvaluateStats {

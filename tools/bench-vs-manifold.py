@@ -37,10 +37,33 @@ def run_json(cmd, cwd, timeout):
     return None
 
 
+def quantile(sorted_values, q):
+    return sorted_values[min(len(sorted_values) - 1, int(q * len(sorted_values)))]
+
+
+def summarize(rows, with_baseline):
+    if not rows:
+        print("no model completed on every side")
+        return
+    sides = [("csgeval", 1)] + ([("baseline", 3)] if with_baseline else [])
+    peer_sum = sum(r[2] for r in rows)
+    print("models all sides completed: %d; Manifold %.2f s" % (len(rows), peer_sum))
+    for label, k in sides:
+        total = sum(r[k] for r in rows)
+        ratios = sorted((r[k] / max(r[2], 1e-4), r[0]) for r in rows)
+        values = [x for x, _ in ratios]
+        print("%s %.2f s: total ratio %s / Manifold = %.2fx; per model median %.2fx, p90 %.2fx, worst %.2fx; "
+              "faster on %d of %d" % (label, total, label, total / peer_sum, quantile(values, 0.5),
+                                      quantile(values, 0.9), values[-1], sum(v < 1 for v in values), len(values)))
+        print("  ten worst: " + ", ".join("%s %.2fx" % (os.path.basename(n), v) for v, n in reversed(ratios[-10:])))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--corpus", default=os.path.join(ROOT, "..", "shared", "thingicsg"))
     ap.add_argument("--csgeval", default=os.path.join(ROOT, "build", "tools", "csgeval"))
+    ap.add_argument("--baseline", default="")
+    ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--subset", choices=["fast", "all"], default="fast")
     ap.add_argument("--only", default="")
     ap.add_argument("--timeout", type=float, default=120)
@@ -62,26 +85,35 @@ def main():
                                         for f in m["imports"]):
             continue
         chosen.append(m["csg"])
-    ours_sum = peer_sum = 0.0
-    both = 0
+    rows = []  # (csg, ours, peer, baseline)
     with tempfile.TemporaryDirectory() as tmp:
+        def csgeval(binary, folder, name):
+            r = run_json([binary, name, "-o", os.path.join(tmp, "ours.stl"), "--threads", str(args.threads), "--stats",
+                          "-q"], folder, args.timeout)
+            if r is None:
+                return None, ""
+            faces = r.get("arrangement", {}).get("faces", 0)
+            ratio = " faces %d/%d" % (faces, r.get("triangles", 0)) if faces else ""
+            return r["seconds"]["total"] - r["seconds"]["parse"] - r["seconds"]["write"], ratio
         for csg in chosen:
             folder = os.path.join(args.corpus, os.path.dirname(csg))
             name = os.path.basename(csg)
-            ours = run_json([args.csgeval, name, "-o", os.path.join(tmp, "ours.stl"), "--threads", "1", "--stats", "-q"],
-                            folder, args.timeout)
+            t_ours, faces = csgeval(args.csgeval, folder, name)
             theirs = run_json([sys.executable, os.path.abspath(peer), name, "-o", os.path.join(tmp, "peer.stl"), "--stats"],
                               folder, args.timeout)
-            t_ours = None if ours is None else ours["seconds"]["total"] - ours["seconds"]["parse"] - ours["seconds"]["write"]
             t_peer = None if theirs is None or not theirs.get("ok") else theirs["seconds_eval"]
+            t_base, base_faces = csgeval(args.baseline, folder, name) if args.baseline else (None, "")
             fmt = lambda t: "-" if t is None else "%.3f" % t
-            print("%-60s csgeval %8s s  Manifold %8s s" % (csg, fmt(t_ours), fmt(t_peer)), flush=True)
-            if t_ours is not None and t_peer is not None:
-                ours_sum += t_ours
-                peer_sum += t_peer
-                both += 1
-    print("models both completed: %d; geometry time csgeval %.2f s, Manifold %.2f s; ratio Manifold / csgeval = %.2fx"
-          % (both, ours_sum, peer_sum, peer_sum / ours_sum if ours_sum > 0 else float("nan")))
+            line = "%-60s csgeval %8s s  Manifold %8s s" % (csg, fmt(t_ours), fmt(t_peer))
+            if t_ours is not None and t_peer is not None and t_peer > 0:
+                line += "  %.2fx" % (t_ours / t_peer)
+            line += faces
+            if args.baseline:
+                line += "  | baseline %8s s%s" % (fmt(t_base), base_faces)
+            print(line, flush=True)
+            if t_ours is not None and t_peer is not None and (t_base is not None or not args.baseline):
+                rows.append((csg, t_ours, t_peer, t_base))
+    summarize(rows, bool(args.baseline))
     return 0
 
 

@@ -164,6 +164,87 @@ TEST(Culling, NamedCases) {
   }
 }
 
+// The whole pipeline's output (extraction, coplanar merging, rounding) without culling and with
+// forced, deep culling.
+struct Outputs {
+  TriangleMesh full, culled;
+  bool was_culled = false;
+};
+
+Outputs outputs_both(const std::vector<TriangleMesh>& solids, const F& f, uint32_t leaf_triangles) {
+  Outputs o;
+  o.full = evaluate_boolean(solids, inside_of(f));
+  EvaluateOptions options;
+  options.formula = f;
+  options.always_cull = true;
+  options.cull.leaf_triangles = leaf_triangles;
+  options.cull.work_per_triangle = 1u << 20;
+  EvaluateStats stats;
+  o.culled = evaluate_boolean(solids, inside_of(f), options, &stats);
+  o.was_culled = stats.arrangement.culled;
+  return o;
+}
+
+// Each triangle from its least vertex, in order.
+std::vector<Triangle> canonical(std::vector<Triangle> ts) {
+  for (Triangle& t : ts) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  std::sort(ts.begin(), ts.end());
+  return ts;
+}
+
+void expect_identical(const Outputs& o, const std::string& what) {
+  ASSERT_EQ(o.culled.vertices.size(), o.full.vertices.size()) << what;
+  EXPECT_EQ(canonical(o.culled.triangles), canonical(o.full.triangles)) << what;
+  EXPECT_EQ(std::memcmp(o.culled.vertices.data(), o.full.vertices.data(), o.full.vertices.size() * sizeof(Vec3)), 0)
+      << what;
+}
+
+// The named cases once more through the whole pipeline: the same vertices and the same triangles
+// (in another order: the triangulations of merged faces list them by insertion). (Not so in
+// general: where an operand is irrelevant, the full arrangement leaves the points where it
+// crosses the result's edges on them, which culling never makes, and where coplanar copies
+// take turns across a box face the culled one keeps that face's cut: the same solid, checked
+// above by exact volume and topology, with other vertices on its edges and faces.)
+TEST(Culling, NamedCasesGiveTheUnculledOutputExactly) {
+  const std::vector<TriangleMesh> swallowed = {box({0, 0, 0}, {4, 4, 4}), box({1, 1, 1}, {2, 2, 2}),
+                                               box({3.5, 1, 1}, {5, 2, 2})};
+  const std::vector<TriangleMesh> nested = {box({0, 0, 0}, {8, 8, 8}), box({1, 1, 1}, {7, 7, 9}),
+                                            box({2, 2, 2}, {6, 6, 10}), box({3, 3, 3}, {5, 5, 11})};
+  const F nested_differences(std::vector<F::Node>{{F::Op::kLeaf, 0, 0},
+                                                  {F::Op::kLeaf, 0, 1},
+                                                  {F::Op::kLeaf, 0, 2},
+                                                  {F::Op::kLeaf, 0, 3},
+                                                  {F::Op::kDifference, 2, 0},
+                                                  {F::Op::kDifference, 2, 0},
+                                                  {F::Op::kDifference, 2, 0}});
+  const std::vector<TriangleMesh> far = {sphere({0, 0, 0}, 1, 16, 8), sphere({0.5, 0, 0}, 1, 16, 8),
+                                         box({10, 10, 10}, {11, 11, 11})};
+  const std::vector<TriangleMesh> touching = {box({0, 0, 0}, {1, 1, 1}), box({1, 0, 0}, {2, 1, 1}),
+                                              box({1, 1, 0}, {2, 2, 1}), box({2, 2, 1}, {3, 3, 2}),
+                                              box({0.25, 0.25, 1}, {0.75, 0.75, 1.5})};
+  const std::vector<TriangleMesh> spheres = {sphere({0, 0, 0}, 1, 24, 12), sphere({0.6, 0.1, 0}, 1, 24, 12),
+                                             sphere({0.2, 0.5, 0.3}, 0.4, 12, 6)};
+  const struct {
+    const char* what;
+    const std::vector<TriangleMesh>& solids;
+    F f;
+  } cases[] = {{"swallowed", swallowed, formula_of(F::Op::kUnion, 3)},
+               {"nested differences", nested, nested_differences},
+               {"far intersection", far, formula_of(F::Op::kIntersection, 3)},
+               {"far union", far, formula_of(F::Op::kUnion, 3)},
+               {"touching union", touching, formula_of(F::Op::kUnion, 5)},
+               {"touching difference", touching, formula_of(F::Op::kDifference, 5)},
+               {"touching intersection", touching, formula_of(F::Op::kIntersection, 2)},
+               {"spheres union", spheres, formula_of(F::Op::kUnion, 3)},
+               {"spheres difference", spheres, formula_of(F::Op::kDifference, 3)}};
+  for (const auto& c : cases)
+    for (uint32_t leaf : {2u, 8u}) {
+      const Outputs o = outputs_both(c.solids, c.f, leaf);
+      EXPECT_TRUE(o.was_culled) << c.what;
+      expect_identical(o, std::string(c.what) + ", leaves of " + std::to_string(leaf));
+    }
+}
+
 TriangleMesh culled_mesh(const std::vector<TriangleMesh>& ops, const F& f, int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   EvaluateOptions options;
