@@ -21,6 +21,10 @@ namespace {
 // Culling pays when it leaves fewer candidate pairs than this share of the full arrangement's
 // (its boxes, cuts and classification cost more per pair).
 constexpr double kCullingGain = 0.6;
+// Nor when it dropped fewer than this share of the triangles anywhere (fractal_tree's 63
+// arrangements: under 7%, culling gave back under 0.5% of the pairs; where it pays, as in gear,
+// pirateship or beams, it drops 30-80%).
+constexpr double kTouchedShare = 0.1;
 
 // Seconds since `t`, which is then reset to now.
 double lap(std::chrono::steady_clock::time_point& t) {
@@ -100,6 +104,16 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     arr.stats.cull_dead_leaves = tree.stats.dead_leaves;
     arr.stats.kept_incidences = tree.stats.kept_incidences;
     arr.stats.culled_triangles = tree.stats.dropped_triangles;
+    // Culling can remove only pairs with a triangle it dropped somewhere: when it touched few,
+    // it would leave most pairs, and finding its pairs costs more than the full ones.
+    size_t touched = 0;
+    for (uint32_t tri = 0; tri < triangles; ++tri)
+      touched += !tree.dropped_boxes(tri).empty() || tree.kept_leaves(tri).empty();
+    if (!options.always_cull && double(touched) < kTouchedShare * double(triangles)) {
+      soup.triangles.resize(triangles);
+      soup.vertices.resize(vertices);
+      return std::nullopt;
+    }
     CulledCorefineStats cs;
     const auto worth_it = [&](size_t culled_pairs) {
       if (options.always_cull) return true;

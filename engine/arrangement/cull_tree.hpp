@@ -32,7 +32,7 @@ namespace csgeval::arrangement {
 struct CullOptions {
   uint32_t leaf_triangles = 24;  // a box with at most this many kept triangles is not split
   uint32_t max_depth = 48;
-  static CullOptions from_environment();  // (experiments) CSGEVAL_CULL_LEAF, CSGEVAL_CULL_BUDGET
+  static CullOptions from_environment();  // (experiments) CSGEVAL_CULL_LEAF, _BUDGET, _WORK
   uint32_t nodes_per_triangle = 512;  // the tree's size limit
   uint32_t work_per_triangle = 100;   // (box, triangle) visits before culling is given up
 };
