@@ -75,8 +75,10 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
                        " operands (" + std::to_string(triangles) + " triangles)");
     geometry::check_boolean_budget(ctx, operands.size(), triangles);
     EvaluateStats es;
+    EvaluateOptions engine = options.engine;
+    engine.formula = program.formula();
     try {
-      TriangleMesh mesh = evaluate_boolean(operands, program.inside_function(), options.engine, &es);
+      TriangleMesh mesh = evaluate_boolean(operands, program.inside_function(), engine, &es);
       add(stats, es);
       if (top_level) stats.top = es;
       return mesh;
