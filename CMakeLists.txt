@@ -37,9 +37,10 @@ endif()
 #   geometry -> compile                Ast -> leaf meshes + one boolean expression
 #   arrangement -> extract -> round    the boolean engine (engine/evaluate.hpp)
 #   io -> model                        files; a model's whole evaluation
+#   scad                               the native .scad front end (on parser and geometry: it
+#                                      uses geometry's degree-exact trigonometry and DXF reading)
 #   tools                              the csgeval CLI and meshdiff
-# A new stage is one csgeval_stage() call in its folder, placed in this order (a native .scad
-# front end, scad/, goes between parser and frontend).
+# A new stage is one csgeval_stage() call in its folder, placed in this order.
 add_subdirectory(base)
 add_subdirectory(parser)
 if(CSGEVAL_FUZZ)
@@ -50,6 +51,7 @@ endif()
 add_subdirectory(kernel)
 add_subdirectory(frontend)
 add_subdirectory(engine)
+add_subdirectory(scad)
 add_subdirectory(tools)
 
 if(CSGEVAL_BUILD_TESTS)

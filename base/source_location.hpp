@@ -8,6 +8,7 @@ namespace csgeval {
 struct SourceLocation {
   uint32_t line = 0;    // 1-based
   uint32_t column = 0;  // 1-based, in bytes
+  uint32_t file = 0;    // 0: the model's file; k > 0: its (k-1)-th other file (parser::Ast::other_files)
   friend bool operator==(const SourceLocation&, const SourceLocation&) = default;
 };
 

@@ -107,6 +107,12 @@ struct Node {
 struct Ast {
   std::string file;         // as given to the parser; used in messages
   std::vector<Node> roots;  // top-level statements, in order
+  // The other files locations may point into (a .scad's included and used files), as messages
+  // name them; a .csg has none.
+  std::vector<std::string> other_files{};
+  const std::string& file_of(SourceLocation where) const {
+    return where.file == 0 || where.file > other_files.size() ? file : other_files[where.file - 1];
+  }
   friend bool operator==(const Ast&, const Ast&) = default;
 };
 

@@ -8,12 +8,13 @@ csgeval_stage(cli
     cli/dependencies.cpp
     cli/help_text.cpp
     cli/model_input.cpp
+    cli/native_input.cpp
     cli/openscad_outputs.cpp
     cli/progress.cpp
     cli/scad_input.cpp
     cli/stats_json.cpp
   HEADERS ${cli_headers}
-  DEPENDS model
+  DEPENDS model scad
   PRIVATE CGAL::CGAL)
 
 add_executable(csgeval csgeval.cpp)

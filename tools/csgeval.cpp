@@ -1,6 +1,7 @@
 // csgeval: the command line over the library (engine/model/evaluate_model.hpp, engine/io).
-// Reads a .csg (or, through openscad, a .scad) file, evaluates it, writes the solid to each
-// output; the outputs it does not make are handed to openscad. OpenSCAD 2021.01's command line.
+// Reads a .csg or a .scad file (csgeval's own OpenSCAD interpreter, or openscad's conversion with
+// --frontend=openscad), evaluates it, writes the solid to each output; the outputs it does not
+// make are handed to openscad. OpenSCAD 2021.01's command line.
 // Exit status: 0 success, 1 error (message on stderr), 2 bad usage.
 #include <unistd.h>
 
@@ -32,6 +33,7 @@
 #include "tools/cli/command_line.hpp"
 #include "tools/cli/dependencies.hpp"
 #include "tools/cli/model_input.hpp"
+#include "tools/cli/native_input.hpp"
 #include "tools/cli/openscad_outputs.hpp"
 #include "tools/cli/progress.hpp"
 #include "tools/cli/stats_json.hpp"
@@ -90,8 +92,9 @@ Written open_outputs(const CommandLine& cl) {
   for (const csgeval::tools::Output& o : cl.outputs) {
     if (!o.format) continue;
     if (w.files.size() == kMaxTemporaries) throw Error("more than 64 outputs");
-    w.files.push_back(std::make_unique<io::OutputFile>(o.file));
-    std::strncpy(g_temporaries[w.files.size() - 1], w.files.back()->temporary().c_str(), 4095);
+    char* slot = g_temporaries[w.files.size()];
+    w.files.push_back(std::make_unique<io::OutputFile>(
+        o.file, [slot](const std::string& name) { std::strncpy(slot, name.c_str(), 4095); }));
   }
   return w;
 }
@@ -116,48 +119,58 @@ void write_output(const csgeval::compile::Model& model, const csgeval::tools::Ou
   });
 }
 
-// -d: the last output (OpenSCAD writes the file once per output, the last one remains) depends
-// on every file the model read; written, as OpenSCAD does, before the geometry is evaluated.
+// -d: the last output (OpenSCAD writes the file once per output, the last one remains; else
+// --export-csg's file) depends on every file the model read; written, as OpenSCAD does, before
+// the geometry is evaluated.
 void write_dependencies(const CommandLine& cl, const csgeval::tools::ModelInput& model) {
   if (!cl.deps_file) return;
-  const std::string& last = cl.outputs.back().file;
+  const std::string& last = cl.outputs.empty() ? *cl.export_csg : cl.outputs.back().file;
   csgeval::tools::write_dependency_file(*cl.deps_file, last == "-" ? "<stdout>" : last, model.dependencies);
 }
 
-int run(const CommandLine& cl, csgeval::Warnings& warnings) {
-  if (cl.help) {
-    print_to_stdout(csgeval::tools::kHelp);
-    return kSuccess;
-  }
-  if (cl.version) {
-    print_to_stdout(std::string(csgeval::version_string()) + "\n");
-    return kSuccess;
-  }
-  if (cl.info) {
-    print_to_stdout(csgeval::tools::build_info());
-    return kSuccess;
-  }
-  const bool makes_any = cl.stats || cl.dump_ast ||
-                         std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return bool(o.format); });
-  if (cl.animate || !makes_any) return csgeval::tools::run_all_with_openscad(cl) == 0 ? kSuccess : kFailure;
+// -o X.csg from the native front end: the tree as OpenSCAD 2021.01 writes it (6 digits).
+bool written_as_csg(const CommandLine& cl, const csgeval::tools::Output& o) {
+  return !o.format && o.openscad_format == "csg" && csgeval::tools::writes_csg_itself(cl);
+}
 
-  const auto t0 = std::chrono::steady_clock::now();
-  std::optional<tbb::global_control> threads;
-  if (cl.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(cl.threads));
-  csgeval::tools::Progress progress(!cl.quiet);
+void write_csg_outputs(const CommandLine& cl, const csgeval::parser::Ast& ast) {
+  for (const csgeval::tools::Output& o : cl.outputs) {
+    if (!written_as_csg(cl, o)) continue;
+    CommandLine one = cl;
+    one.export_csg = o.file;
+    one.csg_digits = 6;
+    csgeval::tools::write_exported_csg(one, ast);
+  }
+}
+
+// The outputs openscad makes, run after csgeval's; 1 when one of them failed.
+int make_the_rest_with_openscad(const CommandLine& cl, const csgeval::tools::ModelInput& input) {
+  int status = kSuccess;
+  for (const csgeval::tools::Output& o : cl.outputs)
+    if (!o.format && !written_as_csg(cl, o) && csgeval::tools::make_with_openscad(cl, o, input.stdin_copy, false) != 0)
+      status = kFailure;
+  return status;
+}
+
+// Reads, evaluates and writes the model: the work after the command line.
+int render(const CommandLine& cl, bool evaluates_geometry, csgeval::Warnings& warnings,
+           csgeval::tools::Progress& progress, std::chrono::steady_clock::time_point t0) {
   csgeval::tools::RunTimes times;
   csgeval::frontend::TemporaryFolder scratch;
   progress.phase("reading");
   const csgeval::tools::ModelInput input = csgeval::tools::read_model(cl, scratch.path, warnings);
   times.parse = seconds_since(t0);
   if (cl.dump_ast) print_to_stdout(csgeval::parser::to_csg(input.ast));
-  if (cl.outputs.empty() && !cl.stats) return kSuccess;
+  if (cl.export_csg) csgeval::tools::write_exported_csg(cl, input.ast);
+  write_csg_outputs(cl, input.ast);
   write_dependencies(cl, input);
+  if (!evaluates_geometry) return make_the_rest_with_openscad(cl, input);
 
   Written written = open_outputs(cl);
   csgeval::compile::ModelOptions options;
   options.geometry.snap_to_grid = !cl.no_snap;
   options.geometry.strict = cl.strict;  // --hardwarnings stops after evaluation, at a WARNING only
+  options.geometry.max_memory = cl.max_memory;
   // OpenSCAD's range warnings: for a .scad, openscad printed them while converting it.
   options.geometry.range_check = cl.check_parameter_ranges && !input.through_openscad;
   options.on_phase = [&progress](const std::string& what) { progress.phase(what); };
@@ -174,19 +187,51 @@ int run(const CommandLine& cl, csgeval::Warnings& warnings) {
     g_temporaries[k++][0] = 0;
   }
   times.write = seconds_since(t) - times.representable;
-  int status = kSuccess;
-  for (const csgeval::tools::Output& o : cl.outputs)
-    if (!o.format && csgeval::tools::make_with_openscad(cl, o, input.stdin_copy, false) != 0) status = kFailure;
+  const int status = make_the_rest_with_openscad(cl, input);
   times.total = seconds_since(t0);
   if (cl.stats) {
     const std::string line =
         csgeval::tools::stats_json(input.name, model, stats, times, warnings.messages().size()) + "\n";
-    const bool result_on_stdout =
-        std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return o.file == "-"; });
+    const bool result_on_stdout = cl.export_csg == "-" || std::any_of(cl.outputs.begin(), cl.outputs.end(),
+                                                                    [](const auto& o) { return o.file == "-"; });
     if (result_on_stdout) std::fputs(line.c_str(), stderr);
     else print_to_stdout(line);
   }
   return status;
+}
+
+int run(const CommandLine& cl, csgeval::Warnings& warnings) {
+  if (cl.help) {
+    print_to_stdout(csgeval::tools::kHelp);
+    return kSuccess;
+  }
+  if (cl.version) {
+    print_to_stdout(std::string(csgeval::version_string()) + "\n");
+    return kSuccess;
+  }
+  if (cl.info) {
+    print_to_stdout(csgeval::tools::build_info());
+    return kSuccess;
+  }
+  const bool evaluates_geometry =
+      cl.stats || std::any_of(cl.outputs.begin(), cl.outputs.end(), [](const auto& o) { return bool(o.format); });
+  const bool makes_any = evaluates_geometry || cl.dump_ast || cl.export_csg ||
+                         std::any_of(cl.outputs.begin(), cl.outputs.end(),
+                                     [&cl](const auto& o) { return written_as_csg(cl, o); });
+  if (cl.animate || !makes_any) return csgeval::tools::run_all_with_openscad(cl) == 0 ? kSuccess : kFailure;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<tbb::global_control> threads;
+  if (cl.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(cl.threads));
+  csgeval::tools::Progress progress(!cl.quiet);
+  try {
+    return render(cl, evaluates_geometry, warnings, progress, t0);
+  } catch (const std::bad_alloc&) {  // the phases that name their node or boolean said so already
+    throw Error(cl.input + ": ran out of memory while " + progress.current() + " (more than the machine has or the " +
+                "process may use)");
+  } catch (const std::length_error&) {  // a std::vector asked for more than it can index
+    throw Error(cl.input + ": ran out of memory while " + progress.current() + " (more than a vector can hold)");
+  }
 }
 
 // The tree walks recurse once per nesting level: a large stack (base/large_stack.hpp).

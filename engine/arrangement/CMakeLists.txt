@@ -1,6 +1,14 @@
 csgeval_stage(arrangement
   SOURCES
     soup.cpp
+    segment_trace.cpp
+    operand_checks.cpp
+    boolean_formula.cpp
+    program_formula.cpp
+    cull_tree.cpp
+    cull_clip.cpp
+    culled_corefine.cpp
+    patch_classification.cpp
     point_key.cpp
     lazy_point.cpp
     recipe_collinear.cpp
@@ -8,6 +16,7 @@ csgeval_stage(arrangement
     triangle_intersection.cpp
     planar_oracle.cpp
     triangle_remesh.cpp
+    corefine_parts.cpp
     corefine.cpp
     face_merge.cpp
     edge_fans.cpp

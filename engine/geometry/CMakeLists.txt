@@ -27,6 +27,7 @@ csgeval_stage(geometry
     import_stl.cpp
     import_svg.cpp
     linear_extrude.cpp
+    memory_budget.cpp
     minkowski.cpp
     node_support.cpp
     planarity.cpp
@@ -36,6 +37,7 @@ csgeval_stage(geometry
     projection.cpp
     quantize.cpp
     rotate_extrude.cpp
+    size_estimate.cpp
     sphere.cpp
     square_circle.cpp
     surface.cpp

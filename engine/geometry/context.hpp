@@ -24,6 +24,9 @@ struct Options {
   // --check-parameter-ranges=true: OpenSCAD's range warnings ("sphere(r=-1)"), off by default
   // as OpenSCAD::rangeCheck is.
   bool range_check = false;
+  // The most memory the run may use, in bytes (--max-memory); 0 is the machine's memory. A node
+  // whose meshing would need more is refused before it is meshed (memory_budget.hpp).
+  double max_memory = 0;
 };
 
 struct Context {
@@ -39,22 +42,27 @@ struct Context {
   // The union of closed meshes that `node`'s geometry made (minkowski's convex hulls), by the
   // same engine, options and statistics as every other boolean of the model; empty: likewise.
   std::function<TriangleMesh(const parser::Node& node, std::vector<TriangleMesh> operands)> union_3d{};
+  // Ast::other_files, for locations in a .scad's included files.
+  const std::vector<std::string>* other_files = nullptr;
 
+  const std::string& file_of(parser::SourceLocation where) const {
+    return (where.file == 0 || !other_files || where.file > other_files->size()) ? file : (*other_files)[where.file - 1];
+  }
   Error error(const parser::Node& node, const std::string& message) const {
-    return located_error(file, node.location, message);
+    return located_error(file_of(node.location), node.location, message);
   }
   Error error(parser::SourceLocation where, const std::string& message) const {
-    return located_error(file, where, message);
+    return located_error(file_of(where), where, message);
   }
   void warn(const parser::Node& node, const std::string& message) const {
-    warnings.add(file, node.location, message);
+    warnings.add(file_of(node.location), node.location, message);
   }
   // OpenSCAD's soft failure: its WARNING (or, with `error_group`, its ERROR that does not stop
   // the run), after which the caller carries on as OpenSCAD does; an Error when strict.
   void soft_failure(parser::SourceLocation where, const std::string& message, bool error_group = false) const {
     if (options.strict) throw error(where, message);
-    if (error_group) warnings.add_error(file, where, message);
-    else warnings.add(file, where, message);
+    if (error_group) warnings.add_error(file_of(where), where, message);
+    else warnings.add(file_of(where), where, message);
   }
 };
 

@@ -3,8 +3,10 @@
 #include <chrono>
 #include <cmath>
 
+#include "engine/arrangement/program_formula.hpp"
 #include "engine/compile/compile.hpp"
 #include "engine/extract/boolean_functions.hpp"
+#include "engine/geometry/memory_budget.hpp"
 #include "engine/mesh/shell_orientation.hpp"
 #include "engine/round/self_union.hpp"
 
@@ -43,6 +45,12 @@ Compiled union_of(const parser::Node& node, std::vector<TriangleMesh> operands) 
   return c;
 }
 
+Error out_of_memory_in_boolean(const geometry::Context& ctx, size_t operands, size_t triangles) {
+  return Error(ctx.file + ": ran out of memory in the boolean of " + geometry::operand_count(operands) + " (" +
+               geometry::short_number(double(triangles)) + " triangles; more than the machine has or the process may "
+               "use)");
+}
+
 double engine_seconds(const ModelStats& s) {
   return s.seconds_arrangement + s.seconds_extract + s.seconds_merge + s.seconds_round;
 }
@@ -58,7 +66,7 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
     else if (!finite(compiled.meshes[l])) {
       absent[l] = true;
       const Provenance& p = compiled.provenance[l];
-      ctx.warnings.add(ctx.file, p.location, p.node + "(): non-finite coordinates after its transformations; removed");
+      ctx.warnings.add(ctx.file_of(p.location), p.location, p.node + "(): non-finite coordinates after its transformations; removed");
     }
   }
   for (;;) {
@@ -80,9 +88,12 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
     if (options.on_phase)
       options.on_phase(std::string(top_level ? "boolean" : "nested boolean") + " of " + std::to_string(operands.size()) +
                        " operands (" + std::to_string(triangles) + " triangles)");
+    geometry::check_boolean_budget(ctx, operands.size(), triangles);
     EvaluateStats es;
+    EvaluateOptions engine = options.engine;
+    engine.formula = arrangement::formula_of(program);
     try {
-      TriangleMesh mesh = evaluate_boolean(operands, extract::inside_function(program), options.engine, &es);
+      TriangleMesh mesh = evaluate_boolean(operands, extract::inside_function(program), engine, &es);
       add(stats, es);
       if (top_level) stats.top = es;
       return mesh;
@@ -93,7 +104,7 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
       for (uint32_t op : e.operands()) {
         const uint32_t l = operand_leaf.at(op);
         const Provenance& p = compiled.provenance[l];
-        ctx.warnings.add(ctx.file, p.location,
+        ctx.warnings.add(ctx.file_of(p.location), p.location,
                          p.node + "(): the mesh is not closed (its edges do not cancel); dropped from the boolean, "
                                   "as OpenSCAD 2021.01 does");
         absent[l] = true;
@@ -103,6 +114,10 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
       throw Error(std::string("internal error in the arrangement: ") + e.what());
     } catch (const round::RoundingError& e) {
       throw Error(std::string("internal error in rounding to doubles: ") + e.what());
+    } catch (const std::bad_alloc&) {
+      throw out_of_memory_in_boolean(ctx, operands.size(), triangles);
+    } catch (const std::length_error&) {  // a std::vector asked for more than it can index
+      throw out_of_memory_in_boolean(ctx, operands.size(), triangles);
     }
   }
 }
@@ -112,6 +127,7 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   ModelStats local;
   ModelStats& stats = stats_out ? *stats_out : local;
   geometry::Context ctx{ast.file, folder, warnings, options.geometry};
+  ctx.other_files = &ast.other_files;
   // The geometry's seam for 3D booleans below barrier nodes: compiled and evaluated on their own.
   // Booleans under rotations are evaluated on their own, in their own frame (compile.hpp).
   const BooleanEvaluator nest = [&](const Compiled& sub) {
@@ -133,7 +149,11 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   if (options.on_phase) options.on_phase("meshing");
   const auto t0 = std::chrono::steady_clock::now();
   Model model;
-  model.compiled = compile(ast, ctx, nest);
+  try {
+    model.compiled = compile(ast, ctx, nest);
+  } catch (const std::bad_alloc&) {  // outside any one node's meshing (those name their node)
+    throw Error(ast.file + ": ran out of memory while meshing (more than the machine has or the process may use)");
+  }
   model.dimension = model.compiled.dimension;
   stats.seconds_meshing = seconds_since(t0) - engine_seconds(stats);
   if (model.dimension == geometry::Dimension::k2) model.polygon = std::move(model.compiled.polygon);
@@ -147,6 +167,8 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
       EvaluateStats es;
       try {
         model.mesh = round::self_union(std::move(model.mesh), options.engine, &es);
+      } catch (const std::bad_alloc&) {
+        throw Error(ast.file + ": ran out of memory while resolving nested shells");
       } catch (const std::exception& e) {
         throw Error(std::string("internal error while resolving nested shells: ") + e.what());
       }

@@ -38,7 +38,9 @@ constexpr Spec kSpecs[] = {
     {"binary", Kind::kFlag, false},        {"colors", Kind::kFlag, false},
     {"no-snap", Kind::kFlag, false},       {"stats", Kind::kFlag, false},
     {"threads", Kind::kValue, false},      {"dump-ast", Kind::kFlag, false},
-    {"output", Kind::kValue, false},
+    {"output", Kind::kValue, false},       {"frontend", Kind::kValue, false},
+    {"export-csg", Kind::kValue, false},   {"csg-digits", Kind::kValue, false},
+    {"max-memory", Kind::kValue, false},
 };
 
 const Spec* find_spec(std::string_view name, bool allow_prefix) {
@@ -99,6 +101,22 @@ int positive_number(const std::string& n, const char* option) {
   return v;
 }
 
+// A size in bytes: a number with an optional binary unit, K, M, G or T (KiB, MB, ... alike).
+double memory_size(const std::string& text, const char* option) {
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  std::string unit(r.ptr, text.data() + text.size());
+  std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return std::toupper(c); });
+  if (unit.ends_with("IB")) unit.resize(unit.size() - 2);
+  else if (unit.size() == 2 && unit.back() == 'B') unit.resize(1);
+  constexpr std::string_view kUnits = "KMGT";
+  const size_t power = unit.empty() ? 0 : unit.size() == 1 ? kUnits.find(unit[0]) + 1 : 0;
+  if (r.ec != std::errc() || !(v > 0) || (!unit.empty() && power == 0) || power > kUnits.size())
+    throw UsageError{std::string(option) + " needs a size such as 8G, 512M or 1.5GiB, not '" + text + "'"};
+  for (size_t p = 0; p < power; ++p) v *= 1024;
+  return v;
+}
+
 // OpenSCAD's flagConvert for --check-parameters and --check-parameter-ranges.
 void check_flag_value(const std::string& name, const std::string& value) {
   if (value != "true" && value != "false")
@@ -127,6 +145,7 @@ void take(CommandLine& cl, const Spec& spec, const std::optional<std::string>& v
   else if (n == "colors") cl.colors = true;
   else if (n == "no-snap") cl.no_snap = true;
   else if (n == "threads") cl.threads = positive_number(v, "--threads");
+  else if (n == "max-memory") cl.max_memory = memory_size(v, "--max-memory");
   else if (n == "openscad") cl.openscad = v;
   else if (n == "o" || n == "output" || n == "s" || n == "x") {
     if (v.empty()) throw UsageError{"empty output file name"};
@@ -142,6 +161,16 @@ void take(CommandLine& cl, const Spec& spec, const std::optional<std::string>& v
   else if (n == "check-parameters" || n == "check-parameter-ranges") {
     check_flag_value(std::string(n), v);
     if (n == "check-parameter-ranges") cl.check_parameter_ranges = v == "true";
+    else cl.check_parameters = v == "true";
+  } else if (n == "frontend") {
+    if (v != "native" && v != "openscad") throw UsageError{"--frontend is native or openscad, not '" + v + "'"};
+    cl.native_frontend = v == "native";
+  } else if (n == "export-csg") {
+    if (v.empty()) throw UsageError{"empty --export-csg file name"};
+    cl.export_csg = v;
+  } else if (n == "csg-digits") {
+    if (v != "0" && v != "6") throw UsageError{"--csg-digits is 0 or 6, not '" + v + "'"};
+    cl.csg_digits = v == "6" ? 6 : 0;
   }
   else if (n == "animate") cl.animate = positive_number(v, "--animate") > 0;
 }
@@ -181,9 +210,10 @@ void check_outputs(CommandLine& cl) {
     resolve_format(out, cl);
     to_stdout += out.file == "-";
   }
+  to_stdout += cl.export_csg == "-";
   if (to_stdout > 1) throw UsageError{"more than one output to stdout"};
   if (to_stdout && cl.dump_ast) throw UsageError{"--dump-ast and -o - both write to stdout"};
-  if (cl.deps_file && cl.outputs.empty()) throw UsageError{"-d needs an output file (-o FILE) to name"};
+  if (cl.deps_file && cl.outputs.empty() && !cl.export_csg) throw UsageError{"-d needs an output file (-o FILE) to name"};
 }
 
 }  // namespace
@@ -213,7 +243,8 @@ CommandLine parse_command_line(const std::vector<std::string_view>& args) {
   if (inputs.empty()) throw UsageError{"no input file"};
   if (inputs.size() > 1) throw UsageError{"more than one input file ('" + inputs[1] + "')"};
   cl.input = inputs[0];
-  if (cl.outputs.empty() && !cl.dump_ast && !cl.stats) throw UsageError{"no output file (-o FILE)"};
+  if (cl.outputs.empty() && !cl.dump_ast && !cl.stats && !cl.export_csg)
+    throw UsageError{"no output file (-o FILE)"};
   check_outputs(cl);
   return cl;
 }

@@ -1,7 +1,8 @@
-// The CLI's use of the openscad front end (frontend/openscad_conversion.hpp): the command line's
-// -D, -p/-P, -m, --check-parameters, --check-parameter-ranges, --enable and --hardwarnings
-// passed on to openscad, its messages passed through (-q filtered as OpenSCAD filters), and the
-// files it read (its -d list) returned.
+// The openscad front end (--frontend=openscad; the default is native_input.hpp): the CLI's use
+// of frontend/openscad_conversion.hpp, with the command line's -D, -p/-P, -m,
+// --check-parameters, --check-parameter-ranges, --enable and --hardwarnings passed on to
+// openscad, its messages passed through (-q filtered as OpenSCAD filters), and the files it read
+// (its -d list) returned.
 #pragma once
 
 #include <string>
