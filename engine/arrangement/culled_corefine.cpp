@@ -127,22 +127,12 @@ struct Piece {
   uint32_t leaf;
 };
 
+// Pieces in order along the segment, those abutting joined where `joinable` at the joint (or
+// the joint lies inside the face their boxes share).
 template <class Joinable>
-std::vector<Piece> pieces_over(const Soup& soup, const WallPlanes& walls, const CullTree& tree, const ClipSegment& s,
-                               std::span<const uint32_t> leaves, bool face_is_degenerate, Joinable joinable,
-                               std::vector<PointKey>& points) {
-  const LazyPoint a(s.from, soup), b(s.to, soup);
-  std::vector<Piece> found;
-  for (uint32_t l : leaves) {
-    const Clipped c = clip_to_box(soup, walls, s, a, b, tree.leaves[l].box);
-    if (c.kind == Clipped::Kind::Empty) continue;
-    if (c.in_face && face_is_degenerate) throw CullingFailed("an intersection segment in a wall plane");
-    if (c.kind == Clipped::Kind::Point) points.push_back(c.from);
-    else found.push_back({c.from, c.to, c.t_from, l});
-  }
-  if (found.size() < 2) return found;
+std::vector<Piece> joined_pieces(const Soup& soup, const CullTree& tree, std::vector<Piece> found, bool forward,
+                                 Joinable joinable) {
   // In order along the segment (pieces of distinct closed boxes overlap in at most a point).
-  const bool forward = lexicographic_compare(a, b) == Sign::Negative;
   std::sort(found.begin(), found.end(), [&](const Piece& x, const Piece& y) {
     if (x.t.hi < y.t.lo) return true;
     if (y.t.hi < x.t.lo) return false;
@@ -170,6 +160,48 @@ std::vector<Piece> pieces_over(const Soup& soup, const WallPlanes& walls, const 
       }
     }
     joined.push_back(p);
+  }
+  return joined;
+}
+
+// Whether x, a point of the segment, lies on piece p of it (`forward`: lexicographic order runs
+// along the segment).
+bool on_piece(const Soup& soup, const LazyPoint& x, const Piece& p, bool forward) {
+  const Sign before = forward ? Sign::Negative : Sign::Positive;
+  return lexicographic_compare(x, LazyPoint(p.from, soup)) != before &&
+         lexicographic_compare(LazyPoint(p.to, soup), x) != before;
+}
+
+// The pieces of the segment over `leaves`, and in `points` where it only touches a leaf's box
+// and no piece covers it (an isolated contact, where the faces meeting there need a vertex). A
+// touch inside a piece -- the segment passing through a box's edge or corner on its way from
+// one leaf into another -- must not become a vertex: it would split a triangle's edge there
+// and not the neighbour's across it (which the full co-refinement, and culling elsewhere along
+// the edge, leave whole), a T-junction.
+template <class Joinable>
+std::vector<Piece> pieces_over(const Soup& soup, const WallPlanes& walls, const CullTree& tree, const ClipSegment& s,
+                               std::span<const uint32_t> leaves, bool face_is_degenerate, Joinable joinable,
+                               std::vector<PointKey>& points) {
+  const LazyPoint a(s.from, soup), b(s.to, soup);
+  std::vector<Piece> found;
+  std::vector<PointKey> touches;
+  for (uint32_t l : leaves) {
+    const Clipped c = clip_to_box(soup, walls, s, a, b, tree.leaves[l].box);
+    if (c.kind == Clipped::Kind::Empty) continue;
+    if (c.in_face && face_is_degenerate) throw CullingFailed("an intersection segment in a wall plane");
+    if (c.kind == Clipped::Kind::Point) touches.push_back(c.from);
+    else found.push_back({c.from, c.to, c.t_from, l});
+  }
+  if (found.empty() || (found.size() == 1 && touches.empty())) {
+    points.insert(points.end(), touches.begin(), touches.end());
+    return found;
+  }
+  const bool forward = lexicographic_compare(a, b) == Sign::Negative;
+  const std::vector<Piece> joined = joined_pieces(soup, tree, std::move(found), forward, joinable);
+  for (const PointKey& k : touches) {
+    const LazyPoint x(k, soup);
+    if (std::none_of(joined.begin(), joined.end(), [&](const Piece& p) { return on_piece(soup, x, p, forward); }))
+      points.push_back(k);
   }
   return joined;
 }

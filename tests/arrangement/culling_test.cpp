@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <array>
 #include <cstring>
 #include <random>
 
@@ -56,6 +57,30 @@ F random_formula(std::mt19937_64& rng, uint32_t n) {
 
 extract::InsideFunction inside_of(const F& f) {
   return [&f](const arrangement::WindingVector& w) { return f.evaluate(w); };
+}
+
+// A straight prism over triangle abc (in the xy plane) from z0 to z1, outward.
+TriangleMesh prism(std::array<double, 2> a, std::array<double, 2> b, std::array<double, 2> c, double z0, double z1) {
+  if ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0) std::swap(b, c);  // counter-clockwise
+  TriangleMesh m;
+  for (double z : {z0, z1})
+    for (const auto& p : {a, b, c}) m.vertices.push_back({p[0], p[1], z});
+  m.triangles = {{0, 2, 1}, {3, 4, 5}};
+  for (uint32_t i = 0; i < 3; ++i) {
+    const uint32_t j = (i + 1) % 3;
+    m.triangles.push_back({i, j, j + 3});
+    m.triangles.push_back({i, j + 3, i + 3});
+  }
+  return m;
+}
+
+// Geometry fuzzer seed 39, minimized: a union whose prism's caps lie in the planes of a box's
+// faces (coplanar groups, whose member edges culling clips to the leaves) and whose cap edge
+// from (2, 0) to (1, 3) passes through the tree's edge x = y = 1.5: it runs from one leaf into
+// another through the corner of a third, which it only touches there.
+std::vector<TriangleMesh> edge_through_a_box_edge() {
+  return {prism({-2, 0}, {2, 0}, {1, 3}, -1, 2), tetrahedron({-1, -1, -2}, {3, 2, -2}, {0, -1, 1}, {2, 0, -2}),
+          box({2, 2, -2}, {4, 4, 0}), prism({-2, 0}, {1, -1}, {-1, 3}, -1, 1), box({-1, -1, -1}, {0, 1, 2})};
 }
 
 struct Both {
@@ -150,6 +175,13 @@ TEST(Culling, NamedCases) {
     expect_same(b, "far intersection");
     EXPECT_EQ(b.culled.volume, 0);
   }
+  // An edge passing through a box's edge (the leaf it touches there must not split it).
+  for (uint32_t leaf : {24u, 3u, 8u}) {
+    const Both b = evaluate_both(edge_through_a_box_edge(), formula_of(F::Op::kUnion, 5), leaf);
+    EXPECT_TRUE(b.was_culled);
+    expect_same(b, "edge through a box edge, leaves of " + std::to_string(leaf));
+    EXPECT_EQ(b.culled.volume, nef_volume(edge_through_a_box_edge(), NefOperation::Union));
+  }
   // Touching along a face, an edge and a vertex, with coplanar faces: the boxes of a deep tree
   // cut through every contact.
   {
@@ -222,6 +254,7 @@ TEST(Culling, NamedCasesGiveTheUnculledOutputExactly) {
   const std::vector<TriangleMesh> touching = {box({0, 0, 0}, {1, 1, 1}), box({1, 0, 0}, {2, 1, 1}),
                                               box({1, 1, 0}, {2, 2, 1}), box({2, 2, 1}, {3, 3, 2}),
                                               box({0.25, 0.25, 1}, {0.75, 0.75, 1.5})};
+  const std::vector<TriangleMesh> edge_through = edge_through_a_box_edge();
   const std::vector<TriangleMesh> spheres = {sphere({0, 0, 0}, 1, 24, 12), sphere({0.6, 0.1, 0}, 1, 24, 12),
                                              sphere({0.2, 0.5, 0.3}, 0.4, 12, 6)};
   const struct {
@@ -236,7 +269,8 @@ TEST(Culling, NamedCasesGiveTheUnculledOutputExactly) {
                {"touching difference", touching, formula_of(F::Op::kDifference, 5)},
                {"touching intersection", touching, formula_of(F::Op::kIntersection, 2)},
                {"spheres union", spheres, formula_of(F::Op::kUnion, 3)},
-               {"spheres difference", spheres, formula_of(F::Op::kDifference, 3)}};
+               {"spheres difference", spheres, formula_of(F::Op::kDifference, 3)},
+               {"edge through a box edge", edge_through, formula_of(F::Op::kUnion, 5)}};
   for (const auto& c : cases)
     for (uint32_t leaf : {2u, 8u}) {
       const Outputs o = outputs_both(c.solids, c.f, leaf);
