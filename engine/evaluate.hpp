@@ -20,7 +20,7 @@ struct EvaluateOptions {
   std::optional<arrangement::BooleanFormula> formula;
   // Culling's parameters, and culling even where it would not pay (tests).
   arrangement::CullOptions cull = arrangement::CullOptions::from_environment();
-  bool always_cull = false;
+  bool always_cull = arrangement::always_cull_from_environment();
 };
 
 struct EvaluateStats {

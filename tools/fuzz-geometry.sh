@@ -5,6 +5,8 @@
 # (default: the time, so that runs differ). Failing cases are written to build/fuzz-geometry/ as
 # seed-N.csg; replay one with CSGEVAL_FUZZ_SEED=N CSGEVAL_FUZZ_CASES=1 build/tests/geometry_fuzz/geometry_fuzz_tests.
 #   tools/fuzz-geometry.sh [SECONDS [SEED]]
+# (CSGEVAL_CULL_ALWAYS=1 culls every boolean, even where culling would not pay: it fuzzes the
+# culling; CSGEVAL_CULL_LEAF=3, say, makes its trees deep.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-3600}

@@ -149,6 +149,8 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
 
 }  // namespace
 
+bool always_cull_from_environment() { return std::getenv("CSGEVAL_CULL_ALWAYS") != nullptr; }
+
 Arrangement build_arrangement(std::span<const TriangleMesh> operands, const ArrangementOptions& options) {
   bool trusting = false;
   for (bool c : options.clean_operands) trusting |= c;

@@ -94,6 +94,9 @@ struct Arrangement {
   size_t region_count() const { return component_count == 0 ? 1 : cells.size() - component_count + 1; }
 };
 
+// (Experiments, fuzzing the culling) CSGEVAL_CULL_ALWAYS set: culling even where it would not pay.
+bool always_cull_from_environment();
+
 struct ArrangementOptions {
   // Operands known to be free of self-intersections and T-junctions: pairs of their own
   // triangles are not tested, which is most of the work. (Operands proven clean, see
@@ -106,7 +109,7 @@ struct ArrangementOptions {
   // The culling tree's parameters (tests: small leaves, deep trees), and culling even where it
   // would not pay (tests).
   CullOptions cull = CullOptions::from_environment();
-  bool always_cull = false;
+  bool always_cull = always_cull_from_environment();
 };
 
 // Builds the arrangement of the operands (each a PWN triangle mesh). Throws NotClosedError.
