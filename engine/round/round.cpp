@@ -163,9 +163,16 @@ TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std:
   return m;
 }
 
-// The exact self-union of a closed double mesh, rounded again.
+// The exact self-union of a closed double mesh, rounded again. The mesh is the engine's own
+// result: when it is not closed, that is a bug upstream, never the user's operand -- reported as
+// such (a NotClosedError escaping would read as "operand 0 not closed" and drop a user's leaf).
 TriangleMesh self_union(const TriangleMesh& m, std::vector<char>& moved, RoundStats& stats) {
-  arrangement::Arrangement arr = arrangement::build_arrangement(std::span<const TriangleMesh>(&m, 1));
+  arrangement::Arrangement arr;
+  try {
+    arr = arrangement::build_arrangement(std::span<const TriangleMesh>(&m, 1));
+  } catch (const arrangement::NotClosedError& e) {
+    throw RoundingError(std::string("the exact result is not closed (") + e.what() + ")");
+  }
   auto tris = extract::extract_boundary(arr, [](const arrangement::WindingVector& w) { return w[0] > 0; });
   TriangleMesh out = rounded(arr, tris, moved, stats);
   std::fill(moved.begin(), moved.end(), 1);  // the input of this arrangement was not valid: check all

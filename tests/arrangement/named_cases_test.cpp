@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/extract/boolean_functions.hpp"
+#include "engine/round/round.hpp"
 #include "exact_result.hpp"
 #include "test_meshes.hpp"
 
@@ -226,6 +227,25 @@ TEST(NamedCases, InvertedOperandHasNegativeWinding) {
   // Sum of windings > 0 removes the small cube from the big one.
   auto sum_positive = [](const arrangement::WindingVector& w) { return w[0] + w[1] > 0; };
   expect_solid(evaluate_exact(arr, sum_positive), 7, 1, 2);
+}
+
+// Rounding re-arranges the engine's own result when it must repair it; were that result not
+// closed (a bug upstream), the re-arrangement's NotClosedError would name "operand 0" and the
+// caller would drop a user's leaf for it: it is a RoundingError (an internal error) instead.
+TEST(NamedCases, AnOpenResultIsARoundingErrorNotAnOpenOperand) {
+  const std::vector<TriangleMesh> ops = {cube(2), cube(2, {1, 1, 1})};
+  const arrangement::Arrangement arr = arrangement::build_arrangement(ops);
+  std::vector<std::array<uint32_t, 3>> triangles = extract::extract_boundary(arr, union_of());
+  // A triangle through the solid's surface (the crossing forces the repair's re-arrangement),
+  // whose edges nothing cancels.
+  auto vertex = [&](Vec3 p) {
+    for (uint32_t v = 0; v < arr.vertices.size(); ++v)
+      if (arrangement::nearest_doubles(arr.vertices[v]) == p) return v;
+    ADD_FAILURE() << "no vertex at " << p.x << " " << p.y << " " << p.z;
+    return 0u;
+  };
+  triangles.push_back({vertex({0, 0, 0}), vertex({3, 3, 3}), vertex({0, 2, 2})});
+  EXPECT_THROW(round::round_solid(arr, triangles), round::RoundingError);
 }
 
 }  // namespace
