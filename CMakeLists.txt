@@ -12,6 +12,7 @@ endif()
 option(CSGEVAL_ASSERTS "Check combinatorial invariants (cheap ones) in every build type" ON)
 option(CSGEVAL_BUILD_TESTS "Build the GoogleTest suite and benchmarks" ON)
 option(CSGEVAL_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
+option(CSGEVAL_PYTHON "Build the Python module (python/, needs nanobind)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -39,6 +40,7 @@ endif()
 #   io -> model                        files; a model's whole evaluation
 #   scad                               the native .scad front end (on parser and geometry: it
 #                                      uses geometry's degree-exact trigonometry and DXF reading)
+#   api                                the public API (include/csgeval/), libcsgeval
 #   tools                              the csgeval CLI and meshdiff
 # A new stage is one csgeval_stage() call in its folder, placed in this order.
 add_subdirectory(base)
@@ -52,7 +54,16 @@ add_subdirectory(kernel)
 add_subdirectory(frontend)
 add_subdirectory(engine)
 add_subdirectory(scad)
+add_subdirectory(api)
 add_subdirectory(tools)
+if(CSGEVAL_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# pip install . (scikit-build-core) installs only the Python module.
+if(NOT SKBUILD)
+  include(Install)
+endif()
 
 if(CSGEVAL_BUILD_TESTS)
   enable_testing()

@@ -17,7 +17,10 @@ Error::~Error() = default;
 std::string Warning::text() const {
   const char* prefix = kind == Kind::kError ? "ERROR: " : kind == Kind::kDeprecated ? "DEPRECATED: "
                        : kind == Kind::kEcho ? "" : "WARNING: ";
-  return prefix + (file.empty() && line == 0 ? message : format_diagnostic(file, {line, column}, message));
+  if (file.empty() && line == 0) return prefix + message;
+  // OpenSCAD's messages name a line only ("in file F, line N"): "file:line: message".
+  if (column == 0) return prefix + file + ":" + std::to_string(line) + ": " + message;
+  return prefix + format_diagnostic(file, {line, column}, message);
 }
 
 }  // namespace csgeval

@@ -32,8 +32,11 @@ class Warnings {
   }
   // OpenSCAD's DEPRECATED messages (no location, as it prints them).
   void add_deprecated(const std::string& message) { push(Warning::Kind::kDeprecated, "", {}, message); }
-  // A message of another program (openscad's, converting a .scad) that names no place of ours.
-  void add_unplaced(Warning::Kind kind, const std::string& message) { push(kind, "", {}, message); }
+  // A message of a .scad front end (csgeval's or openscad's), of any kind, at the place it names
+  // ("" and {} for none).
+  void add_message(Warning::Kind kind, const std::string& file, SourceLocation where, const std::string& message) {
+    push(kind, file, where, message);
+  }
   // As printed ("WARNING: file:line:col: message"), and as given.
   const std::vector<std::string>& messages() const { return messages_; }
   const std::vector<Warning>& entries() const { return entries_; }

@@ -28,12 +28,36 @@ std::string_view message_group(const std::string& text) {
   return {};
 }
 
+namespace {
+
+// A message's text without the place OpenSCAD appends to it, and that place (file "" and line 0
+// when it names none).
+struct PlacedMessage {
+  std::string text, file;
+  uint32_t line = 0;
+};
+
+PlacedMessage split_place(const std::string& message) {
+  // Message::str(): "<text> in file <file>, line <n>" (a comma before "in" in some messages).
+  const size_t in = message.rfind(" in file ");
+  const size_t comma = in == std::string::npos ? in : message.find(", line ", in);
+  if (comma == std::string::npos) return {message, "", 0};
+  const std::string number = message.substr(comma + 7);
+  if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) return {message, "", 0};
+  const size_t end = in > 0 && message[in - 1] == ',' ? in - 1 : in;
+  return {message.substr(0, end), message.substr(in + 9, comma - in - 9), uint32_t(std::stoul(number))};
+}
+
+}  // namespace
+
 void OpenscadMessages::line(const std::string& text) {
   const std::string_view group = message_group(text);
   if (group == "WARNING") saw_warning_ = true;
   if (collect_) {
     const Warning::Kind kind = kind_of(group);
-    collect_->add_unplaced(kind, kind == Warning::Kind::kEcho ? text : text.substr(group.size() + 2));
+    if (kind == Warning::Kind::kEcho) return collect_->add_message(kind, "", {}, text);
+    const PlacedMessage m = split_place(text.substr(group.size() + 2));
+    collect_->add_message(kind, m.file, {m.line, 0}, m.text);
     return;
   }
   if (quiet_ && group != "ERROR") return;

@@ -20,8 +20,8 @@ Warning::Kind kind_of(std::string_view group);
 class OpenscadMessages {
  public:
   // Lines are printed on stderr (unless -q hides them), or, with `collect`, added to it (the
-  // library's warnings: WARNING, ERROR and DEPRECATED lines; the others, ECHO and TRACE among
-  // them, as OpenSCAD's output: Warning::Kind::kEcho).
+  // library's warnings: WARNING, ERROR and DEPRECATED lines, at the line they name; the others,
+  // ECHO and TRACE among them, as OpenSCAD's output: Warning::Kind::kEcho).
   explicit OpenscadMessages(bool quiet, Warnings* collect = nullptr) : quiet_(quiet), collect_(collect) {}
   // One line of openscad's output.
   void line(const std::string& text);

@@ -17,7 +17,7 @@ function(csgeval_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
-foreach(part parser scad kernel arrangement geometry geometry_fuzz e2e thingicsg bench)
+foreach(part parser scad kernel arrangement geometry geometry_fuzz e2e api install python thingicsg bench)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()

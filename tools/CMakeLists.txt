@@ -31,7 +31,3 @@ csgeval_stage(meshdiff
 add_executable(meshdiff meshdiff.cpp)
 target_link_libraries(meshdiff PRIVATE csgeval_options csgeval_meshdiff csgeval_cli)
 
-# `cmake --install build` puts csgeval, meshdiff and the openscad-named wrapper (link it as
-# `openscad` in a folder first on PATH: tools/openscad-csgeval's header) into PREFIX/bin.
-install(TARGETS csgeval meshdiff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(PROGRAMS openscad-csgeval DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,8 +14,8 @@ list, or in the closure of the list's declared Depends and Pre-Depends (what apt
 --no-install-recommends brings; of alternatives `a | b` only the first counts, as apt picks it on
 a fresh machine), or in the base system (Priority required, Essential, and their Depends: what a
 minimal Debian 12 has). Recommends do not count: install-deps.sh does not install them. Python
-modules that install-deps.sh installs with pip (the pins of thingicsg/requirements.txt and what
-they require) are covered by that step.
+modules that install-deps.sh installs with pip (the pins of thingicsg/requirements.txt and
+python/requirements.txt, and what they require) are covered by that step.
 Exits 1 naming each uncovered package and one file it provided.
 
     tools/check-deps.py [--build-dir build] [--deps-script tools/install-deps.sh]
@@ -31,7 +31,8 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-PROGRAMS = ["make", "clang", "clang++", "openscad", "fc-match", "Xvfb", "chromium"]  # besides those CMakeCache.txt names
+PROGRAMS = ["make", "clang", "clang++", "openscad", "fc-match", "Xvfb", "chromium", "help2man", "dpkg-deb",
+            "dpkg-shlibdeps"]  # besides those CMakeCache.txt names
 
 
 def run(args, cwd=None):
@@ -170,12 +171,13 @@ def cmake_packages(build):
 
 def python_modules(python):
     """The files of the non-builtin modules that the scripts the tests run import (the ThingiCSG
-    runner, its package and its tests, the tools/ scripts run-tests.sh runs; the benchmarks are not
-    tests). Imports inside functions count too (the runner imports Dask only when asked)."""
+    runner, its package and its tests, the Python module and its tests, the tools/ scripts
+    run-tests.sh runs; the benchmarks are not tests). Imports inside functions count too (the runner imports Dask only when asked)."""
     names = set()
     scripts = (list(ROOT.glob("thingicsg/**/*.py")) + list(ROOT.glob("tests/thingicsg/*.py"))
+               + list(ROOT.glob("tests/python/*.py")) + list(ROOT.glob("python/csgeval/*.py"))
                + [ROOT / "thingicsg" / "run", ROOT / "tools" / "check-deps.py"])
-    local = {p.stem for p in scripts} | {"csgeval_regression"}
+    local = {p.stem for p in scripts} | {"csgeval_regression", "csgeval"}
     for s in scripts:
         for node in ast.walk(ast.parse(s.read_text(), str(s))):
             if isinstance(node, ast.Import):
@@ -197,12 +199,12 @@ def python_modules(python):
 
 
 def pip_installed(python, requirements):
-    """The files of the distributions install-deps.sh installs with pip: the pins of
-    thingicsg/requirements.txt and, recursively, what they require (their unconditional
+    """The files of the distributions install-deps.sh installs with pip: the pins of the
+    requirements files (thingicsg/ and python/) and, recursively, what they require (their unconditional
     Requires-Dist, as pip resolves them). A module from any other pip install is not covered."""
     code = r"""
 import importlib.metadata as md, re, sys
-todo = [l.split("#")[0].strip().split("==")[0] for l in open(sys.argv[1])]
+todo = [l.split("#")[0].strip().split("==")[0] for f in sys.argv[1:] for l in open(f)]
 seen = set()
 while todo:
     name = re.sub(r"[-_.]+", "-", todo.pop()).lower()
@@ -220,7 +222,7 @@ while todo:
             continue
         todo.append(re.match(r"[A-Za-z0-9_.-]+", req).group(0))
 """
-    out = subprocess.run([python, "-c", code, str(requirements)], capture_output=True, text=True)
+    out = subprocess.run([python, "-c", code, *map(str, requirements)], capture_output=True, text=True)
     return {os.path.realpath(f) for f in out.stdout.splitlines() if f}
 
 
@@ -286,7 +288,7 @@ def main():
     python = test_python(builds[0])
     for f in python_modules(python):
         used.setdefault(f, "a Python module the scripts import")
-    from_pip = pip_installed(python, ROOT / "thingicsg" / "requirements.txt")
+    from_pip = pip_installed(python, [ROOT / "thingicsg" / "requirements.txt", ROOT / "python" / "requirements.txt"])
     for f in fonts():
         used.setdefault(f, "a font the tests use")
 

@@ -37,10 +37,11 @@ struct Warning {
   };
   Kind kind = Kind::kWarning;
   std::string file;  // "" when the message points at no place
-  uint32_t line = 0, column = 0;
+  uint32_t line = 0, column = 0;  // 1-based; 0 when unknown (a .scad's messages name a line only)
   std::string message;
 
-  // As csgeval and OpenSCAD print it: "WARNING: file:line:column: message" (kEcho: the message).
+  // "WARNING: file:line:column: message" as csgeval prints it ("file:line: message" without a
+  // column; kEcho: the message alone).
   std::string text() const;
 };
 
