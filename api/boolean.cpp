@@ -1,8 +1,4 @@
 // The public variadic boolean: N meshes, one winding-number function, one call of the engine.
-#include <tbb/global_control.h>
-
-#include <optional>
-
 #include "api/result_data.hpp"
 #include "engine/evaluate.hpp"
 #include "engine/extract/boolean_functions.hpp"
@@ -69,8 +65,7 @@ std::string operand_list(const std::vector<uint32_t>& operands) {
 Mesh boolean(std::span<const Mesh> operands, const WindingFunction& f, unsigned threads) {
   Mesh result;
   api::as_api_errors([&] {
-    std::optional<tbb::global_control> limit;
-    if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    const api::ThreadLimit limit(threads);
     std::vector<TriangleMesh> meshes;
     meshes.reserve(operands.size());
     for (const Mesh& m : operands) {

@@ -1,9 +1,6 @@
 // The public API's evaluations: a model's text or file -> Ast -> the model's evaluation
 // (engine/model) -> a Result, on a large stack, with the engine's threads limited as asked.
-#include <tbb/global_control.h>
-
 #include <chrono>
-#include <optional>
 
 #include "api/result_data.hpp"
 #include "api/scad_source.hpp"
@@ -19,14 +16,6 @@ namespace csgeval {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// The engine's threads for one evaluation (process-wide while it runs, as TBB's limits are).
-struct ThreadLimit {
-  std::optional<tbb::global_control> control;
-  explicit ThreadLimit(unsigned n) {
-    if (n > 0) control.emplace(tbb::global_control::max_allowed_parallelism, size_t(n));
-  }
-};
 
 Stats stats_of(const compile::ModelStats& s) {
   Stats out;
@@ -63,7 +52,7 @@ using ReadAst = std::function<parser::Ast(Warnings&)>;
 // Reads and evaluates the model on a large stack; `folder` and `name` as Options' for the model.
 Result evaluate(const ReadAst& read, Options options, bool through_openscad) {
   const auto t0 = Clock::now();
-  const ThreadLimit threads(options.threads);
+  const api::ThreadLimit threads(options.threads);
   auto data = std::make_shared<Result::Data>();
   data->name = options.name;
   Warnings warnings;

@@ -1,7 +1,11 @@
-// What a Result holds, and the conversions between the public types and the engine's.
+// What a Result holds, the conversions between the public types and the engine's, and what
+// every entry point of the API does around the engine (thread limit, error types).
 #pragma once
 
+#include <tbb/global_control.h>
+
 #include <functional>
+#include <optional>
 
 #include "base/diagnostics.hpp"
 #include "csgeval/csgeval.hpp"
@@ -26,6 +30,15 @@ Mesh to_public(const TriangleMesh& m);
 TriangleMesh to_engine(const Mesh& m);
 Polygons to_public(const geometry::Polygon2d& p);
 geometry::Polygon2d to_engine(const Polygons& p);
+
+// The engine's threads for one call (Options::threads; 0: no limit), process-wide while it runs,
+// as TBB's limits are.
+struct ThreadLimit {
+  std::optional<tbb::global_control> control;
+  explicit ThreadLimit(unsigned n) {
+    if (n > 0) control.emplace(tbb::global_control::max_allowed_parallelism, size_t(n));
+  }
+};
 
 // Runs `body`; anything it throws other than csgeval::Error becomes one (out of memory, or an
 // internal failure named as such): the API throws nothing else.
