@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "engine/extract/coplanar_merge.hpp"
+#include "engine/mesh/mesh_checks.hpp"
 
 namespace csgeval {
 
@@ -23,12 +24,27 @@ TriangleMesh evaluate_boolean(std::span<const TriangleMesh> operands, const extr
   arrangement_options.cull = options.cull;
   arrangement_options.always_cull = options.always_cull;
   arrangement::Arrangement arr = arrangement::build_arrangement(operands, arrangement_options);
-  stats.arrangement = arr.stats;
   stats.seconds_arrangement = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   std::vector<uint32_t> faces;
   auto triangles = extract::extract_boundary(arr, inside, &faces);
   stats.seconds_extract = seconds_since(t0);
+  // The exact boundary of a union of cells always closes. When it does not, the arrangement is
+  // wrong: a culled one is built again in full (culling is an optimization and must never cost
+  // a solid); a full one is an internal error, never an open result.
+  if (!edges_cancel(triangles)) {
+    if (!arr.stats.culled) throw arrangement::ArrangementError("the exact result is not closed");
+    t0 = std::chrono::steady_clock::now();
+    arrangement_options.formula = nullptr;
+    arr = arrangement::build_arrangement(operands, arrangement_options);
+    arr.stats.culling_undone = true;
+    stats.seconds_arrangement += seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    triangles = extract::extract_boundary(arr, inside, &faces);
+    stats.seconds_extract += seconds_since(t0);
+    if (!edges_cancel(triangles)) throw arrangement::ArrangementError("the exact result is not closed");
+  }
+  stats.arrangement = arr.stats;
   if (options.merge_coplanar) {
     t0 = std::chrono::steady_clock::now();
     triangles = extract::merge_coplanar(arr, triangles, faces);

@@ -73,6 +73,9 @@ struct ArrangementStats {
   // Culling (cull_tree.hpp): whether it applied, the tree's leaves (dead ones: the function is
   // constant there), (leaf, kept triangle) incidences, triangles kept nowhere, cuts at walls.
   bool culled = false;
+  // A culled arrangement whose result did not close, built again in full (engine/evaluate.cpp);
+  // never seen outside a bug, counted so that the benchmarks and the fuzzers show it.
+  bool culling_undone = false;
   size_t cull_leaves = 0, cull_dead_leaves = 0, kept_incidences = 0, culled_triangles = 0, wall_segments = 0;
   // Seconds per phase (for --stats and the benchmarks); seconds_cells: cells and winding
   // numbers, or the culled patches' classification.

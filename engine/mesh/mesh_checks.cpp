@@ -1,7 +1,6 @@
 #include "engine/mesh/mesh_checks.hpp"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 #include <set>
 #include <utility>
@@ -28,18 +27,25 @@ std::vector<uint32_t> merged_vertices(const TriangleMesh& m) {
 
 }  // namespace
 
-bool is_closed(const TriangleMesh& mesh) {
-  std::map<std::pair<uint32_t, uint32_t>, long> balance;
-  for (const Triangle& t : mesh.triangles)
+bool is_closed(const TriangleMesh& mesh) { return edges_cancel(mesh.triangles); }
+
+bool edges_cancel(std::span<const Triangle> triangles) {
+  // (smaller index, larger index) with +1 / -1 by direction, sorted: each edge must sum to zero.
+  std::vector<std::pair<uint64_t, int>> edges;
+  edges.reserve(3 * triangles.size());
+  for (const Triangle& t : triangles)
     for (int k = 0; k < 3; ++k) {
-      uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (a < b)
-        ++balance[{a, b}];
-      else
-        --balance[{b, a}];
+      const uint32_t a = t[k], b = t[(k + 1) % 3];
+      edges.push_back({uint64_t(std::min(a, b)) << 32 | std::max(a, b), a < b ? 1 : -1});
     }
-  for (const auto& [edge, n] : balance)
-    if (n != 0) return false;
+  std::sort(edges.begin(), edges.end());
+  for (size_t i = 0; i < edges.size();) {
+    long sum = 0;
+    size_t j = i;
+    for (; j < edges.size() && edges[j].first == edges[i].first; ++j) sum += edges[j].second;
+    if (sum != 0) return false;
+    i = j;
+  }
   return true;
 }
 

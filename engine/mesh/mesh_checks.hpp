@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 
 #include "engine/mesh/triangle_mesh.hpp"
 
@@ -13,6 +14,7 @@ namespace csgeval {
 TriangleMesh without_collapsed_triangles(const TriangleMesh& mesh);
 // Every edge is used as often in one direction as in the other (vertices compared by index).
 bool is_closed(const TriangleMesh& mesh);
+bool edges_cancel(std::span<const Triangle> triangles);
 // Triangles with repeated vertex indices or exactly collinear corners.
 size_t count_degenerate_triangles(const TriangleMesh& mesh);
 // Connected components through shared vertices (equal coordinates count as shared).

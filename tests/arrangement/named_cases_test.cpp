@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/extract/boolean_functions.hpp"
+#include "engine/mesh/mesh_checks.hpp"
 #include "engine/round/round.hpp"
 #include "exact_result.hpp"
 #include "test_meshes.hpp"
@@ -246,6 +247,22 @@ TEST(NamedCases, AnOpenResultIsARoundingErrorNotAnOpenOperand) {
   };
   triangles.push_back({vertex({0, 0, 0}), vertex({3, 3, 3}), vertex({0, 2, 2})});
   EXPECT_THROW(round::round_solid(arr, triangles), round::RoundingError);
+}
+
+// The check evaluate_boolean makes on every exact result before rounding (a culled arrangement
+// whose result does not close is built again in full; a full one is an internal error): a
+// union's boundary closes, also where the solids touch along an edge (four faces there); one
+// triangle less does not.
+TEST(NamedCases, TheExactResultsEdgesCancel) {
+  for (const std::vector<TriangleMesh>& ops :
+       {std::vector<TriangleMesh>{cube(2), cube(2, {1, 1, 1})}, std::vector<TriangleMesh>{cube(1), cube(1, {1, 1, 0})}}) {
+    const arrangement::Arrangement arr = arrangement::build_arrangement(ops);
+    std::vector<std::array<uint32_t, 3>> triangles = extract::extract_boundary(arr, union_of());
+    ASSERT_FALSE(triangles.empty());
+    EXPECT_TRUE(edges_cancel(triangles));
+    triangles.pop_back();
+    EXPECT_FALSE(edges_cancel(triangles));
+  }
 }
 
 }  // namespace
