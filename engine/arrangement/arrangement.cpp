@@ -19,8 +19,11 @@ namespace csgeval::arrangement {
 namespace {
 
 // Culling pays when it leaves fewer candidate pairs than this share of the full arrangement's
-// (its boxes, cuts and classification cost more per pair).
-constexpr double kCullingGain = 0.6;
+// (its boxes, cuts and classification cost more per pair). Measured one thread each, culled
+// against full arrangement time: gear (0.11 of the pairs) 4.4x faster, pirateship (0.12) 2.6x;
+// motorcycle (0.51) 1.5x slower, fibo_bunny_union_lowres (0.48) 1.5x, fibo_sphere_100 (0.46)
+// 2.5x slower and 1.4x the memory.
+constexpr double kCullingGain = 0.3;
 // Nor when it dropped fewer than this share of the triangles anywhere (fractal_tree's 63
 // arrangements: under 7%, culling gave back under 0.5% of the pairs; where it pays, as in gear,
 // pirateship or beams, it drops 30-80%).
