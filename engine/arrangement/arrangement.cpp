@@ -28,6 +28,13 @@ constexpr double kCullingGain = 0.3;
 // arrangements: under 7%, culling gave back under 0.5% of the pairs; where it pays, as in gear,
 // pirateship or beams, it drops 30-80%).
 constexpr double kTouchedShare = 0.1;
+// Nor, before the tree is built, when the full arrangement has fewer candidate pairs than this
+// per triangle: operands that cross only at their surfaces leave culling little to remove, and
+// the tree alone then costs about what co-refining everything does (fibo_sphere_100: 0.5 pairs
+// per triangle, tree 2.4 s against 2.7 s for the whole co-refinement; motorcycle 16 and
+// fibo_bunny_union_lowres 9, culled slower; pirateship 31 and gear 200, culled 2.6x and 4.4x
+// faster).
+constexpr double kPairsPerTriangle = 24;
 
 // Seconds since `t`, which is then reset to now.
 double lap(std::chrono::steady_clock::time_point& t) {
@@ -90,14 +97,19 @@ Arrangement build_full(Prepared p, const PairList* pairs) {
   return arr;
 }
 
-// The culled arrangement (cull_tree.hpp), or nullopt when culling would not pay (it leaves
-// most candidate pairs: `full_pairs` then holds them) or meets a configuration it does not
-// handle; `p.soup` is then as it was.
+// The culled arrangement (cull_tree.hpp), or nullopt when culling would not pay (few pairs per
+// triangle, or it leaves most of them: `full_pairs` then holds them) or meets a configuration it
+// does not handle; `p.soup` is then as it was.
 std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula, const ArrangementOptions& options,
                                       PairList& full_pairs) {
   Soup& soup = *p.soup;
   const size_t triangles = soup.triangles.size(), vertices = soup.vertices.size();
   auto t = std::chrono::steady_clock::now();
+  if (!options.always_cull) {
+    full_pairs = candidate_pairs(soup, p.clean);
+    if (double(full_pairs.size()) < kPairsPerTriangle * double(triangles)) return std::nullopt;
+    t = std::chrono::steady_clock::now();
+  }
   Arrangement arr;
   arr.stats = p.stats;
   try {
@@ -119,9 +131,7 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     }
     CulledCorefineStats cs;
     const auto worth_it = [&](size_t culled_pairs) {
-      if (options.always_cull) return true;
-      full_pairs = candidate_pairs(soup, p.clean);
-      return double(culled_pairs) < kCullingGain * double(full_pairs.size());
+      return options.always_cull || double(culled_pairs) < kCullingGain * double(full_pairs.size());
     };
     std::optional<Corefinement> co = corefine_culled(soup, tree, p.clean, worth_it, &cs);
     if (!co) {
@@ -129,6 +139,7 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
       soup.vertices.resize(vertices);
       return std::nullopt;
     }
+    PairList().swap(full_pairs);  // culled: the full arrangement's pairs are not needed
     arr.stats.wall_segments = cs.wall_segments;
     take_corefinement(arr, std::move(*co), t);
     co.reset();
