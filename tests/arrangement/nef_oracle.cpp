@@ -7,6 +7,7 @@
 #include <CGAL/Polyhedron_incremental_builder_3.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace csgeval::testing {
@@ -100,40 +101,69 @@ struct ExactSolid::Nef {
 };
 
 namespace {
-std::shared_ptr<const ExactSolid::Nef> regularized(Nef n) {
-  return std::make_shared<const ExactSolid::Nef>(ExactSolid::Nef{n.regularization()});
+
+// The solid's Nef is kept as the operations leave it, not regularized: CGAL 5.5's
+// regularization() (and interior().closure()) can corrupt a valid non-manifold Nef (fuzz seeds
+// 438043, 422326: is_valid() false afterwards, the volume wrong). Regularizing is not needed:
+// the volume counts only facets between a marked and an unmarked volume, booleans keep the
+// volume (the leftovers have none), and the hull and grid check read only vertices of such
+// facets -- those of the regularized solid, and at most points on its boundary besides.
+std::shared_ptr<const ExactSolid::Nef> wrapped(Nef n) {
+  return std::make_shared<const ExactSolid::Nef>(ExactSolid::Nef{std::move(n)});
 }
+
+bool bounds_volume(Nef::Halffacet_const_handle f) {
+  return f->incident_volume()->mark() != f->twin()->incident_volume()->mark();
+}
+
+// The vertices of the facets bounding the solid's volume.
+std::vector<Kernel::Point_3> boundary_points(const Nef& nef) {
+  std::vector<Kernel::Point_3> points;
+  for (auto f = nef.halffacets_begin(); f != nef.halffacets_end(); ++f) {
+    if (!bounds_volume(f) || !f->incident_volume()->mark()) continue;
+    for (auto c = f->facet_cycles_begin(); c != f->facet_cycles_end(); ++c) {
+      if (!c.is_shalfedge()) continue;
+      Nef::SHalfedge_const_handle start(c), e(c);
+      do {
+        points.push_back(e->source()->source()->point());
+        e = e->next();
+      } while (e != start);
+    }
+  }
+  return points;
+}
+
 }  // namespace
 
 ExactSolid::ExactSolid() : nef_(std::make_shared<const Nef>()) {}
-ExactSolid::ExactSolid(const TriangleMesh& closed_mesh) : nef_(regularized(nef_of(closed_mesh))) {}
+ExactSolid::ExactSolid(const TriangleMesh& closed_mesh) : nef_(wrapped(nef_of(closed_mesh))) {}
 
 ExactSolid ExactSolid::hull(const std::vector<ExactSolid>& solids) {
   std::vector<Kernel::Point_3> points;
   for (const ExactSolid& s : solids)
-    for (auto v = s.nef_->nef.vertices_begin(); v != s.nef_->nef.vertices_end(); ++v) points.push_back(v->point());
+    for (const Kernel::Point_3& p : boundary_points(s.nef_->nef)) points.push_back(p);
   ExactSolid out;
   if (points.size() < 4) return out;
   Polyhedron p;
   CGAL::convex_hull_3(points.begin(), points.end(), p);
   if (!p.is_closed() || p.size_of_vertices() < 4) return out;  // coplanar points: no volume
-  out.nef_ = regularized(testing::Nef(p));
+  out.nef_ = wrapped(testing::Nef(p));
   return out;
 }
 
 ExactSolid ExactSolid::joined(const ExactSolid& other) const {
   ExactSolid out;
-  out.nef_ = regularized(nef_->nef + other.nef_->nef);
+  out.nef_ = wrapped(nef_->nef + other.nef_->nef);
   return out;
 }
 ExactSolid ExactSolid::intersected(const ExactSolid& other) const {
   ExactSolid out;
-  out.nef_ = regularized(nef_->nef * other.nef_->nef);
+  out.nef_ = wrapped(nef_->nef * other.nef_->nef);
   return out;
 }
 ExactSolid ExactSolid::subtracted(const ExactSolid& other) const {
   ExactSolid out;
-  out.nef_ = regularized(nef_->nef - other.nef_->nef);
+  out.nef_ = wrapped(nef_->nef - other.nef_->nef);
   return out;
 }
 
@@ -142,7 +172,7 @@ mpq_class ExactSolid::volume() const {
   return v < 0 ? mpq_class(-v) : v;
 }
 
-bool ExactSolid::empty() const { return nef_->nef.is_empty(); }
+bool ExactSolid::empty() const { return boundary_points(nef_->nef).empty(); }
 
 bool ExactSolid::vertices_on_grid(int bits) const {
   mpq_class scale = 1;
@@ -151,11 +181,15 @@ bool ExactSolid::vertices_on_grid(int bits) const {
     const mpq_class scaled = to_mpq(q) * scale;
     return scaled.get_den() == 1;
   };
-  for (auto v = nef_->nef.vertices_begin(); v != nef_->nef.vertices_end(); ++v)
-    if (!on_grid(v->point().x()) || !on_grid(v->point().y()) || !on_grid(v->point().z())) return false;
+  for (const Kernel::Point_3& p : boundary_points(nef_->nef))
+    if (!on_grid(p.x()) || !on_grid(p.y()) || !on_grid(p.z())) return false;
   return true;
 }
 
-size_t ExactSolid::vertex_count() const { return nef_->nef.number_of_vertices(); }
+size_t ExactSolid::vertex_count() const {
+  std::vector<Kernel::Point_3> points = boundary_points(nef_->nef);
+  std::sort(points.begin(), points.end());
+  return size_t(std::unique(points.begin(), points.end()) - points.begin());
+}
 
 }  // namespace csgeval::testing

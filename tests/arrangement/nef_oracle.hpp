@@ -16,8 +16,10 @@ enum class NefOperation { Union, Intersection, Difference };  // Difference: fir
 // Each solid must be a closed, non-self-intersecting, outward-oriented mesh.
 mpq_class nef_volume(const std::vector<TriangleMesh>& solids, NefOperation op);
 
-// A regularized Nef_polyhedron_3 over Gmpq (the closure of its interior after every operation,
-// as a solid modeller's result is), for evaluating whole CSG trees exactly.
+// A Nef_polyhedron_3 over Gmpq read as a regularized solid (the closure of its interior after
+// every operation, as a solid modeller's result is), for evaluating whole CSG trees exactly.
+// Lower-dimensional leftovers are kept but never read (CGAL's regularization() can corrupt a
+// non-manifold Nef, nef_oracle.cpp).
 class ExactSolid {
  public:
   ExactSolid();  // empty

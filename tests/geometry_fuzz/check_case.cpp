@@ -1,6 +1,8 @@
 #include "tests/geometry_fuzz/check_case.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -21,8 +23,40 @@ struct Reference {
   bool exact = true;  // every result on the way is on the snapping grid (nothing moved)
 };
 
+mpq_class engine_volume(const TreeNode& t);
+TriangleMesh engine_mesh(const TreeNode& t);
+bool on_grid(const TriangleMesh& mesh);
+
+// Whether the engine hulls exactly the reference's points: a boolean's result may keep vertices
+// inside its flat faces (where the exact solid has none) at rounded rational points, and the
+// hull takes them as they are -- one rounded outwards moves the hull (seeds 415497, 410919:
+// 92/3 + 3e-7, 7/4 + 8e-7). Then only the bound holds.
+bool hull_operands_on_grid(const TreeNode& t) {
+  for (const TreeNode& c : t.children) {
+    if (c.kind == TreeNode::Kind::kLeaf) continue;
+    try {
+      if (!on_grid(engine_mesh(c))) return false;
+    } catch (const std::exception&) {
+      return false;  // the whole tree's evaluation reports it
+    }
+  }
+  return true;
+}
+
+// CSGEVAL_FUZZ_TRACE=1: every node's reference and engine volumes (to find where they part).
+void trace(const TreeNode& t, const ExactSolid& s) {
+  static const bool on = std::getenv("CSGEVAL_FUZZ_TRACE") != nullptr;
+  if (!on) return;
+  std::fprintf(stderr, "node: reference %.12g (on grid %d), engine %.12g\n%s\n", s.volume().get_d(),
+               int(s.vertices_on_grid(20)), engine_volume(t).get_d(), to_csg(t).c_str());
+}
+
 Reference reference_of(const TreeNode& t) {
-  if (t.kind == TreeNode::Kind::kLeaf) return {ExactSolid(t.leaf), true};
+  if (t.kind == TreeNode::Kind::kLeaf) {
+    ExactSolid leaf(t.leaf);
+    trace(t, leaf);
+    return {leaf, true};
+  }
   std::vector<ExactSolid> children;
   bool exact = true;
   for (const TreeNode& c : t.children) {
@@ -30,6 +64,7 @@ Reference reference_of(const TreeNode& t) {
     exact = exact && r.exact;
     children.push_back(std::move(r.solid));
   }
+  if (t.kind == TreeNode::Kind::kHull) exact = exact && hull_operands_on_grid(t);
   ExactSolid s = children[0];
   switch (t.kind) {
     case TreeNode::Kind::kHull: s = ExactSolid::hull(children); break;
@@ -42,8 +77,17 @@ Reference reference_of(const TreeNode& t) {
     default:  // union, group
       for (size_t i = 1; i < children.size(); ++i) s = s.joined(children[i]);
   }
+  trace(t, s);
   return {s, exact && s.vertices_on_grid(20)};
 }
+
+TriangleMesh engine_mesh(const TreeNode& t) {
+  Warnings warnings;
+  const parser::Ast ast = parser::parse(to_csg(t), "fuzz.csg");
+  return compile::evaluate_model(ast, std::filesystem::temp_directory_path(), warnings).mesh;
+}
+
+mpq_class engine_volume(const TreeNode& t) { return testing::exact_volume(engine_mesh(t)); }
 
 // Whether every coordinate is a multiple of 2^-20 (nothing rounded).
 bool on_grid(const TriangleMesh& mesh) {

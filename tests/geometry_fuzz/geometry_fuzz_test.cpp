@@ -50,5 +50,28 @@ TEST(GeometryFuzz, SeededCasesMatchNef) {
   EXPECT_LT(empty * 4, run);
 }
 
+// Seeds the long run once failed on, replayed on every build.
+void expect_seed_passes(uint64_t seed) {
+  const CaseOutcome o = check_tree(random_tree(seed));
+  EXPECT_EQ(o.failure, "") << "seed " << seed << "\n" << to_csg(random_tree(seed));
+}
+
+// The oracle's CGAL regularization() corrupted a valid non-manifold Nef (volume 1/2310 and
+// 10.82 instead of OpenSCAD's 8.1373 and 28.5645).
+TEST(GeometryFuzz, RegressionNefRegularization) {
+  expect_seed_passes(438043);
+  expect_seed_passes(422326);
+}
+
+// A hull over a boolean whose engine result keeps rounded vertices inside flat faces: within
+// rounding's bound, not exact (92/3 + 3e-7, 7/4 + 8e-7; OpenSCAD hulls the exact Nef vertices).
+TEST(GeometryFuzz, RegressionHullOfRoundedBoolean) {
+  for (uint64_t seed : {415497, 410919}) {
+    const CaseOutcome o = check_tree(random_tree(seed));
+    EXPECT_EQ(o.failure, "") << "seed " << seed;
+    EXPECT_FALSE(o.exact) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace csgeval::fuzz
