@@ -7,6 +7,11 @@ std::vector<std::array<uint32_t, 3>> extract_boundary(const arrangement::Arrange
   std::vector<char> cell_inside(arr.cells.size());
   for (size_t c = 0; c < arr.cells.size(); ++c) cell_inside[c] = inside(arr.cells[c].winding) ? 1 : 0;
   std::vector<std::array<uint32_t, 3>> out;
+  // Refilled, not appended to: when a culled arrangement is built again in full
+  // (evaluate_boolean), the same vector is passed twice, and stale entries of the culled
+  // arrangement before the new ones gave merge_coplanar wrong parents (fuzz seed 410736 under
+  // CSGEVAL_CULL_ALWAYS: "degenerate triangle in the triangulation").
+  if (faces) faces->clear();
   for (const arrangement::Patch& p : arr.patches) {
     // A culled arrangement's patches carry their sides' values (of the same function).
     bool back = arr.classified ? p.back_inside : cell_inside[p.back_cell];

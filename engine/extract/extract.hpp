@@ -14,8 +14,8 @@ namespace csgeval::extract {
 // Inside(w) for a cell's winding-number vector w.
 using InsideFunction = std::function<bool(const arrangement::WindingVector&)>;
 
-// Triangles over arr.vertices, outward oriented; `faces` (when given) receives the arrangement
-// face of each.
+// Triangles over arr.vertices, outward oriented; `faces` (when given) is set to the arrangement
+// face of each (what it held is dropped).
 std::vector<std::array<uint32_t, 3>> extract_boundary(const arrangement::Arrangement& arr, const InsideFunction& inside,
                                                       std::vector<uint32_t>* faces = nullptr);
 

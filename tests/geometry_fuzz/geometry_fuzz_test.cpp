@@ -73,5 +73,15 @@ TEST(GeometryFuzz, RegressionHullOfRoundedBoolean) {
   }
 }
 
+// Forced culling: the culled arrangement did not close, was built again in full, and the
+// coplanar merge read the culled one's stale face list ("degenerate triangle in the
+// triangulation"; extract.cpp).
+TEST(GeometryFuzz, RegressionCullingUndoneFaces) {
+  const char* before = std::getenv("CSGEVAL_CULL_ALWAYS");
+  setenv("CSGEVAL_CULL_ALWAYS", "1", 1);
+  expect_seed_passes(410736);
+  if (!before) unsetenv("CSGEVAL_CULL_ALWAYS");
+}
+
 }  // namespace
 }  // namespace csgeval::fuzz
