@@ -11,28 +11,12 @@
 
 #include "engine/arrangement/box_intersection.hpp"
 #include "engine/arrangement/corefine_parts.hpp"
+#include "engine/arrangement/triangle_box.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval::arrangement {
 
 using kernel::Sign;
-
-namespace {
-
-std::vector<Box3> triangle_boxes(const Soup& soup) {
-  std::vector<Box3> boxes(soup.triangles.size());
-  for (size_t t = 0; t < boxes.size(); ++t) {
-    Box3& b = boxes[t];
-    for (int k = 0; k < 3; ++k) {
-      double x = soup.corner(uint32_t(t), 0)[k], y = soup.corner(uint32_t(t), 1)[k], z = soup.corner(uint32_t(t), 2)[k];
-      b.lo[k] = std::min({x, y, z});
-      b.hi[k] = std::max({x, y, z});
-    }
-  }
-  return boxes;
-}
-
-}  // namespace
 
 // Candidate pairs: one box tree per operand; operands whose bounds meet are traversed against
 // each other, and each operand against itself unless it is known clean.

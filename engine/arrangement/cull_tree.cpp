@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "engine/arrangement/segment_trace.hpp"
+#include "engine/arrangement/triangle_box.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval::arrangement {
@@ -45,16 +46,6 @@ struct VertexCoordinates {
     return std::nullopt;
   }
 };
-
-Box3 triangle_box(const Soup& soup, uint32_t t) {
-  Box3 b;
-  for (int k = 0; k < 3; ++k) {
-    const double x = soup.corner(t, 0)[k], y = soup.corner(t, 1)[k], z = soup.corner(t, 2)[k];
-    b.lo[k] = std::min({x, y, z});
-    b.hi[k] = std::max({x, y, z});
-  }
-  return b;
-}
 
 bool contains(const Box3& outer, const Box3& inner) {
   for (int k = 0; k < 3; ++k)

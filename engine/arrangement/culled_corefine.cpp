@@ -10,22 +10,13 @@
 
 #include "engine/arrangement/corefine_parts.hpp"
 #include "engine/arrangement/cull_clip.hpp"
+#include "engine/arrangement/triangle_box.hpp"
 
 namespace csgeval::arrangement {
 
 using kernel::Sign;
 
 namespace {
-
-Box3 triangle_box(const Soup& soup, uint32_t t) {
-  Box3 b;
-  for (int k = 0; k < 3; ++k) {
-    const double x = soup.corner(t, 0)[k], y = soup.corner(t, 1)[k], z = soup.corner(t, 2)[k];
-    b.lo[k] = std::min({x, y, z});
-    b.hi[k] = std::max({x, y, z});
-  }
-  return b;
-}
 
 Box3 meet(const Box3& a, const Box3& b) {
   Box3 r;

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "engine/arrangement/segment_trace.hpp"
+#include "engine/mesh/mesh_checks.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval::arrangement {
@@ -29,27 +30,16 @@ std::vector<Range> operand_ranges(const Soup& soup) {
   return r;
 }
 
-bool edges_cancel(const Soup& soup, Range r) {
-  // (smaller vertex, larger vertex, +1 / -1 by direction), sorted: each edge must sum to zero.
-  std::vector<std::pair<uint64_t, int>> edges;
-  edges.reserve(3 * size_t(r.end - r.begin));
+// The range's triangles are one operand's and their edges cancel (mesh_checks.hpp).
+bool closed_operand(const Soup& soup, Range r) {
+  std::vector<Triangle> triangles;
+  triangles.reserve(r.end - r.begin);
   for (uint32_t t = r.begin; t < r.end; ++t) {
     const SoupTriangle& s = soup.triangles[t];
     if (s.operand != soup.triangles[r.begin].operand) return false;  // not contiguous
-    for (int k = 0; k < 3; ++k) {
-      uint32_t a = s.v[k], b = s.v[(k + 1) % 3];
-      edges.push_back({uint64_t(std::min(a, b)) << 32 | std::max(a, b), a < b ? 1 : -1});
-    }
+    triangles.push_back({s.v[0], s.v[1], s.v[2]});
   }
-  std::sort(edges.begin(), edges.end());
-  for (size_t i = 0; i < edges.size();) {
-    int sum = 0;
-    size_t j = i;
-    for (; j < edges.size() && edges[j].first == edges[i].first; ++j) sum += edges[j].second;
-    if (sum != 0) return false;
-    i = j;
-  }
-  return true;
+  return edges_cancel(triangles);
 }
 
 // Every triangle has c strictly on the same side (behind, or in front for an inside-out
@@ -122,7 +112,7 @@ std::vector<OperandFacts> check_operands(const Soup& soup) {
       facts[op] = {true, true};  // nothing left of it: empty, trivially closed
       return;
     }
-    facts[op].closed = edges_cancel(soup, ranges[op]);
+    facts[op].closed = closed_operand(soup, ranges[op]);
     facts[op].clean = facts[op].closed && proven_clean(soup, ranges[op]);
   });
   return facts;

@@ -1,0 +1,30 @@
+// A soup triangle's bounding box: what the broad phases (the full co-refinement's and the
+// culling tree's) sort and intersect.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "engine/arrangement/box_intersection.hpp"
+#include "engine/arrangement/soup.hpp"
+
+namespace csgeval::arrangement {
+
+inline Box3 triangle_box(const Soup& soup, uint32_t t) {
+  Box3 b;
+  for (int k = 0; k < 3; ++k) {
+    const double x = soup.corner(t, 0)[k], y = soup.corner(t, 1)[k], z = soup.corner(t, 2)[k];
+    b.lo[k] = std::min({x, y, z});
+    b.hi[k] = std::max({x, y, z});
+  }
+  return b;
+}
+
+inline std::vector<Box3> triangle_boxes(const Soup& soup) {
+  std::vector<Box3> boxes(soup.triangles.size());
+  for (uint32_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(soup, t);
+  return boxes;
+}
+
+}  // namespace csgeval::arrangement
