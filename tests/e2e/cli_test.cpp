@@ -191,10 +191,12 @@ TEST_F(CsgevalCli, ScadInputIsNativeUnlessOpenscadIsAsked) {
 }
 
 // A model that takes a few seconds: many finely tessellated overlapping spheres.
+// Ten overlapping spheres of 360 fragments: several seconds on one thread (the progress line
+// shows only after a second, so this must stay slow however fast the engine gets).
 std::string slow_model() {
   std::string s = "union() {\n";
   for (int i = 0; i < 10; ++i)
-    s += "\tmultmatrix([[1, 0, 0, " + std::to_string(0.3 * i) + "], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) sphere($fn = 140, r = 1);\n";
+    s += "\tmultmatrix([[1, 0, 0, " + std::to_string(0.3 * i) + "], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) sphere($fn = 360, r = 1);\n";
   return s + "}\n";
 }
 
@@ -222,7 +224,7 @@ TEST_F(CsgevalCli, AKilledRunLeavesNoOutput) {
 TEST_F(CsgevalCli, ProgressLineOnATerminal) {
   file("slow.csg", slow_model());
   // `script` gives csgeval a terminal; its stderr then shows the phase after a second.
-  const Outcome r = run_command("script -qec \"'" + kCli + "' slow.csg -o slow.stl\" /dev/null", dir_.path());
+  const Outcome r = run_command("script -qec \"'" + kCli + "' slow.csg -o slow.stl --threads 1\" /dev/null", dir_.path());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("\r\033[Kcsgeval: boolean of 10 operands"), std::string::npos) << r.out;
   EXPECT_TRUE(r.out.ends_with("\r\033[K")) << "the line is cleared at the end";
