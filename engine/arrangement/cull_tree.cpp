@@ -87,20 +87,6 @@ bool overlaps(const ApproximatePlane& plane, const Box3& tb, const Box3& box) {
   return std::fabs(d) - r <= 1e-10 * 3 * plane.scale * reach;
 }
 
-// Points of a low-discrepancy sequence (the plastic number's R3 sequence) strictly inside a box.
-std::optional<Vec3> candidate(const Box3& b, int attempt) {
-  static constexpr double g[3] = {0.8191725133961645, 0.6710436067037893, 0.5497004779019703};
-  Vec3 p;
-  for (int k = 0; k < 3; ++k) {
-    double f = 0.5 + double(attempt + 1) * g[k];
-    f -= std::floor(f);
-    f = 0.05 + 0.9 * f;
-    p[k] = b.lo[k] + (b.hi[k] - b.lo[k]) * f;
-    if (!(b.lo[k] < p[k] && p[k] < b.hi[k])) return std::nullopt;
-  }
-  return p;
-}
-
 // A box of the recursion and what it inherits.
 struct Task {
   Box3 box;
@@ -155,7 +141,7 @@ class Builder {
     } else {
       bool found = false;
       for (int attempt = 0; attempt < 64 && !found; ++attempt) {
-        const std::optional<Vec3> p = candidate(box, attempt);
+        const std::optional<Vec3> p = point_in_box(box, attempt);
         if (!p) break;
         WindingVector change;
         if (trace_segment(soup_, parent.triangles, TracePoint{parent.reference}, TracePoint{*p}, change) !=
@@ -434,6 +420,19 @@ CullTree build_cull_tree(const Soup& soup, const BooleanFormula& formula, const 
   }
   for (size_t t = 0; t < n; ++t) tree.stats.dropped_triangles += tree.kept_start_[t + 1] == tree.kept_start_[t];
   return tree;
+}
+
+std::optional<Vec3> point_in_box(const Box3& b, int attempt) {
+  static constexpr double g[3] = {0.8191725133961645, 0.6710436067037893, 0.5497004779019703};
+  Vec3 p;
+  for (int k = 0; k < 3; ++k) {
+    double f = 0.5 + double(attempt + 1) * g[k];
+    f -= std::floor(f);
+    f = 0.05 + 0.9 * f;
+    p[k] = b.lo[k] + (b.hi[k] - b.lo[k]) * f;
+    if (!(b.lo[k] < p[k] && p[k] < b.hi[k])) return std::nullopt;
+  }
+  return p;
 }
 
 }  // namespace csgeval::arrangement

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -98,5 +99,10 @@ class CullTree {
 
 // Precondition: every operand of the soup is closed (operand_checks.hpp).
 CullTree build_cull_tree(const Soup& soup, const BooleanFormula& formula, const CullOptions& options = {});
+
+// The attempt-th point of a low-discrepancy sequence (the plastic number's R3 sequence) strictly
+// inside `b`, off its middle planes; nullopt where doubles cannot place it strictly inside. The
+// tree's reference points and the patches' classification points both come from it.
+std::optional<Vec3> point_in_box(const Box3& b, int attempt);
 
 }  // namespace csgeval::arrangement

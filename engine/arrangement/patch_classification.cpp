@@ -28,19 +28,6 @@ constexpr std::array<std::array<unsigned, 3>, 10> kWeights{{{1, 1, 1},
                                                             {6, 1, 3},
                                                             {3, 6, 1}}};
 
-// Points strictly inside a box, off its middle planes (the same sequence as the tree's).
-std::optional<Vec3> point_in(const Box3& b, int attempt) {
-  static constexpr double g[3] = {0.8191725133961645, 0.6710436067037893, 0.5497004779019703};
-  Vec3 p;
-  for (int k = 0; k < 3; ++k) {
-    double f = 0.5 + double(attempt + 1) * g[k];
-    f -= std::floor(f);
-    p[k] = b.lo[k] + (b.hi[k] - b.lo[k]) * (0.05 + 0.9 * f);
-    if (!(b.lo[k] < p[k] && p[k] < b.hi[k])) return std::nullopt;
-  }
-  return p;
-}
-
 // Exact coordinates of arrangement vertices without caching them (the lazy points are shared
 // by the threads classifying patches; none of them writes a lazy point's cache).
 class FaceExact {
@@ -99,7 +86,7 @@ std::optional<Sides> trace_face_point(const Arrangement& arr, const CullTree& tr
   WindingVector w_from = leaf.winding;
   Sign side = fx.side(kernel::interval_point(from), kernel::exact_point(from));
   for (int attempt = 0; side == Sign::Zero && attempt < 32; ++attempt) {
-    const std::optional<Vec3> y = point_in(leaf.box, attempt + 211);
+    const std::optional<Vec3> y = point_in_box(leaf.box, attempt + 211);
     if (!y) break;
     WindingVector change;
     if (trace_segment(*arr.soup, leaf.triangles, TracePoint{leaf.reference}, TracePoint{*y}, change) != Trace::Counted)
