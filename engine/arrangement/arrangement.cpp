@@ -154,7 +154,8 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     if (!p.soup) p.soup = std::move(arr.soup);
     p.soup->triangles.resize(triangles);
     p.soup->vertices.resize(vertices);
-    full_pairs.clear();
+    // `full_pairs` were found on the soup as it is again (or were given up once culling went
+    // ahead: then empty), so the full arrangement takes them as the declined paths do.
     return std::nullopt;
   }
   arr.stats.culled = true;
