@@ -64,6 +64,7 @@ Result evaluate(const ReadAst& read, Options options, bool through_openscad) {
       m.geometry.strict = options.strict;
       // For a .scad, openscad checked the ranges itself while converting it.
       m.geometry.range_check = options.range_check && !through_openscad;
+      m.face_provenance = options.provenance;
       compile::ModelStats stats;
       const compile::Model model = compile::evaluate_model(ast, options.folder, warnings, m, &stats);
       data->dimension = dimension_of(model.dimension);

@@ -173,6 +173,7 @@ int render(const CommandLine& cl, bool evaluates_geometry, csgeval::Warnings& wa
   options.geometry.max_memory = cl.max_memory;
   // OpenSCAD's range warnings: for a .scad, openscad printed them while converting it.
   options.geometry.range_check = cl.check_parameter_ranges && !input.through_openscad;
+  options.face_provenance = cl.colors;
   options.on_phase = [&progress](const std::string& what) { progress.phase(what); };
   csgeval::compile::ModelStats stats;
   csgeval::compile::Model model = csgeval::compile::evaluate_model(input.ast, input.folder, warnings, options, &stats);

@@ -31,12 +31,19 @@ namespace csgeval::compile {
 // composed into the single expression (transforms composed exactly into its leaves).
 using BooleanEvaluator = std::function<TriangleMesh(const Compiled&)>;
 
+// What a nested boolean's result remembers of where its faces come from: only that it is the
+// result of its multmatrix() (kLeaf), or, for colors and sources, each of its triangles' leaf
+// node and color (kTriangles: an AABB search per face of every nested result).
+enum class FaceProvenance { kLeaf, kTriangles };
+
 // The whole file: the first `!` node (pre-order, outside `*` subtrees) if there is one, else the
 // implicit union of the top-level statements. A 2D top level is evaluated to `polygon`.
-Compiled compile(const parser::Ast& ast, const geometry::Context& ctx, const BooleanEvaluator& nest = {});
+Compiled compile(const parser::Ast& ast, const geometry::Context& ctx, const BooleanEvaluator& nest = {},
+                 FaceProvenance provenance = FaceProvenance::kTriangles);
 
 // One 3D subtree (the seam Context::evaluate_3d needs), in its parent's coordinates.
-Compiled compile_subtree(const parser::Node& node, const geometry::Context& ctx, const BooleanEvaluator& nest = {});
+Compiled compile_subtree(const parser::Node& node, const geometry::Context& ctx, const BooleanEvaluator& nest = {},
+                         FaceProvenance provenance = FaceProvenance::kTriangles);
 
 // The node `!` selects, or nullptr.
 const parser::Node* find_root_modifier(const std::vector<parser::Node>& roots);

@@ -52,8 +52,8 @@ bool is_known(const Node& node) {
 
 class Walker {
  public:
-  Walker(const geometry::Context& ctx, Compiled& out, const BooleanEvaluator& nest)
-      : ctx_(ctx), out_(out), nest_(nest) {}
+  Walker(const geometry::Context& ctx, Compiled& out, const BooleanEvaluator& nest, FaceProvenance provenance)
+      : ctx_(ctx), out_(out), nest_(nest), provenance_(provenance) {}
 
   Result visit(const Node& node) {
     const std::string& n = node.name;
@@ -147,7 +147,9 @@ class Walker {
     sub.expression = shifted(std::move(r.expression), r.first_leaf);
     TriangleMesh mesh = nest_(sub);
     std::vector<Provenance> origin;
-    for (const Provenance* p : face_provenance(mesh, sub)) origin.push_back(p ? *p : Provenance{"multmatrix", node.location, current_color()});
+    if (provenance_ == FaceProvenance::kTriangles)
+      for (const Provenance* p : face_provenance(mesh, sub))
+        origin.push_back(p ? *p : Provenance{"multmatrix", node.location, current_color()});
     const uint32_t leaf = add_leaf(std::move(mesh), {"multmatrix", node.location, current_color()}, std::move(origin));
     r.expression = Expression::of_leaf(leaf);
     r.first_leaf = leaf;
@@ -219,6 +221,7 @@ class Walker {
   const geometry::Context& ctx_;
   Compiled& out_;
   const BooleanEvaluator& nest_;
+  const FaceProvenance provenance_;
   std::vector<std::optional<Rgba>> colors_;
   PendingTransforms pending_;
 };
@@ -248,7 +251,8 @@ const Node* find_root_modifier(const std::vector<Node>& roots) {
   return nullptr;
 }
 
-Compiled compile(const parser::Ast& ast, const geometry::Context& ctx, const BooleanEvaluator& nest) {
+Compiled compile(const parser::Ast& ast, const geometry::Context& ctx, const BooleanEvaluator& nest,
+                 FaceProvenance provenance) {
   Compiled out;
   std::vector<const Node*> tops;
   if (const Node* root = find_root_modifier(ast.roots)) {
@@ -267,7 +271,7 @@ Compiled compile(const parser::Ast& ast, const geometry::Context& ctx, const Boo
     out.polygon = evaluate_top_2d(tops, ctx);
     return out;
   }
-  Walker walk(ctx, out, nest);
+  Walker walk(ctx, out, nest, provenance);
   std::vector<Result> results;
   for (const Node* t : tops) {
     if (!is_known(*t)) throw ctx.error(*t, t->name + "(): unsupported node");
@@ -293,10 +297,11 @@ Compiled compile(const parser::Ast& ast, const geometry::Context& ctx, const Boo
   return out;
 }
 
-Compiled compile_subtree(const Node& node, const geometry::Context& ctx, const BooleanEvaluator& nest) {
+Compiled compile_subtree(const Node& node, const geometry::Context& ctx, const BooleanEvaluator& nest,
+                         FaceProvenance provenance) {
   Compiled out;
   out.dimension = Dimension::k3;
-  Walker walk(ctx, out, nest);
+  Walker walk(ctx, out, nest, provenance);
   Result r = walk.visit(node);
   out.expression = walk.as_operand(r);
   walk.finish();

@@ -130,13 +130,14 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   ctx.other_files = &ast.other_files;
   // The geometry's seam for 3D booleans below barrier nodes: compiled and evaluated on their own.
   // Booleans under rotations are evaluated on their own, in their own frame (compile.hpp).
+  const FaceProvenance provenance = options.face_provenance ? FaceProvenance::kTriangles : FaceProvenance::kLeaf;
   const BooleanEvaluator nest = [&](const Compiled& sub) {
     TriangleMesh mesh = evaluate_compiled(sub, ctx, options, stats, false);
     if (options.on_phase) options.on_phase("meshing");
     return mesh;
   };
   ctx.evaluate_3d = [&](const parser::Node& node) {
-    const Compiled sub = compile_subtree(node, ctx, nest);
+    const Compiled sub = compile_subtree(node, ctx, nest, provenance);
     TriangleMesh mesh = evaluate_compiled(sub, ctx, options, stats, false);
     if (options.on_phase) options.on_phase("meshing");
     return mesh;
@@ -150,7 +151,7 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   const auto t0 = std::chrono::steady_clock::now();
   Model model;
   try {
-    model.compiled = compile(ast, ctx, nest);
+    model.compiled = compile(ast, ctx, nest, provenance);
   } catch (const std::bad_alloc&) {  // outside any one node's meshing (those name their node)
     throw Error(ast.file + ": ran out of memory while meshing (more than the machine has or the process may use)");
   }

@@ -19,6 +19,9 @@ namespace csgeval::compile {
 struct ModelOptions {
   geometry::Options geometry;  // snap_to_grid = true: OpenSCAD's 2^-20 grid (compatibility)
   EvaluateOptions engine;
+  // Each result triangle's leaf node and color (compile::face_provenance, for colors and
+  // sources) also through nested booleans; without it a nested result's faces are its own.
+  bool face_provenance = false;
   // Told what is being done ("meshing", "boolean of 12 operands ..."), for a progress line.
   std::function<void(const std::string&)> on_phase{};
 };

@@ -17,6 +17,12 @@ const std::string kTwoTetrahedraSharingAVertex =
     "polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0], [0, -1, 0], [0, 0, -1]], "
     "faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2], [0, 5, 4], [0, 4, 6], [0, 6, 5], [4, 5, 6]]);";
 
+compile::ModelOptions with_face_provenance() {
+  compile::ModelOptions o;
+  o.face_provenance = true;
+  return o;
+}
+
 void expect_valid(const TriangleMesh& m) {
   EXPECT_TRUE(is_closed(m));
   EXPECT_EQ(count_degenerate_triangles(m), 0u);
@@ -107,7 +113,8 @@ TEST(EvaluateModel, FacesKeepTheirLeafNodeAndColor) {
       "union() { multmatrix([[0.866025, -0.5, 0, 0], [0.5, 0.866025, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) union() { "
       "color([1, 0, 0, 1]) cube(size = [1, 1, 1]); color([0, 0, 1, 1]) multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], "
       "[0, 0, 1, 0], [0, 0, 0, 1]]) cube(size = [1, 1, 1]); } color([0, 1, 0, 1]) multmatrix([[1, 0, 0, 10], "
-      "[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) sphere(r = 1); }");
+      "[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) sphere(r = 1); }",
+      with_face_provenance());
   EXPECT_EQ(e.stats.boolean_calls, 2u);  // the rotated union on its own, then the whole
   const std::vector<const compile::Provenance*> from = compile::face_provenance(e.model.mesh, e.model.compiled);
   ASSERT_EQ(from.size(), e.model.mesh.triangles.size());
@@ -136,6 +143,30 @@ TEST(EvaluateModel, FacesKeepTheirLeafNodeAndColor) {
   EXPECT_GT(red, 0u);
   EXPECT_GT(blue, 0u);
   EXPECT_GT(green, 0u);
+}
+
+TEST(EvaluateModel, WithoutFaceProvenanceANestedResultsFacesAreItsMultmatrixs) {
+  // The rotated union's faces are not searched for their leaves (no colors asked for): they are
+  // the multmatrix's, the far sphere's its own; the mesh is the same either way.
+  const std::string csg =
+      "union() { multmatrix([[0.866025, -0.5, 0, 0], [0.5, 0.866025, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) union() { "
+      "color([1, 0, 0, 1]) cube(size = [1, 1, 1]); multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], "
+      "[0, 0, 0, 1]]) cube(size = [1, 1, 1]); } multmatrix([[1, 0, 0, 10], [0, 1, 0, 0], [0, 0, 1, 0], "
+      "[0, 0, 0, 1]]) sphere(r = 1); }";
+  const Evaluated e = evaluate_text(csg);
+  const Evaluated with = evaluate_text(csg, with_face_provenance());
+  EXPECT_EQ(e.model.mesh.vertices, with.model.mesh.vertices);
+  EXPECT_EQ(e.model.mesh.triangles, with.model.mesh.triangles);
+  const std::vector<const compile::Provenance*> from = compile::face_provenance(e.model.mesh, e.model.compiled);
+  size_t multmatrix = 0, sphere = 0;
+  for (const compile::Provenance* p : from) {
+    ASSERT_NE(p, nullptr);
+    if (p->node == "multmatrix") ++multmatrix;
+    else if (p->node == "sphere") ++sphere;
+    else ADD_FAILURE() << p->node;
+  }
+  EXPECT_GT(multmatrix, 0u);
+  EXPECT_GT(sphere, 0u);
 }
 
 TEST(EvaluateModel, ATwoDimensionalModel) {
