@@ -14,6 +14,7 @@ csgeval_stage(arrangement
     recipe_collinear.cpp
     box_intersection.cpp
     triangle_intersection.cpp
+    pair_filter.cpp
     planar_oracle.cpp
     triangle_remesh.cpp
     corefine_parts.cpp

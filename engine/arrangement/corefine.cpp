@@ -11,6 +11,7 @@
 
 #include "engine/arrangement/box_intersection.hpp"
 #include "engine/arrangement/corefine_parts.hpp"
+#include "engine/arrangement/pair_filter.hpp"
 #include "engine/arrangement/triangle_box.hpp"
 #include "kernel/predicates.hpp"
 
@@ -66,10 +67,15 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
   tbb::enumerable_thread_specific<PairList> lists;
   tbb::parallel_for(size_t(0), tasks.size(), [&](size_t k) {
     auto [i, j] = tasks[k];
+    PairList& list = lists.local();
+    const size_t first = list.size();
     if (i == j)
-      trees[i].self_pairs(lists.local());
+      trees[i].self_pairs(list);
     else
-      trees[i].pairs_with(trees[j], lists.local());
+      trees[i].pairs_with(trees[j], list);
+    list.erase(std::remove_if(list.begin() + first, list.end(),
+                              [&](const std::pair<uint32_t, uint32_t>& p) { return certainly_apart(soup, p.first, p.second); }),
+               list.end());
   });
   PairList all;
   for (PairList& l : lists) all.insert(all.end(), l.begin(), l.end());

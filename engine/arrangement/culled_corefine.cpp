@@ -10,6 +10,7 @@
 
 #include "engine/arrangement/corefine_parts.hpp"
 #include "engine/arrangement/cull_clip.hpp"
+#include "engine/arrangement/pair_filter.hpp"
 #include "engine/arrangement/triangle_box.hpp"
 
 namespace csgeval::arrangement {
@@ -46,6 +47,7 @@ LeafPairs leaf_pairs(const Soup& soup, const CullTree& tree, const std::vector<B
       const uint32_t a = soup.triangles[t].operand, b = soup.triangles[u].operand;
       if (a == b && a < clean.size() && clean[a]) return;
       if (!boxes_intersect(boxes[t], boxes[u]) || !boxes_intersect(meet(boxes[t], boxes[u]), leaf.box)) return;
+      if (certainly_apart(soup, t, u)) return;
       out.push_back({std::min(t, u), std::max(t, u), uint32_t(l)});
     };
     if (ts.size() <= 64) {

@@ -1,0 +1,19 @@
+// The broad phase's second sieve: of the pairs whose boxes meet, most never touch (the long
+// triangles of a rotated cylinder have boxes that meet half the model's). A pair is dropped when
+// the corners of one triangle that the other does not share lie strictly on one side of the
+// other's plane: then the two meet at most in their shared corners, which intersect_triangles
+// reports as no intersection. Decided in doubles with kernel::PlaneSide's certified error bound;
+// a pair it cannot certify is kept and intersect_triangles decides it exactly. So dropping
+// changes nothing but the cost: no pair stored, sorted, and tested again with exact predicates.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/arrangement/soup.hpp"
+
+namespace csgeval::arrangement {
+
+// True when triangles t and u of the soup certainly meet in nothing but their shared corners.
+bool certainly_apart(const Soup& soup, uint32_t t, uint32_t u);
+
+}  // namespace csgeval::arrangement
