@@ -13,7 +13,11 @@
 
 namespace csgeval::arrangement {
 
-// True when triangles t and u of the soup certainly meet in nothing but their shared corners.
+// True when triangles (a, ia) and (b, ib) certainly meet in nothing but their shared corners
+// (corners with equal ids; corners of equal position have equal ids).
+bool certainly_apart(const Vec3 (&a)[3], const uint32_t (&ia)[3], const Vec3 (&b)[3], const uint32_t (&ib)[3]);
+
+// The same for triangles t and u of the soup.
 bool certainly_apart(const Soup& soup, uint32_t t, uint32_t u);
 
 }  // namespace csgeval::arrangement

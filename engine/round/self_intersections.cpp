@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/arrangement/box_intersection.hpp"
+#include "engine/arrangement/pair_filter.hpp"
 #include "engine/arrangement/soup.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 #include "kernel/predicates.hpp"
@@ -74,7 +75,14 @@ PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* move
   for (uint32_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(mesh, mesh.triangles[t]);
   PairList pairs;
   auto keep = [&](uint32_t t, uint32_t u) {
-    if (!separated_in_projection(mesh, mesh.triangles[t], mesh.triangles[u])) pairs.push_back({std::min(t, u), std::max(t, u)});
+    const Triangle &a = mesh.triangles[t], &b = mesh.triangles[u];
+    // The plane sieve first (cheaper; the mesh's vertices are distinct, so ids tell shared
+    // corners), then the projection, which also settles neighbours in one plane.
+    const uint32_t ia[3] = {a[0], a[1], a[2]}, ib[3] = {b[0], b[1], b[2]};
+    const Vec3 pa[3] = {mesh.vertices[a[0]], mesh.vertices[a[1]], mesh.vertices[a[2]]};
+    const Vec3 pb[3] = {mesh.vertices[b[0]], mesh.vertices[b[1]], mesh.vertices[b[2]]};
+    if (!same_corners(a, b) && certainly_apart(pa, ia, pb, ib)) return;
+    if (!separated_in_projection(mesh, a, b)) pairs.push_back({std::min(t, u), std::max(t, u)});
   };
   if (!moved) {
     for (auto [t, u] : intersecting_pairs(boxes)) keep(t, u);
