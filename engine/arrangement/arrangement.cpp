@@ -1,6 +1,10 @@
 #include "engine/arrangement/arrangement.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <chrono>
+#include <functional>
 #include <cstdlib>
 #include <optional>
 
@@ -128,6 +132,22 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
       soup.triangles.resize(triangles);
       soup.vertices.resize(vertices);
       return std::nullopt;
+    }
+    // The full pairs whose triangles some leaf keeps together bound the culled ones from above
+    // (found for a fraction of what finding those costs): when even they are too many, stop.
+    if (!options.always_cull) {
+      const size_t together = tbb::parallel_reduce(
+          tbb::blocked_range<size_t>(0, full_pairs.size()), size_t(0),
+          [&](const tbb::blocked_range<size_t>& r, size_t n) {
+            for (size_t i = r.begin(); i < r.end(); ++i) n += tree.kept_together(full_pairs[i].first, full_pairs[i].second);
+            return n;
+          },
+          std::plus<>());
+      if (!(double(together) < kCullingGain * double(full_pairs.size()))) {
+        soup.triangles.resize(triangles);
+        soup.vertices.resize(vertices);
+        return std::nullopt;
+      }
     }
     CulledCorefineStats cs;
     const auto worth_it = [&](size_t culled_pairs) {

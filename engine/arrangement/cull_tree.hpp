@@ -81,6 +81,16 @@ class CullTree {
     return {dropped_.data() + dropped_start_[t], dropped_start_[t + 1] - dropped_start_[t]};
   }
   bool keeps(uint32_t leaf, uint32_t t) const;
+  // Some leaf keeps both t and u: only then can their pair survive culling.
+  bool kept_together(uint32_t t, uint32_t u) const {
+    const std::span<const uint32_t> a = kept_leaves(t), b = kept_leaves(u);
+    for (size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+      if (a[i] == b[j]) return true;
+      if (a[i] < b[j]) ++i;
+      else ++j;
+    }
+    return false;
+  }
   // The leaf holding a point (on a split plane: the lower side), given its box and, for when
   // the box cannot decide, its exact coordinates.
   uint32_t locate(const kernel::IntervalPoint3& box, const kernel::ExactPoint3* exact) const;

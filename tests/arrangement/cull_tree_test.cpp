@@ -145,6 +145,29 @@ TEST(CullTree, ReferenceWindingsAndRestrictedFunctions) {
   EXPECT_GT(dead, 20u);
 }
 
+TEST(CullTree, KeptTogetherIsSomeLeafKeepingBoth) {
+  size_t together = 0, apart = 0;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    const std::vector<TriangleMesh> solids = testing::random_configuration(seed);
+    const Soup soup = make_soup(solids);
+    std::mt19937_64 rng(seed * 31 + 1);
+    CullOptions options;
+    options.leaf_triangles = 4;
+    const CullTree tree = build_cull_tree(soup, random_formula(rng, uint32_t(solids.size())), options);
+    const uint32_t n = uint32_t(std::min<size_t>(soup.triangles.size(), 120));
+    for (uint32_t t = 0; t < n; ++t)
+      for (uint32_t u = t + 1; u < n; ++u) {
+        bool expected = false;
+        for (uint32_t l = 0; l < tree.leaves.size() && !expected; ++l) expected = tree.keeps(l, t) && tree.keeps(l, u);
+        ASSERT_EQ(tree.kept_together(t, u), expected) << "seed " << seed << " pair " << t << ", " << u;
+        ASSERT_EQ(tree.kept_together(u, t), expected);
+        (expected ? together : apart) += 1;
+      }
+  }
+  EXPECT_GT(together, 1000u);
+  EXPECT_GT(apart, 1000u);
+}
+
 TEST(OperandChecks, ConvexAndStarShapedSolidsAreProvenClean) {
   const std::vector<TriangleMesh> solids = {testing::cube(1.0), testing::sphere({0, 0, 0}, 1.0, 12, 8),
                                             testing::reversed(testing::octahedron({3, 0, 0}, 1.0))};
