@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "kernel/plane_side.hpp"
+#include "kernel/predicates.hpp"
 
 namespace csgeval::arrangement {
 
@@ -26,10 +27,37 @@ bool corners_strictly_one_side(const Vec3 (&plane)[3], const uint32_t (&iplane)[
   return side != Sign::Zero;
 }
 
+// Two triangles sharing exactly one edge (two corner ids) meet only in it unless they are
+// coplanar and fold over it: exact, for the pairs the filter left (neighbours in one plane, as
+// the fans of a cylinder's cap, are most of what remains of a mesh's own pairs).
+bool only_the_shared_edge(const Vec3 (&a)[3], const uint32_t (&ia)[3], const Vec3 (&b)[3], const uint32_t (&ib)[3]) {
+  int shared = 0, a_own = -1, b_own = -1;
+  for (int i = 0; i < 3; ++i) {
+    bool found = false;
+    for (int j = 0; j < 3; ++j) found |= ia[i] == ib[j];
+    if (found) ++shared;
+    else a_own = i;
+  }
+  if (shared != 2) return false;
+  for (int j = 0; j < 3; ++j)
+    if (ib[j] != ia[0] && ib[j] != ia[1] && ib[j] != ia[2]) b_own = j;
+  const Vec3 e0 = a[(a_own + 1) % 3], e1 = a[(a_own + 2) % 3], p = a[a_own], q = b[b_own];
+  if (kernel::orient3d(e0, e1, p, q) != Sign::Zero) return true;
+  // Coplanar: apart when p and q lie strictly on opposite sides of the edge, seen along an axis
+  // the plane is not parallel to.
+  for (int axis = 0; axis < 3; ++axis) {
+    const Sign sp = kernel::orient2d(e0, e1, p, axis);
+    if (sp == Sign::Zero) continue;
+    return kernel::orient2d(e0, e1, q, axis) == -sp;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool certainly_apart(const Vec3 (&a)[3], const uint32_t (&ia)[3], const Vec3 (&b)[3], const uint32_t (&ib)[3]) {
-  return corners_strictly_one_side(a, ia, b, ib) || corners_strictly_one_side(b, ib, a, ia);
+  return corners_strictly_one_side(a, ia, b, ib) || corners_strictly_one_side(b, ib, a, ia) ||
+         only_the_shared_edge(a, ia, b, ib);
 }
 
 bool certainly_apart(const Soup& soup, uint32_t t, uint32_t u) {

@@ -1,10 +1,12 @@
 // The broad phase's second sieve: of the pairs whose boxes meet, most never touch (the long
 // triangles of a rotated cylinder have boxes that meet half the model's). A pair is dropped when
 // the corners of one triangle that the other does not share lie strictly on one side of the
-// other's plane: then the two meet at most in their shared corners, which intersect_triangles
-// reports as no intersection. Decided in doubles with kernel::PlaneSide's certified error bound;
-// a pair it cannot certify is kept and intersect_triangles decides it exactly. So dropping
-// changes nothing but the cost: no pair stored, sorted, and tested again with exact predicates.
+// other's plane: then the two meet at most in their shared corners, which add nothing to
+// either triangle's co-refinement (nor are they a self-intersection). Decided in doubles with
+// kernel::PlaneSide's certified error bound; a pair it cannot certify is kept and
+// intersect_triangles decides it exactly. Neighbours across an edge are also dropped when they
+// are not coplanar or lie on either side of it (exact predicates). So dropping changes nothing
+// but the cost: no pair stored, sorted, and tested again.
 #pragma once
 
 #include <cstdint>
