@@ -33,12 +33,15 @@ constexpr double kCullingGain = 0.3;
 // pirateship or beams, it drops 30-80%).
 constexpr double kTouchedShare = 0.1;
 // Nor, before the tree is built, when the full arrangement has fewer candidate pairs than this
-// per triangle: operands that cross only at their surfaces leave culling little to remove, and
-// the tree alone then costs about what co-refining everything does (fibo_sphere_100: 0.5 pairs
-// per triangle, tree 2.4 s against 2.7 s for the whole co-refinement; motorcycle 16 and
-// fibo_bunny_union_lowres 9, culled slower; pirateship 31 and gear 200, culled 2.6x and 4.4x
-// faster).
-constexpr double kPairsPerTriangle = 24;
+// per triangle (pairs the broad phase's sieve kept, pair_filter.hpp: about two per intersecting
+// pair): operands that cross only at their surfaces leave culling little to remove, and the tree
+// alone then costs about what co-refining everything does. Measured one thread, whole models,
+// 6 against 24: YAF_body4grommet (9.4 per triangle) 19.0 -> 6.7 s, Wheels_2 (7.4) 3.0 -> 1.3 s,
+// vase_v2 (12.4) 1.7 -> 1.0 s; Round_Ducting (6.6, declined after its tree) 5.0 -> 5.7 s.
+constexpr double kPairsPerTriangle = 6;
+// Nor for arrangements of fewer triangles than this: the tree's fixed costs outweigh what it can
+// save (OpenSCAD/tree.csg's 64 nested unions of ~1200 triangles: 1.4 s of trees, all declined).
+constexpr size_t kMinCulledTriangles = 2000;
 
 // Seconds since `t`, which is then reset to now.
 double lap(std::chrono::steady_clock::time_point& t) {
@@ -110,6 +113,7 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
   const size_t triangles = soup.triangles.size(), vertices = soup.vertices.size();
   auto t = std::chrono::steady_clock::now();
   if (!options.always_cull) {
+    if (triangles < kMinCulledTriangles) return std::nullopt;
     full_pairs = candidate_pairs(soup, p.clean);
     if (double(full_pairs.size()) < kPairsPerTriangle * double(triangles)) return std::nullopt;
     t = std::chrono::steady_clock::now();
