@@ -217,6 +217,21 @@ void connect(TriangleIntersection& r) {
 
 }  // namespace
 
+bool apart_along_plane_line(const Vec3 (&a)[3], const Sign (&sa)[3], const Vec3 (&b)[3], const Sign (&sb)[3]) {
+  // The corner alone on its side of the other's plane (the other two share a sign).
+  auto alone = [](const Sign (&s)[3]) { return s[1] == s[2] ? 0 : s[0] == s[2] ? 1 : 2; };
+  const int i = alone(sa), j = alone(sb);
+  Vec3 p1 = a[i], q1 = a[(i + 1) % 3], r1 = a[(i + 2) % 3];
+  Vec3 p2 = b[j], q2 = b[(j + 1) % 3], r2 = b[(j + 2) % 3];
+  // Guigue and Devillers' bracket [a, b, c, d] is the opposite of orient3d(a, b, c, d). Orient
+  // each plane so that the other triangle's lone corner is on its positive side...
+  if (sa[i] == Sign::Positive) std::swap(q2, r2);  // [p2, q2, r2, p1] = -sa[i] > 0
+  if (sb[j] == Sign::Positive) std::swap(q1, r1);  // [p1, q1, r1, p2] = -sb[j] > 0
+  // ... then the two segments on the planes' common line overlap exactly when
+  // [p1, q1, p2, q2] <= 0 and [p1, r1, r2, p2] <= 0.
+  return kernel::orient3d(p1, q1, p2, q2) == Sign::Negative || kernel::orient3d(p1, r1, r2, p2) == Sign::Negative;
+}
+
 TriangleIntersection intersect_triangles(const Soup& soup, uint32_t t, uint32_t u) {
   TriangleIntersection result;
   Corners A = corners_of(soup, t), B = corners_of(soup, u);
@@ -240,6 +255,11 @@ TriangleIntersection intersect_triangles(const Soup& soup, uint32_t t, uint32_t 
   if (strictly_one_side(sb, B, A)) return result;
   for (int k = 0; k < 3; ++k) sa[k] = orient3d_ids(B.p[0], B.id[0], B.p[1], B.id[1], B.p[2], B.id[2], A.p[k], A.id[k]);
   if (strictly_one_side(sa, A, B)) return result;
+  // Each crosses the other's plane, no corner on it (nor shared: a shared corner has sign zero):
+  // the usual pair of a broad phase's candidates, decided by two more signs before the edges.
+  const bool generic = sa[0] != Sign::Zero && sa[1] != Sign::Zero && sa[2] != Sign::Zero && sb[0] != Sign::Zero &&
+                       sb[1] != Sign::Zero && sb[2] != Sign::Zero;
+  if (generic && apart_along_plane_line(A.p, sa, B.p, sb)) return result;
 
   PointList pts{&result.points};
   result.coplanar = sb[0] == Sign::Zero && sb[1] == Sign::Zero && sb[2] == Sign::Zero;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/arrangement/soup.hpp"
+#include "kernel/sign.hpp"
 
 namespace csgeval::arrangement {
 
@@ -32,6 +33,13 @@ struct TriangleIntersection {
   std::vector<IntersectionPoint> points;        // distinct
   std::vector<std::pair<int, int>> segments;    // indices into points: the intersection's edges
 };
+
+// Triangles a and b, each crossing the other's plane with no corner on it (sa: the signs of a's
+// corners against b's plane, orient3d(b0, b1, b2, a_k); sb: of b's against a's), meet nowhere:
+// the segments they cut from the planes' common line do not overlap (Guigue and Devillers' test,
+// two orient3d signs, exact).
+bool apart_along_plane_line(const Vec3 (&a)[3], const kernel::Sign (&sa)[3], const Vec3 (&b)[3],
+                            const kernel::Sign (&sb)[3]);
 
 // The intersection of soup triangles t and u (t != u).
 TriangleIntersection intersect_triangles(const Soup& soup, uint32_t t, uint32_t u);
