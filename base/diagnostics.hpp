@@ -40,6 +40,11 @@ class Warnings {
   // As printed ("WARNING: file:line:col: message"), and as given.
   const std::vector<std::string>& messages() const { return messages_; }
   const std::vector<Warning>& entries() const { return entries_; }
+  // One more, as given (a message moved from another list).
+  void append(const Warning& w) {
+    entries_.push_back(w);
+    messages_.push_back(w.text());
+  }
 
  private:
   void push(Warning::Kind kind, const std::string& file, SourceLocation where, const std::string& message) {

@@ -10,6 +10,7 @@ csgeval_stage(compile
     leaf_mesh.cpp
     program.cpp
     provenance.cpp
+    nested_jobs.cpp
     tree_walk.cpp
   DEPENDS geometry
-  PRIVATE Eigen3::Eigen CGAL::CGAL)
+  PRIVATE Eigen3::Eigen CGAL::CGAL TBB::tbb)

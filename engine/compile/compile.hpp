@@ -27,9 +27,10 @@
 
 namespace csgeval::compile {
 
-// The boolean engine for a nested boolean (evaluate_model's). Without one, every boolean is
-// composed into the single expression (transforms composed exactly into its leaves).
-using BooleanEvaluator = std::function<TriangleMesh(const Compiled&)>;
+// The boolean engine for a nested boolean (evaluate_model's), with the list its messages go to.
+// Without one, every boolean is composed into the single expression (transforms composed exactly
+// into its leaves). It may be called from several threads at once (nested_jobs.hpp).
+using BooleanEvaluator = std::function<TriangleMesh(const Compiled&, Warnings&)>;
 
 // What a nested boolean's result remembers of where its faces come from: only that it is the
 // result of its multmatrix() (kLeaf), or, for colors and sources, each of its triangles' leaf

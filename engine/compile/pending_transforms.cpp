@@ -27,6 +27,14 @@ void PendingTransforms::apply(uint32_t first, uint32_t end, std::vector<Triangle
   std::erase_if(pending_, [&](const Pending& p) { return first <= p.first && p.end <= end; });
 }
 
+PendingTransforms PendingTransforms::take(uint32_t first, uint32_t end) {
+  PendingTransforms out;
+  for (const Pending& p : pending_)
+    if (first <= p.first && p.end <= end) out.add(p.first - first, p.end - first, p.m);
+  std::erase_if(pending_, [&](const Pending& p) { return first <= p.first && p.end <= end; });
+  return out;
+}
+
 bool keeps_contacts(const geometry::Matrix4& m) {
   if (m[3][0] != 0 || m[3][1] != 0 || m[3][2] != 0 || m[3][3] != 1) return false;
   int column_used[3] = {0, 0, 0};

@@ -17,6 +17,9 @@ class PendingTransforms {
   void add(uint32_t first, uint32_t end, const geometry::Matrix4& m) { pending_.push_back({first, end, m}); }
   // Applies to meshes[first, end) the transforms whose ranges lie within, and forgets those.
   void apply(uint32_t first, uint32_t end, std::vector<TriangleMesh>& meshes);
+  // Removes the transforms whose ranges lie within [first, end) and returns them, their ranges
+  // made relative to `first` (for the leaves of a nested boolean, applied where it is evaluated).
+  PendingTransforms take(uint32_t first, uint32_t end);
 
  private:
   struct Pending {

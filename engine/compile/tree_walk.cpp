@@ -1,5 +1,6 @@
 // The walk of compile.hpp, node by node as GeometryEvaluator (OpenSCAD 2021.01) visits them.
 #include <Eigen/Dense>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <string_view>
@@ -7,6 +8,7 @@
 #include "engine/compile/color.hpp"
 #include "engine/compile/compile.hpp"
 #include "engine/compile/leaf_mesh.hpp"
+#include "engine/compile/nested_jobs.hpp"
 #include "engine/compile/pending_transforms.hpp"
 #include "engine/compile/provenance.hpp"
 #include "engine/geometry/node_support.hpp"
@@ -52,8 +54,9 @@ bool is_known(const Node& node) {
 
 class Walker {
  public:
-  Walker(const geometry::Context& ctx, Compiled& out, const BooleanEvaluator& nest, FaceProvenance provenance)
-      : ctx_(ctx), out_(out), nest_(nest), provenance_(provenance) {}
+  Walker(const geometry::Context& ctx, Compiled& out, const BooleanEvaluator& nest, NestedJobs& jobs,
+         FaceProvenance provenance)
+      : ctx_(ctx), out_(out), nest_(nest), jobs_(jobs), provenance_(provenance) {}
 
   Result visit(const Node& node) {
     const std::string& n = node.name;
@@ -126,31 +129,53 @@ class Walker {
                    first);
   }
 
-  // Every pending transform applied to its leaves.
-  void finish() { pending_.apply(0, leaf_count(), out_.meshes); }
+  // The nested booleans' results in their leaves, then every pending transform applied to its
+  // leaves.
+  void finish() {
+    jobs_.wait();
+    for (uint32_t l = 0; l < job_of_leaf_.size(); ++l)
+      if (job_of_leaf_[l] >= 0) {
+        out_.meshes[l] = jobs_.take(uint32_t(job_of_leaf_[l]));
+        out_.triangle_provenance[l] = jobs_.take_provenance(uint32_t(job_of_leaf_[l]));
+        job_of_leaf_[l] = -1;
+      }
+    pending_.apply(0, leaf_count(), out_.meshes);
+  }
 
  private:
   // A boolean under a transformation that moves doubles off their exact images (a rotation, a
   // general scale): its operands' faces meet exactly only in its own frame, so it is evaluated
-  // there now (OpenSCAD transforms its exact result) and its mesh becomes one leaf.
+  // there (OpenSCAD transforms its exact result) and its mesh becomes one leaf. Its evaluation
+  // is a job (nested_jobs.hpp): it may run beside the rest of the walk; its leaf is filled when
+  // the walk finishes, or by the job of the boolean it is a leaf of.
   void nest(Result& r, const Node& node) {
-    pending_.apply(r.first_leaf, r.end_leaf, out_.meshes);
     Compiled sub;
     sub.dimension = Dimension::k3;
+    std::vector<std::pair<uint32_t, uint32_t>> children;  // (leaf of sub, job)
     for (uint32_t l = r.first_leaf; l < r.end_leaf; ++l) {
       sub.meshes.push_back(std::move(out_.meshes[l]));
       sub.provenance.push_back(out_.provenance[l]);
       sub.triangle_provenance.push_back(std::move(out_.triangle_provenance[l]));
       out_.meshes[l] = {};
       out_.triangle_provenance[l] = {};
+      if (l < job_of_leaf_.size() && job_of_leaf_[l] >= 0) {
+        children.push_back({l - r.first_leaf, uint32_t(job_of_leaf_[l])});
+        job_of_leaf_[l] = -1;
+      }
     }
     sub.expression = shifted(std::move(r.expression), r.first_leaf);
-    TriangleMesh mesh = nest_(sub);
-    std::vector<Provenance> origin;
+    PendingTransforms transforms = pending_.take(r.first_leaf, r.end_leaf);
+    NestedJobs::Finish finish;
     if (provenance_ == FaceProvenance::kTriangles)
-      for (const Provenance* p : face_provenance(mesh, sub))
-        origin.push_back(p ? *p : Provenance{"multmatrix", node.location, current_color()});
-    const uint32_t leaf = add_leaf(std::move(mesh), {"multmatrix", node.location, current_color()}, std::move(origin));
+      finish = [fallback = Provenance{"multmatrix", node.location, current_color()}](const TriangleMesh& mesh,
+                                                                                       const Compiled& sub) {
+        std::vector<Provenance> origin;
+        for (const Provenance* p : face_provenance(mesh, sub)) origin.push_back(p ? *p : fallback);
+        return origin;
+      };
+    const uint32_t leaf = add_leaf({}, {"multmatrix", node.location, current_color()});
+    job_of_leaf_.resize(leaf_count(), -1);
+    job_of_leaf_[leaf] = int(jobs_.start(std::move(sub), std::move(children), std::move(transforms), std::move(finish)));
     r.expression = Expression::of_leaf(leaf);
     r.first_leaf = leaf;
     r.end_leaf = leaf + 1;
@@ -221,10 +246,26 @@ class Walker {
   const geometry::Context& ctx_;
   Compiled& out_;
   const BooleanEvaluator& nest_;
+  NestedJobs& jobs_;
   const FaceProvenance provenance_;
+  std::vector<int> job_of_leaf_;  // the job whose result a leaf will hold, or -1
   std::vector<std::optional<Rgba>> colors_;
   PendingTransforms pending_;
 };
+
+// Nested booleans run as concurrent jobs when this thread may have company.
+bool concurrent_nests() { return tbb::this_task_arena::max_concurrency() > 1; }
+
+// The walk; when it throws, its jobs are waited for, and a failure of one started before the
+// walk's goes first (a sequential walk would have met it first).
+template <typename Walk>
+void walking(NestedJobs& jobs, Walk&& walk) {
+  try {
+    walk();
+  } catch (...) {
+    jobs.wait(std::current_exception(), jobs.started());
+  }
+}
 
 // A top level that is 2D: the implicit union of the top-level statements as a Polygon2d.
 geometry::Polygon2d evaluate_top_2d(const std::vector<const Node*>& tops, const geometry::Context& ctx) {
@@ -271,18 +312,22 @@ Compiled compile(const parser::Ast& ast, const geometry::Context& ctx, const Boo
     out.polygon = evaluate_top_2d(tops, ctx);
     return out;
   }
-  Walker walk(ctx, out, nest, provenance);
-  std::vector<Result> results;
-  for (const Node* t : tops) {
-    if (!is_known(*t)) throw ctx.error(*t, t->name + "(): unsupported node");
-    if (geometry::dimension_of(*t) == Dimension::k2) {
-      ctx.warn(*t, "Ignoring 2D child object for 3D operation");
-      results.emplace_back();
-      continue;
+  NestedJobs jobs(nest, ctx.warnings, concurrent_nests());
+  Walker walk(ctx, out, nest, jobs, provenance);
+  Result top;
+  walking(jobs, [&] {
+    std::vector<Result> results;
+    for (const Node* t : tops) {
+      if (!is_known(*t)) throw ctx.error(*t, t->name + "(): unsupported node");
+      if (geometry::dimension_of(*t) == Dimension::k2) {
+        ctx.warn(*t, "Ignoring 2D child object for 3D operation");
+        results.emplace_back();
+        continue;
+      }
+      results.push_back(walk.visit(*t));
     }
-    results.push_back(walk.visit(*t));
-  }
-  Result top = walk.union_of(std::move(results), 0);
+    top = walk.union_of(std::move(results), 0);
+  });
   walk.finish();
   if (top.kind == Result::Kind::kPolySet) {
     // No boolean anywhere: OpenSCAD exports the PolySet as it is.
@@ -301,9 +346,12 @@ Compiled compile_subtree(const Node& node, const geometry::Context& ctx, const B
                          FaceProvenance provenance) {
   Compiled out;
   out.dimension = Dimension::k3;
-  Walker walk(ctx, out, nest, provenance);
-  Result r = walk.visit(node);
-  out.expression = walk.as_operand(r);
+  NestedJobs jobs(nest, ctx.warnings, concurrent_nests());
+  Walker walk(ctx, out, nest, jobs, provenance);
+  walking(jobs, [&] {
+    Result r = walk.visit(node);
+    out.expression = walk.as_operand(r);
+  });
   walk.finish();
   return out;
 }

@@ -1,7 +1,10 @@
 #include "engine/model/evaluate_model.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
+#include <thread>
 
 #include "engine/arrangement/program_formula.hpp"
 #include "engine/compile/compile.hpp"
@@ -22,6 +25,16 @@ bool finite(const TriangleMesh& m) {
   for (const Vec3& v : m.vertices)
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
   return true;
+}
+
+// The figures of one evaluation of nested booleans added to the model's.
+void add(ModelStats& total, const ModelStats& s) {
+  total.seconds_arrangement += s.seconds_arrangement;
+  total.seconds_extract += s.seconds_extract;
+  total.seconds_merge += s.seconds_merge;
+  total.seconds_round += s.seconds_round;
+  total.boolean_calls += s.boolean_calls;
+  total.dropped_operands += s.dropped_operands;
 }
 
 void add(ModelStats& total, const EvaluateStats& s) {
@@ -131,19 +144,37 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   // The geometry's seam for 3D booleans below barrier nodes: compiled and evaluated on their own.
   // Booleans under rotations are evaluated on their own, in their own frame (compile.hpp).
   const FaceProvenance provenance = options.face_provenance ? FaceProvenance::kTriangles : FaceProvenance::kLeaf;
-  const BooleanEvaluator nest = [&](const Compiled& sub) {
-    TriangleMesh mesh = evaluate_compiled(sub, ctx, options, stats, false);
-    if (options.on_phase) options.on_phase("meshing");
+  // Nested booleans may run on several threads at once (nested_jobs.hpp): each gathers its
+  // figures on its own and adds them under the lock; only the walk's thread shows progress.
+  std::mutex stats_lock;
+  const auto merged = [&](const ModelStats& s) {
+    std::lock_guard lock(stats_lock);
+    add(stats, s);
+  };
+  const std::thread::id walk_thread = std::this_thread::get_id();
+  ModelOptions quiet = options;
+  quiet.on_phase = nullptr;
+  const BooleanEvaluator nest = [&](const Compiled& sub, Warnings& messages) {
+    geometry::Context local{ctx.file, ctx.folder, messages, ctx.options, ctx.evaluate_3d, ctx.union_3d, ctx.other_files};
+    const bool walk = std::this_thread::get_id() == walk_thread;
+    ModelStats s;
+    TriangleMesh mesh = evaluate_compiled(sub, local, walk ? options : quiet, s, false);
+    merged(s);
+    if (walk && options.on_phase) options.on_phase("meshing");
     return mesh;
   };
   ctx.evaluate_3d = [&](const parser::Node& node) {
     const Compiled sub = compile_subtree(node, ctx, nest, provenance);
-    TriangleMesh mesh = evaluate_compiled(sub, ctx, options, stats, false);
+    ModelStats s;
+    TriangleMesh mesh = evaluate_compiled(sub, ctx, options, s, false);
+    merged(s);
     if (options.on_phase) options.on_phase("meshing");
     return mesh;
   };
   ctx.union_3d = [&](const parser::Node& node, std::vector<TriangleMesh> operands) {
-    TriangleMesh mesh = evaluate_compiled(union_of(node, std::move(operands)), ctx, options, stats, false);
+    ModelStats s;
+    TriangleMesh mesh = evaluate_compiled(union_of(node, std::move(operands)), ctx, options, s, false);
+    merged(s);
     if (options.on_phase) options.on_phase("meshing");
     return mesh;
   };
@@ -156,7 +187,8 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
     throw Error(ast.file + ": ran out of memory while meshing (more than the machine has or the process may use)");
   }
   model.dimension = model.compiled.dimension;
-  stats.seconds_meshing = seconds_since(t0) - engine_seconds(stats);
+  // (With nested booleans on several threads their seconds may add up to more than the wall's.)
+  stats.seconds_meshing = std::max(0.0, seconds_since(t0) - engine_seconds(stats));
   if (model.dimension == geometry::Dimension::k2) model.polygon = std::move(model.compiled.polygon);
   if (model.dimension == geometry::Dimension::k3) {
     model.mesh = evaluate_compiled(model.compiled, ctx, options, stats, true);

@@ -1,6 +1,9 @@
 // evaluate_model: exact results of small models, operands OpenSCAD would drop, barriers over
 // booleans, and agreement with OpenSCAD 2021.01 itself (when openscad is on PATH).
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
 
 #include "engine/compile/provenance.hpp"
 #include "engine/mesh/mesh_checks.hpp"
@@ -167,6 +170,40 @@ TEST(EvaluateModel, WithoutFaceProvenanceANestedResultsFacesAreItsMultmatrixs) {
   }
   EXPECT_GT(multmatrix, 0u);
   EXPECT_GT(sphere, 0u);
+}
+
+// Nested booleans run side by side on two threads (nested_jobs.hpp): the same mesh as on one,
+// and their messages where a sequential walk makes them, before the walk's later ones.
+TEST(EvaluateModel, NestedBooleansOnTwoThreadsGiveTheSequentialResultAndMessages) {
+  const std::string open_tetrahedron =  // one face missing: OpenSCAD drops it from the boolean
+      "polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3]]);";
+  std::string csg = "union() {";
+  for (int i = 0; i < 6; ++i) {
+    const double c = std::cos(0.3 * (i + 1)), s = std::sin(0.3 * (i + 1));
+    csg += " multmatrix([[" + std::to_string(c) + ", " + std::to_string(-s) + ", 0, " + std::to_string(i) + "], [" +
+           std::to_string(s) + ", " + std::to_string(c) + ", 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) union() { "
+           "sphere($fn = 24, r = 0.8); multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) "
+           "cube(size = [1, 1, 1]);" + (i % 2 == 0 ? " " + open_tetrahedron : std::string()) + " }";
+  }
+  csg += " square(size = [1, 1]); }";  // the walk's own warning, after every nested boolean
+  std::vector<std::string> messages[2];
+  TriangleMesh meshes[2];
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    const Evaluated e = evaluate_text(csg);
+    EXPECT_EQ(e.stats.boolean_calls, 7u);
+    messages[threads - 1] = e.warnings.messages();
+    meshes[threads - 1] = e.model.mesh;
+  }
+  EXPECT_EQ(meshes[0].vertices, meshes[1].vertices);
+  EXPECT_EQ(meshes[0].triangles, meshes[1].triangles);
+  EXPECT_EQ(messages[0], messages[1]);
+  ASSERT_EQ(messages[1].size(), 4u);
+  for (int i = 0; i < 3; ++i) EXPECT_NE(messages[1][i].find("not closed"), std::string::npos) << messages[1][i];
+  EXPECT_NE(messages[1][3].find("Ignoring 2D child"), std::string::npos) << messages[1][3];
+  // In the order of the nested booleans: their columns are those of the polyhedra.
+  const auto column = [](const std::string& m) { return std::stoi(m.substr(m.find("t.csg:1:") + 8)); };
+  for (int i = 0; i + 1 < 3; ++i) EXPECT_LT(column(messages[1][i]), column(messages[1][i + 1]));
 }
 
 TEST(EvaluateModel, ATwoDimensionalModel) {
