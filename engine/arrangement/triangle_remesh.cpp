@@ -5,6 +5,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "engine/arrangement/box_intersection.hpp"
 #include "engine/arrangement/cdt.hpp"
 #include "engine/arrangement/morton.hpp"
 #include "engine/arrangement/planar_oracle.hpp"
@@ -125,7 +126,7 @@ class Coverage {
     for (uint32_t g : group) {
       Vec3 a = soup.corner(g, 0), b = soup.corner(g, 1), c = soup.corner(g, 2);
       orientation_.push_back(projected_orientation(a, b, c, axis) > 0 ? Sign::Positive : Sign::Negative);
-      Box box;
+      Box3 box;
       for (int k = 0; k < 3; ++k) {
         box.lo[k] = std::min({a[k], b[k], c[k]});
         box.hi[k] = std::max({a[k], b[k], c[k]});
@@ -134,14 +135,50 @@ class Coverage {
     }
   }
 
-  // Indices into the group of the triangles covering (p, q, r).
-  std::vector<size_t> covering(const LazyPoint& p, const LazyPoint& q, const LazyPoint& r) const {
+  // The centroid of (p, q, r), as an interval point.
+  static kernel::IntervalPoint3 centroid(const LazyPoint& p, const LazyPoint& q, const LazyPoint& r) {
     kernel::IntervalPoint3 c;
     for (int k = 0; k < 3; ++k)
       c.c[k] = (p.box().c[k] + q.box().c[k] + r.box().c[k]) / kernel::Interval(3.0);
+    return c;
+  }
+
+  // For each centroid, the group's triangles whose boxes meet its box (ascending): all of them
+  // for a small group, else through two box trees (a large group -- many coplanar faces of many
+  // operands -- makes many CDT triangles, and testing each against every group triangle was
+  // quadratic).
+  std::vector<std::vector<uint32_t>> candidates(const std::vector<kernel::IntervalPoint3>& centroids) const {
+    std::vector<std::vector<uint32_t>> out(centroids.size());
+    if (group_.size() <= 32) {
+      std::vector<uint32_t> all(group_.size());
+      for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+      for (auto& o : out) o = all;
+      return out;
+    }
+    std::vector<Box3> boxes(centroids.size());
+    std::vector<uint32_t> ids(centroids.size()), group_ids(group_.size());
+    for (uint32_t i = 0; i < centroids.size(); ++i) {
+      ids[i] = i;
+      for (int k = 0; k < 3; ++k) {
+        boxes[i].lo[k] = centroids[i].c[k].lo;
+        boxes[i].hi[k] = centroids[i].c[k].hi;
+      }
+    }
+    for (uint32_t g = 0; g < group_.size(); ++g) group_ids[g] = g;
+    PairList pairs;
+    BoxTree(boxes, ids).pairs_with(BoxTree(boxes_, group_ids), pairs, /*ordered=*/true);
+    for (auto [t, g] : pairs) out[t].push_back(g);
+    for (auto& o : out) std::sort(o.begin(), o.end());
+    return out;
+  }
+
+  // Indices into the group of the triangles among `candidates` covering (p, q, r), whose
+  // centroid is `c`.
+  std::vector<size_t> covering(const LazyPoint& p, const LazyPoint& q, const LazyPoint& r,
+                               const kernel::IntervalPoint3& c, const std::vector<uint32_t>& candidates) const {
     std::optional<kernel::ExactPoint3> exact;
     std::vector<size_t> out;
-    for (size_t i = 0; i < group_.size(); ++i) {
+    for (size_t i : candidates) {
       bool outside = false;
       for (int k = 0; k < 3 && !outside; ++k)
         outside = c.c[k].lo > boxes_[i].hi[k] || c.c[k].hi < boxes_[i].lo[k];
@@ -163,14 +200,11 @@ class Coverage {
   Sign orientation(size_t i) const { return orientation_[i]; }
 
  private:
-  struct Box {
-    double lo[3], hi[3];
-  };
   const Soup& soup_;
   const std::vector<uint32_t>& group_;
   int axis_;
   std::vector<Sign> orientation_;
-  std::vector<Box> boxes_;
+  std::vector<Box3> boxes_;
 };
 
 // Distinct keys in Morton order of their projected positions: each insertion's walk starts
@@ -287,13 +321,24 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
   } else {
     Coverage coverage(soup, input.triangles, geometry.axis());
     Sign frame = coverage.orientation(0);  // output triangles are oriented like `plane`
+    std::vector<kernel::IntervalPoint3> centroids(tris.size());
+    for (size_t i = 0; i < tris.size(); ++i) {
+      const auto& t = tris[i];
+      if (t.v[0] < 3 || t.v[1] < 3 || t.v[2] < 3) {  // (not kept: an empty box, meeting nothing)
+        for (int k = 0; k < 3; ++k) centroids[i].c[k] = kernel::Interval(INFINITY, -INFINITY);
+        continue;
+      }
+      centroids[i] = Coverage::centroid(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2]));
+    }
+    const std::vector<std::vector<uint32_t>> candidates = coverage.candidates(centroids);
     for (size_t i = 0; i < tris.size(); ++i) {
       const auto& t = tris[i];
       if (t.v[0] < 3 || t.v[1] < 3 || t.v[2] < 3) {
         keep[i] = 0;  // touches the bounding triangle
         continue;
       }
-      for (size_t g : coverage.covering(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2]))) {
+      for (size_t g : coverage.covering(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2]),
+                                        centroids[i], candidates[i])) {
         jumps[i].add(WindingVector::unit(soup.triangles[input.triangles[g]].operand,
                                          coverage.orientation(g) == frame ? 1 : -1));
         if (input.culling) covered_by[i].push_back(input.triangles[g]);
