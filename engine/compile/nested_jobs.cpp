@@ -2,7 +2,30 @@
 
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+
 namespace csgeval::compile {
+
+namespace {
+
+// The evaluation of a boolean recurses once per level of its expression; a worker thread's
+// stack is the library's default, not the walk's large one (large_stack.hpp), so a deep
+// expression is evaluated on the walk's thread.
+constexpr size_t kDeepestOnAWorker = 256;
+
+size_t depth_of(const Expression& root) {
+  size_t deepest = 0;
+  std::vector<std::pair<const Expression*, size_t>> todo{{&root, 1}};
+  while (!todo.empty()) {
+    auto [e, d] = todo.back();
+    todo.pop_back();
+    deepest = std::max(deepest, d);
+    for (const Expression& o : e->operands) todo.push_back({&o, d + 1});
+  }
+  return deepest;
+}
+
+}  // namespace
 
 NestedJobs::~NestedJobs() {
   // The walk failed before wait(): its jobs still use this object.
@@ -12,6 +35,8 @@ NestedJobs::~NestedJobs() {
 uint32_t NestedJobs::start(Compiled sub, std::vector<std::pair<uint32_t, uint32_t>> children, PendingTransforms transforms,
                            Finish finish) {
   const uint32_t id = uint32_t(jobs_.size());
+  const bool deep = concurrent_ && depth_of(sub.expression) > kDeepestOnAWorker;
+  if (deep) group_.wait();  // its children done, it runs here, now
   bool ready;
   {
     std::lock_guard lock(mutex_);
@@ -28,7 +53,8 @@ uint32_t NestedJobs::start(Compiled sub, std::vector<std::pair<uint32_t, uint32_
       }
     ready = j.waiting == 0;
   }
-  if (ready) launch(id);
+  if (deep) run(id);
+  else if (ready) launch(id);
   return id;
 }
 

@@ -206,6 +206,25 @@ TEST(EvaluateModel, NestedBooleansOnTwoThreadsGiveTheSequentialResultAndMessages
   for (int i = 0; i + 1 < 3; ++i) EXPECT_LT(column(messages[1][i]), column(messages[1][i + 1]));
 }
 
+TEST(EvaluateModel, ADeepNestedBooleanOnTwoThreads) {
+  // 300 nested differences under a rotation: too deep for a worker thread's stack, evaluated on
+  // the walk's (nested_jobs.cpp); the same mesh as on one thread.
+  std::string csg = "multmatrix([[0.8, -0.6, 0, 0], [0.6, 0.8, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) ";
+  const int depth = 300;  // (concentric spheres: nested shells, nothing to intersect)
+  for (int i = 0; i < depth; ++i)
+    csg += "difference() { sphere($fn = 8, r = " + std::to_string(10 - 0.02 * i) + "); ";
+  csg += "sphere($fn = 8, r = 1);";
+  for (int i = 0; i < depth; ++i) csg += " }";
+  TriangleMesh meshes[2];
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    meshes[threads - 1] = evaluate_text(csg).model.mesh;
+  }
+  EXPECT_FALSE(meshes[1].empty());
+  EXPECT_EQ(meshes[0].vertices, meshes[1].vertices);
+  EXPECT_EQ(meshes[0].triangles, meshes[1].triangles);
+}
+
 TEST(EvaluateModel, ATwoDimensionalModel) {
   Evaluated e = evaluate_text("difference() { square(size = [2, 2]); square(size = [1, 1]); }");
   EXPECT_EQ(e.model.dimension, geometry::Dimension::k2);
