@@ -55,6 +55,8 @@ uint32_t NestedJobs::start(Compiled sub, std::vector<std::pair<uint32_t, uint32_
   }
   if (deep) run(id);
   else if (ready) launch(id);
+  // Run here: its failure stops the walk now, as it always did.
+  if ((deep || !concurrent_) && jobs_[id].error) std::rethrow_exception(jobs_[id].error);
   return id;
 }
 
