@@ -119,6 +119,13 @@ NodeList Interpreter::run(const FileModule& main) {
   } catch (const EvaluationError&) {
   }
   builtin_root = ContextRef();
+  // A function literal bound at the top level holds the file's context, which holds it: the
+  // cycle would keep both, and every value of the file, after the run (LeakSanitizer found it).
+  // Nothing reads these bindings after the run; dropping them breaks the cycle.
+  file->variables.clear();
+  file->config.clear();
+  root->variables.clear();
+  root->config.clear();
   return nodes;
 }
 

@@ -29,9 +29,17 @@ build_seconds=$(( $(date +%s) - start ))
 export ASAN_OPTIONS=abort_on_error=1:allocator_may_return_null=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=0
 export LSAN_OPTIONS=suppressions=$PWD/tools/sanitize.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1
+# Not run here, each for a reason of the sanitizer build, not of the code:
+# - python_module, install_and_consume: an ASan-built library cannot be loaded by an uninstrumented
+#   Python, nor linked into an uninstrumented consumer (ASan's runtime must come first);
+# - the .scad recursion tests that unwind an exception through more than 64 MiB of stack (10 000
+#   levels at ASan's frame sizes, on the evaluation's 512 MiB stack): ASan then declines to unpoison
+#   the stack ("ASan is ignoring requested __asan_handle_no_return ... False positive error reports
+#   may follow") and reports the frames reused afterwards.
+excluded='^(python_module|install_and_consume|ScadParserRobustness\.DeepNestingStopsWithAnError|Scad/Feature\.MatchesOpenscadsOutput/(deep_nesting|recursion_error))( |$)'
 start=$(date +%s)
 status=0
-ctest --test-dir build-asan --output-on-failure --parallel "$jobs" --timeout 3000 "$@" | tee build-asan/ctest.log || status=1
+ctest --test-dir build-asan --output-on-failure --parallel "$jobs" --timeout 3000 -E "$excluded" "$@" | tee build-asan/ctest.log || status=1
 seconds=$(( $(date +%s) - start ))
 summary=$(grep -E "tests passed|tests failed" build-asan/ctest.log | tail -1 || true)
 reports=$(grep -cE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" build-asan/ctest.log || true)

@@ -227,7 +227,9 @@ std::vector<Triangle> canonical(std::vector<Triangle> ts) {
 void expect_identical(const Outputs& o, const std::string& what) {
   ASSERT_EQ(o.culled.vertices.size(), o.full.vertices.size()) << what;
   EXPECT_EQ(canonical(o.culled.triangles), canonical(o.full.triangles)) << what;
-  EXPECT_EQ(std::memcmp(o.culled.vertices.data(), o.full.vertices.data(), o.full.vertices.size() * sizeof(Vec3)), 0)
+  // Bit for bit (memcmp of no vertices would be given null pointers).
+  EXPECT_TRUE(o.full.vertices.empty() ||
+              std::memcmp(o.culled.vertices.data(), o.full.vertices.data(), o.full.vertices.size() * sizeof(Vec3)) == 0)
       << what;
 }
 

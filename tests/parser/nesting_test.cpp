@@ -1,5 +1,6 @@
 // Deep nesting is either read or refused with a message; it never exhausts the stack, in parsing,
 // in to_csg or in destroying the Ast.
+#include "base/large_stack.hpp"
 #include "tests/parser/test_support.hpp"
 
 namespace csgeval::parser::testing {
@@ -47,23 +48,29 @@ TEST(Nesting, ManyClosingBracesAreAnError) {
   EXPECT_EQ(parse_error("a() {}" + repeat("}", 100'000)), "t.csg:1:7: expected a statement, found '}'");
 }
 
+// The deepest vectors are read on a large stack, as the CLI and the library read every model
+// (base/large_stack.hpp): the parser's frames are several times larger in a sanitizer build.
 TEST(Nesting, VectorsAtTheLimitAreRead) {
-  std::size_t n = kMaxVectorDepth;
-  Ast ast = parse_text("f(" + repeat("[", n) + "1" + repeat("]", n) + ");");
-  const Value* v = &ast.roots.at(0).arguments.at(0).value;
-  std::size_t levels = 0;
-  while (v->is_vector()) {
-    ++levels;
-    v = &v->vector().at(0);
-  }
-  EXPECT_EQ(levels, n);
-  EXPECT_EQ(*v, number(1));
-  EXPECT_EQ(parse_text(to_csg(ast)), ast);
+  run_with_large_stack([] {
+    std::size_t n = kMaxVectorDepth;
+    Ast ast = parse_text("f(" + repeat("[", n) + "1" + repeat("]", n) + ");");
+    const Value* v = &ast.roots.at(0).arguments.at(0).value;
+    std::size_t levels = 0;
+    while (v->is_vector()) {
+      ++levels;
+      v = &v->vector().at(0);
+    }
+    EXPECT_EQ(levels, n);
+    EXPECT_EQ(*v, number(1));
+    EXPECT_EQ(parse_text(to_csg(ast)), ast);
+  });
 }
 
 TEST(Nesting, HundredThousandVectorsAreRefused) {
-  EXPECT_EQ(parse_error("cube(" + repeat("[", 100'000) + repeat("]", 100'000) + ");"),
-            "t.csg:1:1006: vectors nested deeper than 1000 levels are not supported");
+  run_with_large_stack([] {
+    EXPECT_EQ(parse_error("cube(" + repeat("[", 100'000) + repeat("]", 100'000) + ");"),
+              "t.csg:1:1006: vectors nested deeper than 1000 levels are not supported");
+  });
 }
 
 TEST(Nesting, LongRunsOfSignsAreALoop) {
