@@ -48,8 +48,7 @@ class Warnings {
 
  private:
   void push(Warning::Kind kind, const std::string& file, SourceLocation where, const std::string& message) {
-    entries_.push_back({kind, file, where.line, where.column, message});
-    messages_.push_back(entries_.back().text());
+    append({kind, file, where.line, where.column, message});
   }
   std::vector<std::string> messages_;
   std::vector<Warning> entries_;

@@ -120,6 +120,12 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
   }
   Arrangement arr;
   arr.stats = p.stats;
+  // Declined after the tree was built: the soup without the tree's wall triangles and vertices.
+  const auto decline = [&] {
+    soup.triangles.resize(triangles);
+    soup.vertices.resize(vertices);
+    return std::nullopt;
+  };
   try {
     const CullTree tree = build_cull_tree(soup, formula, options.cull);
     arr.stats.seconds_cull = p.stats.seconds_cull = lap(t);
@@ -132,11 +138,7 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     size_t touched = 0;
     for (uint32_t tri = 0; tri < triangles; ++tri)
       touched += !tree.dropped_boxes(tri).empty() || tree.kept_leaves(tri).empty();
-    if (!options.always_cull && double(touched) < kTouchedShare * double(triangles)) {
-      soup.triangles.resize(triangles);
-      soup.vertices.resize(vertices);
-      return std::nullopt;
-    }
+    if (!options.always_cull && double(touched) < kTouchedShare * double(triangles)) return decline();
     // The full pairs whose triangles some leaf keeps together bound the culled ones from above
     // (found for a fraction of what finding those costs): when even they are too many, stop.
     if (!options.always_cull) {
@@ -147,22 +149,14 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
             return n;
           },
           std::plus<>());
-      if (!(double(together) < kCullingGain * double(full_pairs.size()))) {
-        soup.triangles.resize(triangles);
-        soup.vertices.resize(vertices);
-        return std::nullopt;
-      }
+      if (!(double(together) < kCullingGain * double(full_pairs.size()))) return decline();
     }
     CulledCorefineStats cs;
     const auto worth_it = [&](size_t culled_pairs) {
       return options.always_cull || double(culled_pairs) < kCullingGain * double(full_pairs.size());
     };
     std::optional<Corefinement> co = corefine_culled(soup, tree, p.clean, worth_it, &cs);
-    if (!co) {
-      soup.triangles.resize(triangles);
-      soup.vertices.resize(vertices);
-      return std::nullopt;
-    }
+    if (!co) return decline();
     PairList().swap(full_pairs);  // culled: the full arrangement's pairs are not needed
     arr.stats.wall_segments = cs.wall_segments;
     take_corefinement(arr, std::move(*co), t);

@@ -132,6 +132,7 @@ class Coverage {
         box.hi[k] = std::max({a[k], b[k], c[k]});
       }
       boxes_.push_back(box);
+      everyone_.push_back(uint32_t(everyone_.size()));
     }
   }
 
@@ -143,20 +144,18 @@ class Coverage {
     return c;
   }
 
-  // For each centroid, the group's triangles whose boxes meet its box (ascending): all of them
-  // for a small group, else through two box trees (a large group -- many coplanar faces of many
-  // operands -- makes many CDT triangles, and testing each against every group triangle was
-  // quadratic).
+  // Every triangle of the group (indices into it, ascending).
+  const std::vector<uint32_t>& everyone() const { return everyone_; }
+
+  // For each centroid, the group's triangles whose boxes meet its box (ascending), through two
+  // box trees: a large group -- many coplanar faces of many operands -- makes many CDT
+  // triangles, and testing each against every group triangle was quadratic. Empty for a small
+  // group, whose triangles are all tested (everyone()).
   std::vector<std::vector<uint32_t>> candidates(const std::vector<kernel::IntervalPoint3>& centroids) const {
+    if (group_.size() <= 32) return {};
     std::vector<std::vector<uint32_t>> out(centroids.size());
-    if (group_.size() <= 32) {
-      std::vector<uint32_t> all(group_.size());
-      for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-      for (auto& o : out) o = all;
-      return out;
-    }
     std::vector<Box3> boxes(centroids.size());
-    std::vector<uint32_t> ids(centroids.size()), group_ids(group_.size());
+    std::vector<uint32_t> ids(centroids.size());
     for (uint32_t i = 0; i < centroids.size(); ++i) {
       ids[i] = i;
       for (int k = 0; k < 3; ++k) {
@@ -164,9 +163,8 @@ class Coverage {
         boxes[i].hi[k] = centroids[i].c[k].hi;
       }
     }
-    for (uint32_t g = 0; g < group_.size(); ++g) group_ids[g] = g;
     PairList pairs;
-    BoxTree(boxes, ids).pairs_with(BoxTree(boxes_, group_ids), pairs, /*ordered=*/true);
+    BoxTree(boxes, ids).pairs_with(BoxTree(boxes_, everyone_), pairs, /*ordered=*/true);
     for (auto [t, g] : pairs) out[t].push_back(g);
     for (auto& o : out) std::sort(o.begin(), o.end());
     return out;
@@ -205,6 +203,7 @@ class Coverage {
   int axis_;
   std::vector<Sign> orientation_;
   std::vector<Box3> boxes_;
+  std::vector<uint32_t> everyone_;
 };
 
 // Distinct keys in Morton order of their projected positions: each insertion's walk starts
@@ -338,7 +337,7 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
         continue;
       }
       for (size_t g : coverage.covering(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2]),
-                                        centroids[i], candidates[i])) {
+                                        centroids[i], candidates.empty() ? coverage.everyone() : candidates[i])) {
         jumps[i].add(WindingVector::unit(soup.triangles[input.triangles[g]].operand,
                                          coverage.orientation(g) == frame ? 1 : -1));
         if (input.culling) covered_by[i].push_back(input.triangles[g]);

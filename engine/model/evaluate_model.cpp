@@ -154,29 +154,25 @@ Model evaluate_model(const parser::Ast& ast, const std::filesystem::path& folder
   const std::thread::id walk_thread = std::this_thread::get_id();
   ModelOptions quiet = options;
   quiet.on_phase = nullptr;
-  const BooleanEvaluator nest = [&](const Compiled& sub, Warnings& messages) {
-    geometry::Context local{ctx.file, ctx.folder, messages, ctx.options, ctx.evaluate_3d, ctx.union_3d, ctx.other_files};
+  // A nested or barrier boolean, its figures added to the model's.
+  const auto evaluate_nested = [&](const Compiled& sub, const geometry::Context& c) {
     const bool walk = std::this_thread::get_id() == walk_thread;
     ModelStats s;
-    TriangleMesh mesh = evaluate_compiled(sub, local, walk ? options : quiet, s, false);
+    TriangleMesh mesh = evaluate_compiled(sub, c, walk ? options : quiet, s, false);
     merged(s);
     if (walk && options.on_phase) options.on_phase("meshing");
     return mesh;
   };
+  const BooleanEvaluator nest = [&](const Compiled& sub, Warnings& messages) {
+    const geometry::Context local{ctx.file,        ctx.folder,   messages,         ctx.options,
+                                  ctx.evaluate_3d, ctx.union_3d, ctx.other_files};
+    return evaluate_nested(sub, local);
+  };
   ctx.evaluate_3d = [&](const parser::Node& node) {
-    const Compiled sub = compile_subtree(node, ctx, nest, provenance);
-    ModelStats s;
-    TriangleMesh mesh = evaluate_compiled(sub, ctx, options, s, false);
-    merged(s);
-    if (options.on_phase) options.on_phase("meshing");
-    return mesh;
+    return evaluate_nested(compile_subtree(node, ctx, nest, provenance), ctx);
   };
   ctx.union_3d = [&](const parser::Node& node, std::vector<TriangleMesh> operands) {
-    ModelStats s;
-    TriangleMesh mesh = evaluate_compiled(union_of(node, std::move(operands)), ctx, options, s, false);
-    merged(s);
-    if (options.on_phase) options.on_phase("meshing");
-    return mesh;
+    return evaluate_nested(union_of(node, std::move(operands)), ctx);
   };
   if (options.on_phase) options.on_phase("meshing");
   const auto t0 = std::chrono::steady_clock::now();

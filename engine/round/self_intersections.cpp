@@ -81,7 +81,7 @@ PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* move
     const uint32_t ia[3] = {a[0], a[1], a[2]}, ib[3] = {b[0], b[1], b[2]};
     const Vec3 pa[3] = {mesh.vertices[a[0]], mesh.vertices[a[1]], mesh.vertices[a[2]]};
     const Vec3 pb[3] = {mesh.vertices[b[0]], mesh.vertices[b[1]], mesh.vertices[b[2]]};
-    if (!same_corners(a, b) && certainly_apart(pa, ia, pb, ib)) return;
+    if (certainly_apart(pa, ia, pb, ib)) return;  // (never for the same three corners: none is left)
     if (!separated_in_projection(mesh, a, b)) pairs.push_back({std::min(t, u), std::max(t, u)});
   };
   if (!moved) {
