@@ -1,8 +1,10 @@
 // The walk of compile.hpp, node by node as GeometryEvaluator (OpenSCAD 2021.01) visits them.
 #include <Eigen/Dense>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <exception>
 #include <string_view>
 
 #include "engine/compile/color.hpp"
@@ -99,6 +101,45 @@ class Walker {
     return Expression::of_leaf(add_leaf(std::move(*mesh), r.from));
   }
 
+  // as_operand() of each child, in order. The PolySets among them are meshed side by side
+  // (convex hulls of spheres are most of some models' meshing); each one's warnings are kept
+  // apart and added in order, and the first failure in order is thrown after the warnings of
+  // those before it: what a sequential walk reports.
+  std::vector<Expression> operands_of(const std::vector<Result*>& children) {
+    std::vector<size_t> polysets;
+    for (size_t i = 0; i < children.size(); ++i)
+      if (children[i]->kind == Result::Kind::kPolySet) polysets.push_back(i);
+    std::vector<Expression> operands;
+    if (polysets.size() < 2) {
+      for (Result* c : children) operands.push_back(as_operand(*c));
+      return operands;
+    }
+    std::vector<std::optional<TriangleMesh>> meshes(children.size());
+    std::vector<Warnings> warnings(children.size());
+    std::vector<std::exception_ptr> failures(children.size());
+    tbb::parallel_for(size_t(0), polysets.size(), [&](size_t k) {
+      const size_t i = polysets[k];
+      const geometry::Context local{ctx_.file,        ctx_.folder,   warnings[i], ctx_.options,
+                                    ctx_.evaluate_3d, ctx_.union_3d, ctx_.other_files};
+      try {
+        meshes[i] = operand_mesh(children[i]->ps, children[i]->from, local);
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    });
+    for (size_t i = 0; i < children.size(); ++i) {
+      Result& c = *children[i];
+      if (c.kind != Result::Kind::kPolySet) {
+        operands.push_back(as_operand(c));
+        continue;
+      }
+      for (const Warning& w : warnings[i].entries()) ctx_.warnings.append(w);
+      if (failures[i]) std::rethrow_exception(failures[i]);
+      operands.push_back(meshes[i] ? Expression::of_leaf(add_leaf(std::move(*meshes[i]), c.from)) : Expression::empty());
+    }
+    return operands;
+  }
+
   // applyToChildren3D(UNION): the non-empty children; one passes through unchanged.
   Result union_of(std::vector<Result> children, uint32_t first) {
     std::vector<Result*> present;
@@ -106,9 +147,7 @@ class Walker {
       if (!c.empty()) present.push_back(&c);
     if (present.empty()) return {};
     if (present.size() == 1) return std::move(*present[0]);
-    std::vector<Expression> operands;
-    for (Result* c : present) operands.push_back(as_operand(*c));
-    return boolean(Expression::Kind::kUnion, std::move(operands), first);
+    return boolean(Expression::Kind::kUnion, operands_of(present), first);
   }
 
   // applyOperator3D: one child passes through; with more, an empty first child (difference) or
@@ -117,16 +156,16 @@ class Walker {
     if (children.empty()) return {};
     if (children.size() == 1) return std::move(children[0]);
     if (children[0].empty()) return {};
-    std::vector<Expression> operands;
+    std::vector<Result*> present;
     for (Result& c : children) {
       if (c.empty()) {
         if (!difference) return {};
         continue;
       }
-      operands.push_back(as_operand(c));
+      present.push_back(&c);
     }
-    return boolean(difference ? Expression::Kind::kDifference : Expression::Kind::kIntersection, std::move(operands),
-                   first);
+    return boolean(difference ? Expression::Kind::kDifference : Expression::Kind::kIntersection,
+                   operands_of(present), first);
   }
 
   // The nested booleans' results in their leaves, then every pending transform applied to its

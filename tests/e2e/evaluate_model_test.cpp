@@ -206,6 +206,45 @@ TEST(EvaluateModel, NestedBooleansOnTwoThreadsGiveTheSequentialResultAndMessages
   for (int i = 0; i + 1 < 3; ++i) EXPECT_LT(column(messages[1][i]), column(messages[1][i + 1]));
 }
 
+// The leaves of one boolean are meshed side by side (tree_walk.cpp, operands_of): on two
+// threads the same mesh as on one, and each leaf's warning in the order of the leaves, also when
+// an early leaf takes long (a large open sheet) and a later one is quick.
+TEST(EvaluateModel, LeavesMeshedOnTwoThreadsGiveTheSequentialResultAndMessages) {
+  std::string sheet = "polyhedron(points = [";  // 150 x 150 squares in a plane: not closed
+  const int n = 150;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) sheet += (i + j ? ", [" : "[") + std::to_string(i) + ", " + std::to_string(j) + ", 0]";
+  sheet += "], faces = [";
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + n + 1;
+      sheet += std::string(i + j ? ", " : "") + "[" + std::to_string(a) + ", " + std::to_string(b) + ", " +
+               std::to_string(b + 1) + ", " + std::to_string(a + 1) + "]";
+    }
+  sheet += "]);";
+  const std::string open_tetrahedron =
+      "polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3]]);";
+  const std::string csg = "union() { " + sheet + " " + open_tetrahedron + " sphere($fn = 60, r = 2); " +
+                          open_tetrahedron + " cube(size = [3, 1, 1]); }";
+  std::vector<std::string> messages[2];
+  TriangleMesh meshes[2];
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    const Evaluated e = evaluate_text(csg);
+    EXPECT_EQ(e.stats.leaves, 2u);  // the sphere and the cube
+    messages[threads - 1] = e.warnings.messages();
+    meshes[threads - 1] = e.model.mesh;
+  }
+  EXPECT_EQ(meshes[0].vertices, meshes[1].vertices);
+  EXPECT_EQ(meshes[0].triangles, meshes[1].triangles);
+  expect_valid(meshes[1]);
+  EXPECT_EQ(messages[0], messages[1]);
+  ASSERT_EQ(messages[1].size(), 3u);
+  const auto column = [](const std::string& m) { return std::stoi(m.substr(m.find("t.csg:1:") + 8)); };
+  for (int i = 0; i < 3; ++i) EXPECT_NE(messages[1][i].find("not closed"), std::string::npos) << messages[1][i];
+  for (int i = 0; i + 1 < 3; ++i) EXPECT_LT(column(messages[1][i]), column(messages[1][i + 1]));
+}
+
 TEST(EvaluateModel, ADeepNestedBooleanOnTwoThreads) {
   // 300 nested differences under a rotation: too deep for a worker thread's stack, evaluated on
   // the walk's (nested_jobs.cpp); the same mesh as on one thread.
