@@ -10,6 +10,7 @@
 #include "engine/arrangement/morton.hpp"
 #include "engine/arrangement/planar_oracle.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
+#include "engine/arrangement/union_find.hpp"
 
 namespace csgeval::arrangement {
 
@@ -320,27 +321,48 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
   } else {
     Coverage coverage(soup, input.triangles, geometry.axis());
     Sign frame = coverage.orientation(0);  // output triangles are oriented like `plane`
-    std::vector<kernel::IntervalPoint3> centroids(tris.size());
+    // Every group edge is a constraint, so triangles joined by unconstrained edges make a region
+    // that the same group triangles cover: it is tested once, at its first triangle (a large
+    // group's overlay has a few triangles per region). A region touching the bounding triangle
+    // lies outside them all.
+    UnionFind regions(tris.size());
+    for (size_t i = 0; i < tris.size(); ++i)
+      for (int e = 0; e < 3; ++e)
+        if (tris[i].c[e] == Cdt::kNone && tris[i].n[e] != Cdt::kNone) regions.unite(uint32_t(i), uint32_t(tris[i].n[e]));
+    std::vector<uint32_t> root(tris.size());  // the region's first triangle
+    std::vector<char> outside(tris.size(), 0);  // by root
     for (size_t i = 0; i < tris.size(); ++i) {
+      root[i] = regions.find(uint32_t(i));
       const auto& t = tris[i];
-      if (t.v[0] < 3 || t.v[1] < 3 || t.v[2] < 3) {  // (not kept: an empty box, meeting nothing)
-        for (int k = 0; k < 3; ++k) centroids[i].c[k] = kernel::Interval(INFINITY, -INFINITY);
-        continue;
-      }
-      centroids[i] = Coverage::centroid(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2]));
+      if (t.v[0] < 3 || t.v[1] < 3 || t.v[2] < 3) outside[root[i]] = 1;
     }
-    const std::vector<std::vector<uint32_t>> candidates = coverage.candidates(centroids);
-    for (size_t i = 0; i < tris.size(); ++i) {
-      const auto& t = tris[i];
-      if (t.v[0] < 3 || t.v[1] < 3 || t.v[2] < 3) {
-        keep[i] = 0;  // touches the bounding triangle
-        continue;
+    std::vector<uint32_t> tested;
+    std::vector<kernel::IntervalPoint3> centroids;
+    for (uint32_t i = 0; i < tris.size(); ++i)
+      if (root[i] == i && !outside[i]) {
+        const auto& t = tris[i];
+        tested.push_back(i);
+        centroids.push_back(Coverage::centroid(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2])));
       }
+    const std::vector<std::vector<uint32_t>> candidates = coverage.candidates(centroids);
+    for (size_t k = 0; k < tested.size(); ++k) {
+      const uint32_t i = tested[k];
+      const auto& t = tris[i];
       for (size_t g : coverage.covering(geometry.point(t.v[0]), geometry.point(t.v[1]), geometry.point(t.v[2]),
-                                        centroids[i], candidates.empty() ? coverage.everyone() : candidates[i])) {
+                                        centroids[k], candidates.empty() ? coverage.everyone() : candidates[k])) {
         jumps[i].add(WindingVector::unit(soup.triangles[input.triangles[g]].operand,
                                          coverage.orientation(g) == frame ? 1 : -1));
         if (input.culling) covered_by[i].push_back(input.triangles[g]);
+      }
+    }
+    for (size_t i = 0; i < tris.size(); ++i) {
+      if (outside[root[i]]) {
+        keep[i] = 0;
+        continue;
+      }
+      if (root[i] != i) {
+        jumps[i] = jumps[root[i]];
+        if (input.culling) covered_by[i] = covered_by[root[i]];
       }
       keep[i] = !jumps[i].is_zero();
     }
