@@ -1,6 +1,7 @@
 #include "engine/arrangement/corefine_parts.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <numeric>
@@ -196,14 +197,16 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
       else
         constructed.push_back(k);
     }
-  std::sort(constructed.begin(), constructed.end());
+  tbb::parallel_sort(constructed.begin(), constructed.end());
   constructed.erase(std::unique(constructed.begin(), constructed.end()), constructed.end());
   std::vector<LazyPoint> points;
   points.reserve(constructed.size());
   for (const PointKey& k : constructed) points.emplace_back(k, soup);
   std::vector<uint32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+  // A strict total order (ties by index): the same permutation whatever sorts it. Equal points
+  // from different recipes need their exact coordinates, which makes this the costly part.
+  tbb::parallel_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
     Sign s = lexicographic_compare(points[a], points[b]);
     return s == Sign::Negative || (s == Sign::Zero && a < b);
   });
@@ -241,26 +244,31 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
     return global_of_constructed[size_t(std::lower_bound(constructed.begin(), constructed.end(), k) - constructed.begin())];
   };
 
-  size_t face_count = triangle_count;
-  for (const RemeshOutput& o : outputs) face_count += o.triangles.size();
-  result.faces.reserve(face_count);
+  // The faces: the triangles kept whole, then each re-triangulation's, filled side by side.
+  std::vector<size_t> start(outputs.size() + 1);
+  size_t whole_count = 0;
+  for (uint32_t t = 0; t < triangle_count; ++t) whole_count += kept_whole[t];
+  start[0] = whole_count;
+  for (size_t i = 0; i < outputs.size(); ++i) start[i + 1] = start[i] + outputs[i].triangles.size();
+  result.faces.resize(start.back());
+  size_t f = 0;
   for (uint32_t t = 0; t < triangle_count; ++t) {
     if (!kept_whole[t]) continue;
     const SoupTriangle& st = soup.triangles[t];
-    result.faces.push_back({{global_of_vertex[st.v[0]], global_of_vertex[st.v[1]], global_of_vertex[st.v[2]]},
-                            t,
-                            WindingVector::unit(st.operand, 1),
-                            false});
+    result.faces[f++] = {{global_of_vertex[st.v[0]], global_of_vertex[st.v[1]], global_of_vertex[st.v[2]]},
+                         t,
+                         WindingVector::unit(st.operand, 1),
+                         false};
   }
-  for (size_t i = 0; i < inputs.size(); ++i) {
+  tbb::parallel_for(size_t(0), outputs.size(), [&](size_t i) {
     const RemeshOutput& o = outputs[i];
     for (size_t k = 0; k < o.triangles.size(); ++k) {
       const auto& tri = o.triangles[k];
-      result.faces.push_back(
-          {{global_of(o.vertices[tri[0]]), global_of(o.vertices[tri[1]]), global_of(o.vertices[tri[2]])}, o.parent, o.jumps[k],
-           true});
+      result.faces[start[i] + k] = {
+          {global_of(o.vertices[tri[0]]), global_of(o.vertices[tri[1]]), global_of(o.vertices[tri[2]])}, o.parent, o.jumps[k],
+          true};
     }
-  }
+  });
   return result;
 }
 

@@ -1,10 +1,11 @@
 // A point of the arrangement as predicates see it: its recipe, an interval enclosure, and
 // exact coordinates computed only when a filter cannot decide. Predicates on lazy points:
 // exact double arithmetic when every point is an input vertex, else interval filter, then GMP.
-// A lazy point is not shared between threads while its exact value may still be computed.
+// Its exact value may be asked for from several threads at once (the first one computed is kept).
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -22,6 +23,20 @@ class LazyPoint {
   // An auxiliary point that is not in the soup (e.g. a bounding triangle's corner).
   explicit LazyPoint(Vec3 free_point)
       : key_(vertex_key(~0u)), soup_(nullptr), box_(kernel::interval_point(free_point)) {}
+  LazyPoint(LazyPoint&& o) noexcept
+      : key_(o.key_), soup_(o.soup_), box_(o.box_), exact_(o.exact_.exchange(nullptr, std::memory_order_acq_rel)) {}
+  LazyPoint& operator=(LazyPoint&& o) noexcept {
+    if (this != &o) {
+      key_ = o.key_;
+      soup_ = o.soup_;
+      box_ = o.box_;
+      delete exact_.exchange(o.exact_.exchange(nullptr, std::memory_order_acq_rel), std::memory_order_acq_rel);
+    }
+    return *this;
+  }
+  LazyPoint(const LazyPoint&) = delete;
+  LazyPoint& operator=(const LazyPoint&) = delete;
+  ~LazyPoint() { delete exact_.load(std::memory_order_acquire); }
 
   const PointKey& key() const { return key_; }
   bool in_soup() const { return soup_ != nullptr; }
@@ -30,11 +45,14 @@ class LazyPoint {
   // Precondition: is_input(). A free point is its own (exact) box.
   Vec3 input() const { return soup_ ? soup_->point(key_.id[0]) : Vec3{box_.c[0].lo, box_.c[1].lo, box_.c[2].lo}; }
   const kernel::IntervalPoint3& box() const { return box_; }
-  bool has_exact() const { return exact_ != nullptr; }
+  bool has_exact() const { return exact_.load(std::memory_order_acquire) != nullptr; }
   const kernel::ExactPoint3& exact() const {
-    if (!exact_)
-      exact_ = std::make_unique<kernel::ExactPoint3>(soup_ ? exact_of(key_, *soup_) : kernel::exact_point(input()));
-    return *exact_;
+    kernel::ExactPoint3* known = exact_.load(std::memory_order_acquire);
+    if (known) return *known;
+    auto fresh = std::make_unique<kernel::ExactPoint3>(soup_ ? exact_of(key_, *soup_) : kernel::exact_point(input()));
+    if (exact_.compare_exchange_strong(known, fresh.get(), std::memory_order_acq_rel, std::memory_order_acquire))
+      return *fresh.release();
+    return *known;  // another thread's, equal
   }
 
  private:
@@ -50,7 +68,7 @@ class LazyPoint {
   PointKey key_;
   const Soup* soup_;
   kernel::IntervalPoint3 box_;
-  mutable std::unique_ptr<kernel::ExactPoint3> exact_;
+  mutable std::atomic<kernel::ExactPoint3*> exact_{nullptr};
 };
 
 kernel::Sign orient2d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis);
