@@ -324,11 +324,14 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
     // Every group edge is a constraint, so triangles joined by unconstrained edges make a region
     // that the same group triangles cover: it is tested once, at its first triangle (a large
     // group's overlay has a few triangles per region). A region touching the bounding triangle
-    // lies outside them all.
+    // lies outside them all. Not when culling: a member's edges are constraints only over the
+    // leaves that keep it, and each triangle is tested on its own.
     UnionFind regions(tris.size());
-    for (size_t i = 0; i < tris.size(); ++i)
-      for (int e = 0; e < 3; ++e)
-        if (tris[i].c[e] == Cdt::kNone && tris[i].n[e] != Cdt::kNone) regions.unite(uint32_t(i), uint32_t(tris[i].n[e]));
+    if (!input.group_edges_given)
+      for (size_t i = 0; i < tris.size(); ++i)
+        for (int e = 0; e < 3; ++e)
+          if (tris[i].c[e] == Cdt::kNone && tris[i].n[e] != Cdt::kNone)
+            regions.unite(uint32_t(i), uint32_t(tris[i].n[e]));
     std::vector<uint32_t> root(tris.size());  // the region's first triangle
     std::vector<char> outside(tris.size(), 0);  // by root
     for (size_t i = 0; i < tris.size(); ++i) {
