@@ -5,6 +5,7 @@ csgeval_stage(arrangement
     operand_checks.cpp
     boolean_formula.cpp
     program_formula.cpp
+    cull_plane.cpp
     cull_tree.cpp
     cull_clip.cpp
     culled_corefine.cpp

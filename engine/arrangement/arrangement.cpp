@@ -10,6 +10,7 @@
 
 #include "engine/arrangement/cells.hpp"
 #include "engine/arrangement/corefine.hpp"
+#include "engine/arrangement/cull_plane.hpp"
 #include "engine/arrangement/cull_tree.hpp"
 #include "engine/arrangement/culled_corefine.hpp"
 #include "engine/arrangement/edge_fans.hpp"
@@ -42,6 +43,13 @@ constexpr double kPairsPerTriangle = 6;
 // Nor for arrangements of fewer triangles than this: the tree's fixed costs outweigh what it can
 // save (OpenSCAD/tree.csg's 64 nested unions of ~1200 triangles: 1.4 s of trees, all declined).
 constexpr size_t kMinCulledTriangles = 2000;
+// Unless they cross very much in coplanar stacks (this share of the triangles lie in planes of
+// several operands' faces): multi_rot_cube's 70 rotated cubes (840 triangles, 253 pairs per
+// triangle, a third of them in their tops' and bottoms' planes) 3.0 -> 0.9 s culled.
+// (multi_rot_cube_rand20_inter's 20 cubes, 240 triangles: 0.08 -> 0.18 s culled.)
+constexpr double kSmallPairsPerTriangle = 40;
+constexpr double kStackedShare = 0.1;
+constexpr size_t kMinStackedTriangles = 500;
 
 // Seconds since `t`, which is then reset to now.
 double lap(std::chrono::steady_clock::time_point& t) {
@@ -112,10 +120,19 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
   Soup& soup = *p.soup;
   const size_t triangles = soup.triangles.size(), vertices = soup.vertices.size();
   auto t = std::chrono::steady_clock::now();
+  CullOptions cull = options.cull;
   if (!options.always_cull) {
-    if (triangles < kMinCulledTriangles) return std::nullopt;
     full_pairs = candidate_pairs(soup, p.clean);
-    if (double(full_pairs.size()) < kPairsPerTriangle * double(triangles)) return std::nullopt;
+    const double per_triangle = double(full_pairs.size()) / double(std::max<size_t>(triangles, 1));
+    if (per_triangle < kPairsPerTriangle) return std::nullopt;
+    // Coplanar stacks: the tree decides boxes by their planes (cull_plane.hpp), which pays
+    // where the full arrangement would overlay them all.
+    const bool stacked = double(stacked_triangles(soup)) >= kStackedShare * double(triangles);
+    if (triangles < kMinCulledTriangles &&
+        !(stacked && triangles >= kMinStackedTriangles && per_triangle >= kSmallPairsPerTriangle))
+      return std::nullopt;
+    // The tree may then visit about as many (box, triangle) pairs as co-refining everything tests.
+    if (stacked) cull.work_bonus = full_pairs.size();
     t = std::chrono::steady_clock::now();
   }
   Arrangement arr;
@@ -127,10 +144,11 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     return std::nullopt;
   };
   try {
-    const CullTree tree = build_cull_tree(soup, formula, options.cull);
+    const CullTree tree = build_cull_tree(soup, formula, cull);
     arr.stats.seconds_cull = p.stats.seconds_cull = lap(t);
     arr.stats.cull_leaves = tree.stats.leaves;
     arr.stats.cull_dead_leaves = tree.stats.dead_leaves;
+    arr.stats.cull_plane_leaves = tree.stats.plane_leaves;
     arr.stats.kept_incidences = tree.stats.kept_incidences;
     arr.stats.culled_triangles = tree.stats.dropped_triangles;
     // Culling can remove only pairs with a triangle it dropped somewhere: when it touched few,

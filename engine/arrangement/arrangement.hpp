@@ -76,7 +76,8 @@ struct ArrangementStats {
   // A culled arrangement whose result did not close, built again in full (engine/evaluate.cpp);
   // never seen outside a bug, counted so that the benchmarks and the fuzzers show it.
   bool culling_undone = false;
-  size_t cull_leaves = 0, cull_dead_leaves = 0, kept_incidences = 0, culled_triangles = 0, wall_segments = 0;
+  size_t cull_leaves = 0, cull_dead_leaves = 0, cull_plane_leaves = 0, kept_incidences = 0, culled_triangles = 0,
+         wall_segments = 0;
   // Seconds per phase (for --stats and the benchmarks); seconds_cells: cells and winding
   // numbers, or the culled patches' classification.
   double seconds_soup = 0, seconds_cull = 0, seconds_corefine = 0, seconds_faces = 0, seconds_fans = 0,

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "engine/arrangement/cull_plane.hpp"
 #include "engine/arrangement/segment_trace.hpp"
 #include "engine/arrangement/triangle_box.hpp"
 #include "kernel/predicates.hpp"
@@ -106,6 +107,7 @@ struct Built {
   double split = 0;
   std::unique_ptr<Built> child[2];
   Task task;  // a leaf's data; inner nodes keep only `dropped`
+  std::unique_ptr<PlaneLeaf> plane;
 };
 
 class Builder {
@@ -113,9 +115,11 @@ class Builder {
   Builder(const Soup& soup, const CullOptions& options) : soup_(soup), options_(options), coordinates_(soup) {
     boxes_.resize(soup.triangles.size());
     planes_.resize(soup.triangles.size());
+    flat_axis_.assign(soup.triangles.size(), -1);
     for (uint32_t t = 0; t < boxes_.size(); ++t) {
       boxes_[t] = triangle_box(soup, t);
       planes_[t] = approximate_plane(soup, t);
+      flat_axis_[t] = int8_t(flat_axis(boxes_[t]));
     }
   }
 
@@ -131,7 +135,8 @@ class Builder {
     for (uint32_t t : parent.triangles) {
       const Box3& tb = boxes_[t];
       if (tb.hi[axis] < box.lo[axis] || tb.lo[axis] > box.hi[axis]) continue;
-      if ((tb.lo[axis] >= box.lo[axis] && tb.hi[axis] <= box.hi[axis]) || overlaps(planes_[t], tb, box)) inside.push_back(t);
+      if ((tb.lo[axis] >= box.lo[axis] && tb.hi[axis] <= box.hi[axis]) || overlaps(planes_[t], tb, box))
+        if (flat_axis_[t] < 0 || meets_flat(soup_, t, flat_axis_[t], box)) inside.push_back(t);
     }
     // A reference point inside the box: the parent's when it lies there, else one traced from
     // it through the parent's triangles (the segment stays in the parent's box).
@@ -184,11 +189,25 @@ class Builder {
     if ((work_ += task.triangles.size() + 1) > work_limit_) throw CullingFailed("culling would not pay");
     auto b = std::make_unique<Built>();
     b->box = task.box;
+    std::vector<FlatPlane> stacks;
+    if (!task.formula.is_constant() && task.formula.operands().size() > 1) {
+      stacks = flat_planes(soup_, task.triangles, flat_axis_);
+      if (!stacks.empty() && stacks[0].stack)
+        if (std::optional<PlaneReduction> r = reduce_by_plane(soup_, task.triangles, task.formula, task.box,
+                                                              task.reference, task.winding, stacks[0].axis, stacks[0].h))
+          return reduced_leaf(std::move(b), std::move(task), std::move(*r), stacks[0]);
+    }
     const bool single = !task.formula.is_constant() && task.formula.operands().size() == 1;
     std::optional<std::pair<int, double>> plane;
     if (!task.formula.is_constant() && !single && task.triangles.size() > options_.leaf_triangles &&
-        task.depth < options_.max_depth && task.budget >= 3)
-      plane = split_of(task);
+        task.depth < options_.max_depth && task.budget >= 3) {
+      plane = split_between(task, stacks);
+      // A box whose every triangle lies in or ends on a stack plane is a slab around it: a split
+      // along the plane's axis would only make it thinner, the others come to boxes the plane
+      // decides.
+      if (!plane) plane = split_of(task, !stacks.empty() && stacks[0].stack && slab(task, stacks[0]) ? stacks[0].axis : -1);
+      if (!plane) plane = split_of(task);
+    }
     if (!plane) {
       b->task = std::move(task);
       return b;
@@ -227,6 +246,26 @@ class Builder {
     return b;
   }
 
+  // A leaf of the plane's reduction; its task as it was is kept for resolve_plane_leaves.
+  static std::unique_ptr<Built> reduced_leaf(std::unique_ptr<Built> b, Task task, PlaneReduction r, const FlatPlane& p) {
+    b->task.box = task.box;
+    b->task.reference = task.reference;
+    b->task.depth = task.depth;
+    b->task.formula = std::move(r.formula);
+    b->task.triangles = std::move(r.kept);
+    b->task.dropped = task.dropped;
+    b->task.dropped.insert(b->task.dropped.end(), r.dropped.begin(), r.dropped.end());
+    b->task.winding = std::move(r.winding);
+    if (r.face) {
+      b->plane = std::make_unique<PlaneLeaf>();
+      b->plane->axis = p.axis;
+      b->plane->h = p.h;
+      b->plane->operand = *r.face;
+      b->plane->full = {std::move(task.triangles), std::move(task.dropped), std::move(task.formula), std::move(task.winding)};
+    }
+    return b;
+  }
+
   Task root_task(const BooleanFormula& formula) const {
     Task r;
     r.budget = double(options_.nodes_per_triangle) * double(soup_.triangles.size()) + 1024;
@@ -261,14 +300,39 @@ class Builder {
   }
 
  private:
+  bool slab(const Task& t, const FlatPlane& p) const {
+    for (uint32_t tri : t.triangles)
+      if (boxes_[tri].lo[p.axis] != p.h && boxes_[tri].hi[p.axis] != p.h) return false;
+    return true;
+  }
+
+  // Between the two most populated stack planes on one axis when a box holds several (so that
+  // boxes come to hold one, as reduce_by_plane needs): a coordinate no vertex has.
+  std::optional<std::pair<int, double>> split_between(const Task& t, const std::vector<FlatPlane>& planes) const {
+    for (size_t i = 0; i < planes.size() && planes[i].stack; ++i)
+      for (size_t j = i + 1; j < planes.size() && planes[j].stack; ++j) {
+        if (planes[j].axis != planes[i].axis) continue;
+        const int k = planes[i].axis;
+        const double lo = std::max(std::min(planes[i].h, planes[j].h), t.box.lo[k]),
+                     hi = std::min(std::max(planes[i].h, planes[j].h), t.box.hi[k]);
+        // Off the middle: between two parallel planes of a model, the middle is where its
+        // symmetric features meet (an intersection segment there would lie in the box's face).
+        const double c = lo + (hi - lo) * 0.4619397662556434;
+        if (lo < c && c < hi && !coordinates_.is_vertex_coordinate(k, c)) return std::pair{k, c};
+        if (std::optional<double> m = coordinates_.split(k, lo, hi)) return std::pair{k, *m};
+      }
+    return std::nullopt;
+  }
+
   // The split plane: on each axis the middle (moved off vertex coordinates); the axis whose
   // split copies the fewest triangles' boxes into both halves (features constant along an axis,
   // like a vertical band, get boxes long along it), ties to the longest side.
-  std::optional<std::pair<int, double>> split_of(const Task& task) const {
+  std::optional<std::pair<int, double>> split_of(const Task& task, int excluded_axis = -1) const {
     std::optional<std::pair<int, double>> best;
     size_t best_cost = SIZE_MAX;
     double best_length = 0;
     for (int k = 0; k < 3; ++k) {
+      if (k == excluded_axis) continue;
       const std::optional<double> c = coordinates_.split(k, task.box.lo[k], task.box.hi[k]);
       if (!c) continue;
       size_t both = 0;
@@ -288,18 +352,25 @@ class Builder {
   VertexCoordinates coordinates_;
   std::vector<Box3> boxes_;
   std::vector<ApproximatePlane> planes_;
+  std::vector<int8_t> flat_axis_;  // flat_axis() of each triangle's box
 
  public:
   mutable std::atomic<size_t> work_{0};
   size_t work_limit_ = 0;
 };
 
+// The triangles dropped at a node, in preorder; a leaf's are taken from its LeafExtra.
+struct Drops {
+  Box3 box;
+  std::vector<uint32_t> triangles;
+  int64_t leaf = -1;
+};
+
 // Preorder numbering of the built tree.
-void flatten(Built& b, CullTree& tree, std::vector<std::pair<uint32_t, Box3>>& drops) {
+void flatten(Built& b, CullTree& tree, std::vector<Drops>& drops, std::vector<LeafExtra>& extras) {
   const uint32_t id = uint32_t(tree.nodes.size());
   tree.nodes.push_back({});
   tree.nodes[id].box = b.box;
-  for (uint32_t t : b.task.dropped) drops.push_back({t, b.box});
   if (b.axis < 0) {
     tree.nodes[id].leaf = uint32_t(tree.leaves.size());
     CullTree::Leaf leaf;
@@ -309,14 +380,17 @@ void flatten(Built& b, CullTree& tree, std::vector<std::pair<uint32_t, Box3>>& d
     leaf.formula = std::move(b.task.formula);
     leaf.reference = b.task.reference;
     leaf.winding = std::move(b.task.winding);
+    drops.push_back({b.box, {}, int64_t(tree.leaves.size())});
     tree.leaves.push_back(std::move(leaf));
+    extras.push_back({std::move(b.task.dropped), std::move(b.plane)});
     return;
   }
+  drops.push_back({b.box, std::move(b.task.dropped), -1});
   tree.nodes[id].axis = b.axis;
   tree.nodes[id].split = b.split;
   for (int s = 0; s < 2; ++s) {
     tree.nodes[id].child[s] = uint32_t(tree.nodes.size());
-    flatten(*b.child[s], tree, drops);
+    flatten(*b.child[s], tree, drops, extras);
   }
 }
 
@@ -388,13 +462,19 @@ void CullTree::leaves_containing(const kernel::IntervalPoint3& box, const kernel
 
 CullTree build_cull_tree(const Soup& soup, const BooleanFormula& formula, const CullOptions& options) {
   Builder builder(soup, options);
-  builder.work_limit_ = size_t(options.work_per_triangle) * soup.triangles.size() + 100000;
+  builder.work_limit_ = size_t(options.work_per_triangle) * soup.triangles.size() + options.work_bonus + 100000;
   std::unique_ptr<Built> root = builder.build(builder.root_task(formula));
 
   CullTree tree;
-  std::vector<std::pair<uint32_t, Box3>> drops;
-  flatten(*root, tree, drops);
+  std::vector<Drops> dropped_at;
+  std::vector<LeafExtra> extras;
+  flatten(*root, tree, dropped_at, extras);
   root.reset();
+  resolve_plane_leaves(soup, tree, extras);
+  std::vector<std::pair<uint32_t, Box3>> drops;
+  for (const Drops& d : dropped_at)
+    for (uint32_t t : d.leaf < 0 ? d.triangles : extras[size_t(d.leaf)].dropped) drops.push_back({t, d.box});
+  for (const LeafExtra& e : extras) tree.stats.plane_leaves += e.plane != nullptr;
   // Per triangle: its kept leaves (ascending, as leaves are visited in order) and drop boxes.
   const size_t n = soup.triangles.size();
   tree.kept_start_.assign(n + 1, 0);

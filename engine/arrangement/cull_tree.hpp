@@ -7,9 +7,8 @@
 // there). Every box carries a reference point with the exact winding numbers of those operands,
 // traced from its parent's reference point through the triangles of the parent (which hold every
 // triangle the segment can meet), so no classification depends on geometry that was dropped.
-// (Coplanar stacks -- many operands' faces in one plane -- are not simplified: where one
-// operand's face stands for the others in one box and another's in the next, their cuts along
-// the shared face would not match.)
+// Coplanar stacks -- many operands' faces in one axis plane -- are decided by their plane where
+// it crosses a box (cull_plane.hpp): the box keeps one operand's faces there, or nothing.
 //
 // Split planes lie at coordinates no soup vertex has: no triangle lies in a box's face, and no
 // vertex on one.
@@ -36,6 +35,7 @@ struct CullOptions {
   static CullOptions from_environment();  // (experiments) CSGEVAL_CULL_LEAF, _BUDGET, _WORK
   uint32_t nodes_per_triangle = 512;  // the tree's size limit
   uint32_t work_per_triangle = 100;   // (box, triangle) visits before culling is given up
+  size_t work_bonus = 0;              // and this many more (the full arrangement's candidate pairs)
 };
 
 // Thrown when no reference point can be found for a box (the caller builds the arrangement
@@ -49,6 +49,7 @@ struct CullStats {
   size_t nodes = 0, leaves = 0, dead_leaves = 0;  // dead: the function is constant there
   size_t kept_incidences = 0;                      // (leaf, kept triangle) pairs
   size_t dropped_triangles = 0;                    // kept in no leaf at all
+  size_t plane_leaves = 0;                         // whose function a plane decides (cull_tree.cpp)
 };
 
 class CullTree {

@@ -86,6 +86,7 @@ std::vector<TriangleMesh> edge_through_a_box_edge() {
 struct Both {
   ExactResult full, culled;
   bool was_culled = false;
+  size_t plane_leaves = 0;  // leaves a coplanar stack's plane decided
 };
 
 // The function through the full arrangement and through a forced, deep culled one.
@@ -99,6 +100,7 @@ Both evaluate_both(const std::vector<TriangleMesh>& solids, const F& f, uint32_t
   options.cull.work_per_triangle = 1u << 20;
   const arrangement::Arrangement arr = arrangement::build_arrangement(solids, options);
   b.was_culled = arr.stats.culled;
+  b.plane_leaves = arr.stats.cull_plane_leaves;
   b.culled = evaluate_exact(arr, inside_of(f));
   return b;
 }
@@ -193,6 +195,55 @@ TEST(Culling, NamedCases) {
       EXPECT_TRUE(b.was_culled);
       expect_same(b, "touching");
     }
+  }
+}
+
+// `m` turned about the z axis by the angle whose cosine and sine are c and s.
+TriangleMesh turned(TriangleMesh m, double c, double s) {
+  for (Vec3& p : m.vertices) p = {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
+  return m;
+}
+
+// Coplanar stacks (cull_tree.cpp, reduced_by_plane): boxes turned about z share their top and
+// bottom planes, as 2.5D models' parts do; where one operand's face in such a plane stands for
+// the box's function, its neighbours must share its cuts. Union, intersection, difference and
+// a difference whose subtracted boxes' tops make the stack (the face standing as an outside),
+// against the full arrangement exactly, with deep and shallow trees.
+TEST(Culling, CoplanarStacksDecidedByTheirPlane) {
+  const double turns[][2] = {{1, 0}, {0.8, 0.6}, {35.0 / 37, 12.0 / 37}, {12.0 / 13, 5.0 / 13}, {15.0 / 17, 8.0 / 17},
+                             {24.0 / 25, 7.0 / 25}, {21.0 / 29, 20.0 / 29}};
+  std::vector<TriangleMesh> cubes;
+  for (const auto& t : turns) cubes.push_back(turned(box({-1, -1, -1}, {1, 1, 1}), t[0], t[1]));
+  const uint32_t n = uint32_t(cubes.size());
+  // A plate with two boxes taken out whose tops lie in the plate's top plane, and a third one
+  // standing on it (coplanar faces facing each other).
+  const std::vector<TriangleMesh> plate = {box({0, 0, 0}, {4, 4, 1}), box({0.5, 0.5, -1}, {2, 2, 1}),
+                                           turned(box({1, 1, -1}, {2.5, 2.5, 1}), 0.8, 0.6),
+                                           box({0.8, 0.8, 1}, {1.7, 1.7, 2})};
+  const F plate_formula(std::vector<F::Node>{{F::Op::kLeaf, 0, 0},
+                                             {F::Op::kLeaf, 0, 1},
+                                             {F::Op::kLeaf, 0, 2},
+                                             {F::Op::kDifference, 3, 0},
+                                             {F::Op::kLeaf, 0, 3},
+                                             {F::Op::kUnion, 2, 0}});
+  const struct {
+    const char* what;
+    const std::vector<TriangleMesh>& solids;
+    F f;
+    bool faces_stand;  // some box's function is a face's side (a difference's tops decide boxes empty)
+  } cases[] = {{"turned cubes, union", cubes, formula_of(F::Op::kUnion, n), true},
+               {"turned cubes, intersection", cubes, formula_of(F::Op::kIntersection, n), true},
+               {"turned cubes, difference", cubes, formula_of(F::Op::kDifference, n), false},
+               {"plate with holes and a box on it", plate, plate_formula, true}};
+  for (const auto& c : cases) {
+    size_t plane_leaves = 0;
+    for (uint32_t leaf : {2u, 6u, 24u}) {
+      const Both b = evaluate_both(c.solids, c.f, leaf);
+      EXPECT_TRUE(b.was_culled) << c.what << ", leaves of " << leaf;
+      expect_same(b, std::string(c.what) + ", leaves of " + std::to_string(leaf));
+      plane_leaves += b.plane_leaves;
+    }
+    if (c.faces_stand) EXPECT_GT(plane_leaves, 0u) << c.what;
   }
 }
 

@@ -39,6 +39,7 @@ std::string stats_json(const std::string& input, const compile::Model& model, co
       .boolean("culling_undone", a.culling_undone)
       .integer("cull_leaves", int64_t(a.cull_leaves))
       .integer("cull_dead_leaves", int64_t(a.cull_dead_leaves))
+      .integer("cull_plane_leaves", int64_t(a.cull_plane_leaves))
       .integer("kept_incidences", int64_t(a.kept_incidences))
       .integer("culled_triangles", int64_t(a.culled_triangles))
       .integer("wall_segments", int64_t(a.wall_segments))
