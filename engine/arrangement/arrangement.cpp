@@ -23,12 +23,6 @@ namespace csgeval::arrangement {
 
 namespace {
 
-// Culling pays when it leaves fewer candidate pairs than this share of the full arrangement's
-// (its boxes, cuts and classification cost more per pair). Measured one thread each, culled
-// against full arrangement time: gear (0.11 of the pairs) 4.4x faster, pirateship (0.12) 2.6x;
-// motorcycle (0.51) 1.5x slower, fibo_bunny_union_lowres (0.48) 1.5x, fibo_sphere_100 (0.46)
-// 2.5x slower and 1.4x the memory.
-constexpr double kCullingGain = 0.3;
 // Nor when it dropped fewer than this share of the triangles anywhere (fractal_tree's 63
 // arrangements: under 7%, culling gave back under 0.5% of the pairs; where it pays, as in gear,
 // pirateship or beams, it drops 30-80%).
@@ -167,11 +161,11 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
             return n;
           },
           std::plus<>());
-      if (!(double(together) < kCullingGain * double(full_pairs.size()))) return decline();
+      if (!(double(together) < cull.gain * double(full_pairs.size()))) return decline();
     }
     CulledCorefineStats cs;
     const auto worth_it = [&](size_t culled_pairs) {
-      return options.always_cull || double(culled_pairs) < kCullingGain * double(full_pairs.size());
+      return options.always_cull || double(culled_pairs) < cull.gain * double(full_pairs.size());
     };
     std::optional<Corefinement> co = corefine_culled(soup, tree, p.clean, worth_it, &cs);
     if (!co) return decline();

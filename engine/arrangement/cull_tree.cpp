@@ -412,6 +412,7 @@ CullOptions CullOptions::from_environment() {
   if (const char* v = std::getenv("CSGEVAL_CULL_LEAF")) o.leaf_triangles = uint32_t(std::atoi(v));
   if (const char* v = std::getenv("CSGEVAL_CULL_BUDGET")) o.nodes_per_triangle = uint32_t(std::atoi(v));
   if (const char* v = std::getenv("CSGEVAL_CULL_WORK")) o.work_per_triangle = uint32_t(std::atoi(v));
+  if (const char* v = std::getenv("CSGEVAL_CULL_GAIN")) o.gain = std::atof(v);
   return o;
 }
 

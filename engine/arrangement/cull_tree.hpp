@@ -30,9 +30,15 @@
 namespace csgeval::arrangement {
 
 struct CullOptions {
+  // Culling pays when it leaves fewer candidate pairs than this share of the full arrangement's
+  // (its boxes, cuts and classification cost more per pair). Measured one thread each, culled
+  // against full arrangement time: gear (0.11 of the pairs) 4.4x faster, pirateship (0.12) 2.6x;
+  // motorcycle (0.51) 1.5x slower, fibo_bunny_union_lowres (0.48) 1.5x, fibo_sphere_100 (0.46)
+  // 2.5x slower and 1.4x the memory.
+  double gain = 0.3;
   uint32_t leaf_triangles = 24;  // a box with at most this many kept triangles is not split
   uint32_t max_depth = 48;
-  static CullOptions from_environment();  // (experiments) CSGEVAL_CULL_LEAF, _BUDGET, _WORK
+  static CullOptions from_environment();  // (experiments) CSGEVAL_CULL_LEAF, _BUDGET, _WORK, _GAIN
   uint32_t nodes_per_triangle = 512;  // the tree's size limit
   uint32_t work_per_triangle = 100;   // (box, triangle) visits before culling is given up
   size_t work_bonus = 0;              // and this many more (the full arrangement's candidate pairs)

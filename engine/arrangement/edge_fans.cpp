@@ -1,5 +1,7 @@
 #include "engine/arrangement/edge_fans.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <set>
 #include <string>
@@ -29,23 +31,36 @@ EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces, uint32_t ver
   };
   VertexBuckets<HalfEdge> buckets = bucket_by_vertex<HalfEdge>(vertex_count, produce, less);
   const std::vector<HalfEdge>& half = buckets.items;
+  // Blocks of vertices side by side: their fans counted, then placed where one pass in vertex
+  // order puts them (entries follow the half-edges' order, so a block's start is known).
+  constexpr uint32_t kBlock = 1u << 14;
+  const uint32_t blocks = (vertex_count + kBlock - 1) / kBlock;
+  std::vector<uint32_t> fan_start(blocks + 1, 0);
+  tbb::parallel_for(uint32_t(0), blocks, [&](uint32_t block) {
+    uint32_t n = 0;
+    for (uint32_t a = block * kBlock, last = std::min(vertex_count, (block + 1) * kBlock); a < last; ++a)
+      for (uint32_t i = buckets.start[a]; i < buckets.start[a + 1]; ++i) n += i == buckets.start[a] || half[i].b != half[i - 1].b;
+    fan_start[block + 1] = n;
+  });
+  for (uint32_t b = 0; b < blocks; ++b) fan_start[b + 1] += fan_start[b];
   EdgeFans out;
-  out.entries.reserve(half.size());
-  out.fans.reserve(half.size() / 2 + 1);
+  out.entries.resize(half.size());
+  out.fans.resize(fan_start[blocks]);
   out.face_fans.resize(half.size());
-  for (uint32_t a = 0; a < vertex_count; ++a)
-    for (uint32_t i = buckets.start[a], end = buckets.start[a + 1]; i < end;) {
-      uint32_t j = i;
-      EdgeFan fan{a, half[i].b, uint32_t(out.entries.size()), 0};
-      for (; j < end && half[j].b == half[i].b; ++j) {
-        uint32_t slot = half[j].slot_forward & ~kForward;
-        out.entries.push_back({slot / 3, (half[j].slot_forward & kForward) != 0});
-        out.face_fans[slot] = uint32_t(out.fans.size());
+  tbb::parallel_for(uint32_t(0), blocks, [&](uint32_t block) {
+    uint32_t fan = fan_start[block];
+    for (uint32_t a = block * kBlock, last = std::min(vertex_count, (block + 1) * kBlock); a < last; ++a)
+      for (uint32_t i = buckets.start[a], end = buckets.start[a + 1]; i < end;) {
+        uint32_t j = i;
+        for (; j < end && half[j].b == half[i].b; ++j) {
+          const uint32_t slot = half[j].slot_forward & ~kForward;
+          out.entries[j] = {slot / 3, (half[j].slot_forward & kForward) != 0};
+          out.face_fans[slot] = fan;
+        }
+        out.fans[fan++] = EdgeFan{a, half[i].b, i, j};
+        i = j;
       }
-      fan.end = uint32_t(out.entries.size());
-      out.fans.push_back(fan);
-      i = j;
-    }
+  });
   return out;
 }
 

@@ -1,6 +1,9 @@
 #include "engine/arrangement/face_merge.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <iterator>
 
 #include "engine/arrangement/vertex_bucket_sort.hpp"
 
@@ -40,23 +43,38 @@ std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces
     return a.v1 != b.v1 ? a.v1 < b.v1 : a.v2 != b.v2 ? a.v2 < b.v2 : (a.face_even & ~kEven) < (b.face_even & ~kEven);
   };
   VertexBuckets<Item> buckets = bucket_by_vertex<Item>(vertex_count, produce, less);
-  std::vector<ArrangementFace> out;
-  out.reserve(faces.size());  // growth would copy and touch fresh pages again
   const std::vector<Item>& items = buckets.items;
-  for (uint32_t v = 0; v < vertex_count; ++v)
-    for (uint32_t i = buckets.start[v], end = buckets.start[v + 1]; i < end;) {
-      uint32_t j = i;
-      const CorefinedFace& first = faces[items[i].face_even & ~kEven];
-      ArrangementFace merged{first.v, first.parent, {}, 0, false, false};
-      for (; j < end && items[j].v1 == items[i].v1 && items[j].v2 == items[i].v2; ++j) {
-        const CorefinedFace& f = faces[items[j].face_even & ~kEven];
-        int sign = (items[j].face_even & kEven) == (items[i].face_even & kEven) ? 1 : -1;
-        merged.jump.add(f.jump, sign);
-        merged.remeshed |= f.remeshed;
+  // Blocks of vertices merged side by side, then joined in vertex order (as one pass makes them).
+  constexpr uint32_t kBlock = 1u << 14;
+  const uint32_t blocks = (vertex_count + kBlock - 1) / kBlock;
+  std::vector<std::vector<ArrangementFace>> parts(blocks);
+  tbb::parallel_for(uint32_t(0), blocks, [&](uint32_t block) {
+    std::vector<ArrangementFace>& part = parts[block];
+    const uint32_t last = std::min(vertex_count, (block + 1) * kBlock);
+    part.reserve(buckets.start[last] - buckets.start[block * kBlock]);
+    for (uint32_t v = block * kBlock; v < last; ++v)
+      for (uint32_t i = buckets.start[v], end = buckets.start[v + 1]; i < end;) {
+        uint32_t j = i;
+        const CorefinedFace& first = faces[items[i].face_even & ~kEven];
+        ArrangementFace merged{first.v, first.parent, {}, 0, false, false};
+        for (; j < end && items[j].v1 == items[i].v1 && items[j].v2 == items[i].v2; ++j) {
+          const CorefinedFace& f = faces[items[j].face_even & ~kEven];
+          int sign = (items[j].face_even & kEven) == (items[i].face_even & kEven) ? 1 : -1;
+          merged.jump.add(f.jump, sign);
+          merged.remeshed |= f.remeshed;
+        }
+        if (!merged.jump.is_zero()) part.push_back(std::move(merged));
+        i = j;
       }
-      if (!merged.jump.is_zero()) out.push_back(std::move(merged));
-      i = j;
-    }
+  });
+  size_t total = 0;
+  for (const auto& part : parts) total += part.size();
+  std::vector<ArrangementFace> out;
+  out.reserve(total);  // growth would copy and touch fresh pages again
+  for (auto& part : parts) {
+    std::move(part.begin(), part.end(), std::back_inserter(out));
+    std::vector<ArrangementFace>().swap(part);
+  }
   return out;
 }
 

@@ -5,6 +5,9 @@
 // of a copy of the input: most of the cost of those passes is touching memory.
 #pragma once
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -27,8 +30,12 @@ VertexBuckets<T> bucket_by_vertex(uint32_t vertex_count, Produce produce, Less l
   b.items.resize(b.start[vertex_count]);
   std::vector<uint32_t> next(b.start.begin(), b.start.end() - 1);
   produce([&](uint32_t v, const T& x) { b.items[next[v]++] = x; });
-  for (size_t v = 0; v < vertex_count; ++v)
-    if (b.start[v + 1] - b.start[v] > 1) std::sort(b.items.begin() + b.start[v], b.items.begin() + b.start[v + 1], less);
+  // (`less` is a total order: the buckets come out the same whichever thread sorts them.)
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, vertex_count, 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t v = r.begin(); v < r.end(); ++v)
+      if (b.start[v + 1] - b.start[v] > 1)
+        std::sort(b.items.begin() + b.start[v], b.items.begin() + b.start[v + 1], less);
+  });
   return b;
 }
 
