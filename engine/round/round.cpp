@@ -1,5 +1,8 @@
 #include "engine/round/round.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -150,13 +153,22 @@ TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std:
   std::vector<uint32_t> index(arr.vertices.size(), kUnused);
   for (const auto& t : triangles)
     for (uint32_t v : t) index[v] = kUsed;
+  std::vector<uint32_t> used;
   for (uint32_t v = 0; v < index.size(); ++v) {
     if (index[v] != kUsed) continue;
-    index[v] = uint32_t(m.vertices.size());
-    const arrangement::LazyPoint& p = arr.vertices[v];
-    m.vertices.push_back(arrangement::nearest_doubles(p));
-    moved.push_back(!p.is_input());
+    index[v] = uint32_t(used.size());
+    used.push_back(v);
   }
+  // Each used point rounded on its own (constructed ones through their exact coordinates).
+  m.vertices.resize(used.size());
+  moved.resize(used.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, used.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      const arrangement::LazyPoint& p = arr.vertices[used[i]];
+      m.vertices[i] = arrangement::nearest_doubles(p);
+      moved[i] = !p.is_input();
+    }
+  });
   m.triangles.reserve(triangles.size());
   for (const auto& t : triangles) m.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
   clean(m, moved, stats);
