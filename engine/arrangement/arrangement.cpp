@@ -121,10 +121,9 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     if (per_triangle < kPairsPerTriangle) return std::nullopt;
     // Coplanar stacks: the tree decides boxes by their planes (cull_plane.hpp), which pays
     // where the full arrangement would overlay them all.
-    const bool stacked = double(stacked_triangles(soup)) >= kStackedShare * double(triangles);
-    if (triangles < kMinCulledTriangles &&
-        !(stacked && triangles >= kMinStackedTriangles && per_triangle >= kSmallPairsPerTriangle))
-      return std::nullopt;
+    const bool stacked =
+        triangles >= kMinStackedTriangles && double(stacked_triangles(soup)) >= kStackedShare * double(triangles);
+    if (triangles < kMinCulledTriangles && !(stacked && per_triangle >= kSmallPairsPerTriangle)) return std::nullopt;
     // The tree may then visit about as many (box, triangle) pairs as co-refining everything tests.
     if (stacked) cull.work_bonus = full_pairs.size();
     t = std::chrono::steady_clock::now();

@@ -179,7 +179,6 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
                       const std::vector<RemeshOutput>& outputs, const std::function<bool(uint32_t)>& whole) {
   Corefinement result;
   const std::vector<int>& slot = plan.slots();
-  const std::vector<RemeshInput>& inputs = plan.inputs();
   // One global table of distinct points, lexicographically ordered: the input vertices used
   // (already sorted in the soup), merged with the constructed points (unique by recipe, then
   // sorted and merged by exact coordinates; one may equal an input vertex).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "engine/arrangement/box_intersection.hpp"
 #include "engine/arrangement/segment_trace.hpp"
 #include "engine/arrangement/triangle_box.hpp"
 #include "kernel/predicates.hpp"
@@ -158,12 +159,6 @@ std::optional<PlaneReduction> reduce_by_plane(const Soup& soup, std::span<const 
 
 namespace {
 
-bool boxes_meet(const Box3& a, const Box3& b) {
-  for (int k = 0; k < 3; ++k)
-    if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
-  return true;
-}
-
 // The leaves whose closed boxes meet `box`.
 void leaves_meeting(const CullTree& tree, const Box3& box, std::vector<uint32_t>& out) {
   out.clear();
@@ -171,7 +166,7 @@ void leaves_meeting(const CullTree& tree, const Box3& box, std::vector<uint32_t>
   while (!stack.empty()) {
     const CullTree::Node& node = tree.nodes[stack.back()];
     stack.pop_back();
-    if (!boxes_meet(node.box, box)) continue;
+    if (!boxes_intersect(node.box, box)) continue;
     if (node.axis < 0) out.push_back(node.leaf);
     else stack.insert(stack.end(), {node.child[0], node.child[1]});
   }

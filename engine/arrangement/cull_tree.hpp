@@ -55,7 +55,7 @@ struct CullStats {
   size_t nodes = 0, leaves = 0, dead_leaves = 0;  // dead: the function is constant there
   size_t kept_incidences = 0;                      // (leaf, kept triangle) pairs
   size_t dropped_triangles = 0;                    // kept in no leaf at all
-  size_t plane_leaves = 0;                         // whose function a plane decides (cull_tree.cpp)
+  size_t plane_leaves = 0;                         // whose function a plane decides (cull_plane.hpp)
 };
 
 class CullTree {

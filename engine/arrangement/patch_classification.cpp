@@ -28,18 +28,12 @@ constexpr std::array<std::array<unsigned, 3>, 10> kWeights{{{1, 1, 1},
                                                             {6, 1, 3},
                                                             {3, 6, 1}}};
 
-// Exact coordinates of arrangement vertices without caching them (the lazy points are shared
-// by the threads classifying patches; none of them writes a lazy point's cache).
+// A face's plane side test, exact where its vertices' boxes cannot tell (their exact
+// coordinates are cached in the lazy points, which the threads classifying patches share).
 class FaceExact {
  public:
   FaceExact(const Arrangement& arr, const ArrangementFace& f) : arr_(arr), f_(f) {}
-  const kernel::ExactPoint3& vertex(int k) {
-    if (!v_[k]) {
-      const LazyPoint& p = arr_.vertices[f_.v[k]];
-      v_[k] = p.has_exact() ? p.exact() : exact_of(p.key(), *arr_.soup);
-    }
-    return *v_[k];
-  }
+  const kernel::ExactPoint3& vertex(int k) const { return arr_.vertices[f_.v[k]].exact(); }
   Sign side(const kernel::IntervalPoint3& box, const kernel::ExactPoint3& exact) {
     const LazyPoint &a = arr_.vertices[f_.v[0]], &b = arr_.vertices[f_.v[1]], &c = arr_.vertices[f_.v[2]];
     const Sign s = kernel::orient3d(a.box(), b.box(), c.box(), box);
@@ -50,7 +44,6 @@ class FaceExact {
  private:
   const Arrangement& arr_;
   const ArrangementFace& f_;
-  std::optional<kernel::ExactPoint3> v_[3];
 };
 
 // The winding numbers on both sides of face f at its point of weights `w` (in the operands the
