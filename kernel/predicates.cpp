@@ -49,7 +49,60 @@ Sign orient2d_expansion(Vec2 a, Vec2 b, Vec2 c) {
   return expansion_sign(det, n);
 }
 
+Sign incircle_bigfloat(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  BigFloat adx = BigFloat(a.x) - BigFloat(d.x), ady = BigFloat(a.y) - BigFloat(d.y);
+  BigFloat bdx = BigFloat(b.x) - BigFloat(d.x), bdy = BigFloat(b.y) - BigFloat(d.y);
+  BigFloat cdx = BigFloat(c.x) - BigFloat(d.x), cdy = BigFloat(c.y) - BigFloat(d.y);
+  BigFloat alift = adx * adx + ady * ady, blift = bdx * bdx + bdy * bdy, clift = cdx * cdx + cdy * cdy;
+  return (alift * det2(bdx, bdy, cdx, cdy) + blift * det2(cdx, cdy, adx, ady) + clift * det2(adx, ady, bdx, bdy)).sign();
+}
+
+// Within [2^-150, 2^150] (or zero) every component of the degree-four products below is a
+// multiple of 2^-808 and below 2^610: no product under- or overflows.
+bool incircle_safe(double v) {
+  double a = std::fabs(v);
+  return a == 0.0 || (a >= 0x1p-150 && a <= 0x1p150);
+}
+
+Sign incircle_expansion(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  double dx[3][2], dy[3][2];
+  int ndx[3], ndy[3];
+  const Vec2* p[3] = {&a, &b, &c};
+  for (int i = 0; i < 3; ++i) {
+    ndx[i] = difference(p[i]->x, d.x, dx[i]);
+    ndy[i] = difference(p[i]->y, d.y, dy[i]);
+  }
+  double scratch[512];
+  // lift_i = dx_i^2 + dy_i^2 and minor_i = dx_j dy_k - dx_k dy_j (i, j, k cyclic), compressed.
+  double lift[3][16], minor[3][16];
+  int nlift[3], nminor[3];
+  for (int i = 0; i < 3; ++i) {
+    int j = (i + 1) % 3, k = (i + 2) % 3;
+    double s1[8], s2[8], sum[16];
+    int n1 = expansion_product(dx[i], ndx[i], dx[i], ndx[i], s1, scratch);
+    int n2 = expansion_product(dy[i], ndy[i], dy[i], ndy[i], s2, scratch);
+    nlift[i] = compress(sum, expansion_sum(s1, n1, s2, n2, sum), lift[i]);
+    n1 = expansion_product(dx[j], ndx[j], dy[k], ndy[k], s1, scratch);
+    n2 = expansion_product(dx[k], ndx[k], dy[j], ndy[j], s2, scratch);
+    negate(s2, n2);
+    nminor[i] = compress(sum, expansion_sum(s1, n1, s2, n2, sum), minor[i]);
+  }
+  double term[3][512], partial[1024], det[1536];
+  int nterm[3];
+  for (int i = 0; i < 3; ++i) nterm[i] = expansion_product(lift[i], nlift[i], minor[i], nminor[i], term[i], scratch);
+  int np = expansion_sum(term[0], nterm[0], term[1], nterm[1], partial);
+  return expansion_sign(det, expansion_sum(partial, np, term[2], nterm[2], det));
+}
+
 }  // namespace
+
+Sign incircle_exact(Vec3 a, Vec3 b, Vec3 c, Vec3 d, int axis) {
+  int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const Vec2 pa{a[u], a[v]}, pb{b[u], b[v]}, pc{c[u], c[v]}, pd{d[u], d[v]};
+  for (const Vec2* p : {&pa, &pb, &pc, &pd})
+    if (!incircle_safe(p->x) || !incircle_safe(p->y)) return incircle_bigfloat(pa, pb, pc, pd);
+  return incircle_expansion(pa, pb, pc, pd);
+}
 
 int orient3d_determinant(Vec3 a, Vec3 b, Vec3 c, Vec3 d, double* det) {
   double ad[3][2], bd[3][2], cd[3][2];
@@ -148,6 +201,77 @@ Sign orient3d_exact(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
 }
 
 }  // namespace detail
+
+// --- approximate points ---
+
+Sign incircle_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const Vec3& mc, double rc, const Vec3& md,
+                   double rd, int axis) {
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const double adx = ma[u] - md[u], ady = ma[v] - md[v];
+  const double bdx = mb[u] - md[u], bdy = mb[v] - md[v];
+  const double cdx = mc[u] - md[u], cdy = mc[v] - md[v];
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy, cdxady = cdx * ady;
+  const double adxcdy = adx * cdy, adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double alift = adx * adx + ady * ady, blift = bdx * bdx + bdy * bdy, clift = cdx * cdx + cdy * cdy;
+  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  // D~ against D(m), the exact value at the doubles m (Shewchuk 1997, incircle bound A).
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  constexpr double kEps = detail::kEpsilon;
+  double bound = (10.0 + 96.0 * kEps) * kEps * permanent;
+  // D(m) against D(p) for points p within r of m: with M >= every exact difference of the
+  // m's and each difference moved by at most d = 2 max r, every lift and every 2x2 minor
+  // moves by at most e = 2 d (2 M + d) while staying below 2 M^2 at m, so each of the three
+  // products moves by at most e (4 M^2 + e).
+  // No operation here under- or overflows when every difference is zero or within
+  // [2^-200, 2^200] and the largest within [2^-100, 2^100] (products of two stay normal, their
+  // differences are multiples of a normal ulp, and so on): Shewchuk's analysis holds.
+  double big = 0;
+  for (double x : {adx, ady, bdx, bdy, cdx, cdy}) {
+    const double f = std::fabs(x);
+    if (!(f == 0 || (f >= 0x1p-200 && f <= 0x1p100))) return Sign::Zero;  // (and NaN, infinities)
+    big = std::max(big, f);
+  }
+  if (!(big >= 0x1p-100)) return Sign::Zero;
+  const double r = std::max({ra, rb, rc, rd});
+  if (r > 0) {
+    // (d raised to 2^-400 at least: the bound only grows, and its products stay normal.)
+    const double m = big * (1.0 + 4 * kEps), d = std::max(2.0 * r, 0x1p-400);
+    const double e = 2.0 * d * (2.0 * m + d);
+    bound += 3.0 * e * (4.0 * m * m + e);
+  }
+  bound *= 1.0 + 64 * kEps;  // the rounding of the bound's own few operations (all terms >= 0)
+  if (det > bound) return Sign::Positive;
+  if (det < -bound) return Sign::Negative;
+  return Sign::Zero;
+}
+
+Sign orient2d_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const Vec3& mc, double rc, int axis) {
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const double bax = mb[u] - ma[u], bay = mb[v] - ma[v], cax = mc[u] - ma[u], cay = mc[v] - ma[v];
+  const double left = bax * cay, right = bay * cax, det = left - right;
+  constexpr double kEps = detail::kEpsilon;
+  double bound = (3.0 + 16.0 * kEps) * kEps * (std::fabs(left) + std::fabs(right));  // Shewchuk's bound A
+  // As in incircle_near: no under- or overflow within these ranges; each product of two
+  // differences bounded by M moves by at most d (2 M + d) when each difference moves by d.
+  double big = 0;
+  for (double x : {bax, bay, cax, cay}) {
+    const double f = std::fabs(x);
+    if (!(f == 0 || (f >= 0x1p-400 && f <= 0x1p400))) return Sign::Zero;
+    big = std::max(big, f);
+  }
+  if (!(big >= 0x1p-300)) return Sign::Zero;
+  const double r = std::max({ra, rb, rc});
+  if (r > 0) {
+    const double m = big * (1.0 + 4 * kEps), d = std::max(2.0 * r, 0x1p-500);
+    bound += 2.0 * d * (2.0 * m + d);
+  }
+  bound *= 1.0 + 16 * kEps;
+  if (det > bound) return Sign::Positive;
+  if (det < -bound) return Sign::Negative;
+  return Sign::Zero;
+}
 
 // --- interval filters ---
 

@@ -25,6 +25,11 @@ namespace csgeval::kernel {
 // components, largest last. Precondition: every coordinate expansion-safe.
 int orient3d_determinant(Vec3 a, Vec3 b, Vec3 c, Vec3 d, double* det);
 
+// The in-circle determinant of a, b, c, d projected along `axis`, exactly: the same sign as the
+// interval and homogeneous versions below. Expansions (no allocation) when every coordinate is
+// zero or within [2^-150, 2^150] (its products have degree four), else BigFloat.
+Sign incircle_exact(Vec3 a, Vec3 b, Vec3 c, Vec3 d, int axis);
+
 namespace detail {
 // The exact paths (expansions, or GMP outside the expansions' safe range).
 Sign orient2d_exact(Vec2 a, Vec2 b, Vec2 c);
@@ -75,6 +80,17 @@ inline Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
     return det > 0 ? Sign::Negative : Sign::Positive;
   return detail::orient3d_exact(a, b, c, d);
 }
+
+// --- approximate points: Zero means undecided ---
+// The in-circle sign of points whose projected coordinates lie within r of the doubles m (per
+// coordinate; r = 0 for exact doubles), from one double evaluation at m: Shewchuk's error
+// bound for the evaluation plus a first-principles bound for moving the points by up to r
+// (see predicates.cpp). Several times cheaper than the interval version; undecided outside
+// the range where neither bound can underflow or overflow.
+Sign incircle_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const Vec3& mc, double rc, const Vec3& md,
+                   double rd, int axis);
+// The same for the orientation of a, b, c projected along `axis`.
+Sign orient2d_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const Vec3& mc, double rc, int axis);
 
 // --- interval filters: Zero means undecided ---
 Sign orient2d(const IntervalPoint3& a, const IntervalPoint3& b, const IntervalPoint3& c, int axis);

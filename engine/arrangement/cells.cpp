@@ -121,7 +121,10 @@ std::vector<uint32_t> outer_cells(const Arrangement& arr, uint32_t components) {
       if (cell_vol[c].value < -bound) negative.push_back(c);
       if (std::fabs(cell_vol[c].value) <= bound) undecided.push_back(c);
     }
-    if (!undecided.empty()) {
+    // A bounded cell encloses positive volume, so exactly one cell of the component is
+    // negative: when the doubles prove one, the undecided cells are bounded and need no
+    // exact volume (thin cells of a large model, whose bound the model's size sets).
+    if (negative.empty() && !undecided.empty()) {
       // Exact volumes for the undecided cells of this component.
       std::map<uint32_t, mpq_class> exact;
       for (uint32_t c : undecided) exact[c] = 0;
@@ -142,14 +145,14 @@ std::vector<uint32_t> outer_cells(const Arrangement& arr, uint32_t components) {
 }
 
 // A point of a component that lies on no other: an unshared vertex (an input vertex when
-// possible: cheaper predicates), else the centroid of a face (components touch only at
+// possible, or another at doubles: cheaper predicates), else the centroid of a face (components touch only at
 // vertices, never inside a face).
 LocatedPoint probe_point(const Arrangement& arr, const std::vector<uint32_t>& faces, const std::vector<char>& shared) {
   std::optional<uint32_t> best;
   for (uint32_t f : faces)
     for (uint32_t v : arr.faces[f].v) {
       if (shared[v]) continue;
-      if (!best || (arr.vertices[v].is_input() && !arr.vertices[*best].is_input())) best = v;
+      if (!best || (arr.vertices[v].has_doubles() && !arr.vertices[*best].has_doubles())) best = v;
     }
   if (best) return {arr.vertices[*best].box(), arr.vertices[*best].exact()};
   const ArrangementFace& face = arr.faces[faces.front()];

@@ -1,14 +1,33 @@
 #include "engine/arrangement/lazy_point.hpp"
 
+#include <algorithm>
+
 #include "kernel/nearest_construction.hpp"
 
 namespace csgeval::arrangement {
 
 using kernel::Sign;
 
+namespace {
+// The box's centre and a bound on every coordinate's distance from it (the centre lies in the box).
+double near_radius(const LazyPoint& p, Vec3& centre) {
+  double r = 0;
+  for (int k = 0; k < 3; ++k) {
+    const kernel::Interval& c = p.box().c[k];
+    centre[k] = c.mid();
+    r = std::max(r, c.hi - c.lo);
+  }
+  return r * (1.0 + 0x1p-50);  // (the width's own rounding)
+}
+}  // namespace
+
 std::optional<Sign> orient2d_filtered(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis) {
-  if (a.is_input() && b.is_input() && c.is_input()) return kernel::orient2d(a.input(), b.input(), c.input(), axis);
-  Sign s = kernel::orient2d(a.box(), b.box(), c.box(), axis);
+  if (a.has_doubles() && b.has_doubles() && c.has_doubles()) return kernel::orient2d(a.doubles(), b.doubles(), c.doubles(), axis);
+  Vec3 ma, mb, mc;
+  const double ra = near_radius(a, ma), rb = near_radius(b, mb), rc = near_radius(c, mc);
+  Sign s = kernel::orient2d_near(ma, ra, mb, rb, mc, rc, axis);
+  if (s != Sign::Zero) return s;
+  s = kernel::orient2d(a.box(), b.box(), c.box(), axis);
   if (s != Sign::Zero) return s;
   return std::nullopt;
 }
@@ -19,15 +38,21 @@ Sign orient2d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int ax
 }
 
 Sign orient3d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const LazyPoint& d) {
-  if (a.is_input() && b.is_input() && c.is_input() && d.is_input())
-    return kernel::orient3d(a.input(), b.input(), c.input(), d.input());
+  if (a.has_doubles() && b.has_doubles() && c.has_doubles() && d.has_doubles())
+    return kernel::orient3d(a.doubles(), b.doubles(), c.doubles(), d.doubles());
   Sign s = kernel::orient3d(a.box(), b.box(), c.box(), d.box());
   if (s != Sign::Zero) return s;
   return kernel::orient3d(a.exact(), b.exact(), c.exact(), d.exact());
 }
 
 Sign incircle(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const LazyPoint& d, int axis) {
-  Sign s = kernel::incircle(a.box(), b.box(), c.box(), d.box(), axis);
+  Vec3 ma, mb, mc, md;
+  const double ra = near_radius(a, ma), rb = near_radius(b, mb), rc = near_radius(c, mc), rd = near_radius(d, md);
+  Sign s = kernel::incircle_near(ma, ra, mb, rb, mc, rc, md, rd, axis);
+  if (s != Sign::Zero) return s;
+  if (a.has_doubles() && b.has_doubles() && c.has_doubles() && d.has_doubles())
+    return kernel::incircle_exact(a.doubles(), b.doubles(), c.doubles(), d.doubles(), axis);
+  s = kernel::incircle(a.box(), b.box(), c.box(), d.box(), axis);
   if (s != Sign::Zero) return s;
   return kernel::incircle(a.exact(), b.exact(), c.exact(), d.exact(), axis);
 }
@@ -43,7 +68,7 @@ Sign lexicographic_compare(const LazyPoint& a, const LazyPoint& b) {
 }
 
 Vec3 nearest_doubles(const LazyPoint& p) {
-  if (p.is_input()) return p.input();
+  if (p.has_doubles()) return p.doubles();
   const PointKey& k = p.key();
   if (k.kind == PointKind::EdgePlane && !p.has_exact()) {  // (with it, GMP's division is cheaper)
     const Soup& s = *p.soup();

@@ -17,19 +17,30 @@ namespace csgeval::arrangement {
 
 class LazyPoint {
  public:
-  LazyPoint(const PointKey& key, const Soup& soup) : key_(key), soup_(&soup), box_(interval_of(key, soup)) {
-    if (key.kind != PointKind::Vertex && !tight(box_)) box_ = kernel::interval_point(exact());  // near-degenerate
+  LazyPoint(const PointKey& key, const Soup& soup) : key_(key), soup_(&soup) {
+    if (std::optional<Vec3> d = double_point(key, soup)) {
+      box_ = kernel::interval_point(*d);
+      doubles_ = true;
+      return;
+    }
+    box_ = interval_of(key, soup);
+    if (!tight(box_)) box_ = kernel::interval_point(exact());  // near-degenerate
   }
   // An auxiliary point that is not in the soup (e.g. a bounding triangle's corner).
   explicit LazyPoint(Vec3 free_point)
-      : key_(vertex_key(~0u)), soup_(nullptr), box_(kernel::interval_point(free_point)) {}
+      : key_(vertex_key(~0u)), soup_(nullptr), box_(kernel::interval_point(free_point)), doubles_(true) {}
   LazyPoint(LazyPoint&& o) noexcept
-      : key_(o.key_), soup_(o.soup_), box_(o.box_), exact_(o.exact_.exchange(nullptr, std::memory_order_acq_rel)) {}
+      : key_(o.key_),
+        soup_(o.soup_),
+        box_(o.box_),
+        doubles_(o.doubles_),
+        exact_(o.exact_.exchange(nullptr, std::memory_order_acq_rel)) {}
   LazyPoint& operator=(LazyPoint&& o) noexcept {
     if (this != &o) {
       key_ = o.key_;
       soup_ = o.soup_;
       box_ = o.box_;
+      doubles_ = o.doubles_;
       delete exact_.exchange(o.exact_.exchange(nullptr, std::memory_order_acq_rel), std::memory_order_acq_rel);
     }
     return *this;
@@ -43,13 +54,18 @@ class LazyPoint {
   const Soup* soup() const { return soup_; }
   bool is_input() const { return key_.kind == PointKind::Vertex; }
   // Precondition: is_input(). A free point is its own (exact) box.
-  Vec3 input() const { return soup_ ? soup_->point(key_.id[0]) : Vec3{box_.c[0].lo, box_.c[1].lo, box_.c[2].lo}; }
+  Vec3 input() const { return soup_ ? soup_->point(key_.id[0]) : doubles(); }
+  // Whether the exact coordinates are known to be doubles (an input vertex, a free point, or a
+  // recipe that shows it: double_point); then the box is that point.
+  bool has_doubles() const { return doubles_; }
+  // Precondition: has_doubles().
+  Vec3 doubles() const { return {box_.c[0].lo, box_.c[1].lo, box_.c[2].lo}; }
   const kernel::IntervalPoint3& box() const { return box_; }
   bool has_exact() const { return exact_.load(std::memory_order_acquire) != nullptr; }
   const kernel::ExactPoint3& exact() const {
     kernel::ExactPoint3* known = exact_.load(std::memory_order_acquire);
     if (known) return *known;
-    auto fresh = std::make_unique<kernel::ExactPoint3>(soup_ ? exact_of(key_, *soup_) : kernel::exact_point(input()));
+    auto fresh = std::make_unique<kernel::ExactPoint3>(doubles_ ? kernel::exact_point(doubles()) : exact_of(key_, *soup_));
     if (exact_.compare_exchange_strong(known, fresh.get(), std::memory_order_acq_rel, std::memory_order_acquire))
       return *fresh.release();
     return *known;  // another thread's, equal
@@ -68,6 +84,7 @@ class LazyPoint {
   PointKey key_;
   const Soup* soup_;
   kernel::IntervalPoint3 box_;
+  bool doubles_ = false;
   mutable std::atomic<kernel::ExactPoint3*> exact_{nullptr};
 };
 

@@ -73,6 +73,73 @@ Result construct(const PointKey& k, const Soup& s, Vertex vertex, EdgePlane edge
 }
 }  // namespace
 
+namespace {
+
+// The one axis along which p and q differ, or -1.
+int parallel_axis(Vec3 p, Vec3 q) {
+  int axis = -1;
+  for (int k = 0; k < 3; ++k)
+    if (p[k] != q[k]) {
+      if (axis >= 0) return -1;
+      axis = k;
+    }
+  return axis;
+}
+
+// The axis triangle t's plane is perpendicular to (its corners share that coordinate, which
+// goes to `value`), or -1. A non-degenerate triangle shares at most one.
+int perpendicular_axis(const Soup& s, uint32_t t, double& value) {
+  const Vec3 a = s.corner(t, 0), b = s.corner(t, 1), c = s.corner(t, 2);
+  for (int k = 0; k < 3; ++k)
+    if (a[k] == b[k] && a[k] == c[k]) {
+      value = a[k];
+      return k;
+    }
+  return -1;
+}
+
+}  // namespace
+
+std::optional<Vec3> double_point(const PointKey& k, const Soup& s) {
+  switch (k.kind) {
+    case PointKind::Vertex:
+      return s.point(k.id[0]);
+    case PointKind::EdgePlane: {
+      // On the edge every coordinate but the axis's is the ends'; on the plane that one is the plane's.
+      Vec3 p = s.point(k.id[0]);
+      const int axis = parallel_axis(p, s.point(k.id[1]));
+      double value;
+      if (axis < 0 || perpendicular_axis(s, k.id[2], value) != axis) return std::nullopt;
+      p[axis] = value;
+      return p;
+    }
+    case PointKind::CoplanarEdges: {
+      // The crossing lies on both lines: one varies along a single axis, the other is constant on it.
+      for (int first : {0, 2}) {
+        Vec3 p = s.point(k.id[first]), r = s.point(k.id[2 - first]), t = s.point(k.id[3 - first]);
+        const int axis = parallel_axis(p, s.point(k.id[first + 1]));
+        if (axis < 0 || axis == int(k.axis) || r[axis] != t[axis]) continue;
+        p[axis] = r[axis];
+        return p;
+      }
+      return std::nullopt;
+    }
+    case PointKind::ThreePlanes: {
+      Vec3 p;
+      int seen = 0;
+      for (int i = 0; i < 3; ++i) {
+        double value;
+        const int axis = perpendicular_axis(s, k.id[i], value);
+        if (axis < 0 || (seen & (1 << axis))) return std::nullopt;
+        seen |= 1 << axis;
+        p[axis] = value;
+      }
+      return p;
+    }
+  }
+  return std::nullopt;
+}
+
 kernel::IntervalPoint3 interval_of(const PointKey& key, const Soup& soup) {
   using R = kernel::IntervalPoint3;
   return construct<R>(

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 
 #include "engine/arrangement/soup.hpp"
 #include "kernel/exact_point.hpp"
@@ -37,6 +38,14 @@ PointKey vertex_key(uint32_t v);
 PointKey edge_plane_key(uint32_t e0, uint32_t e1, uint32_t triangle);
 PointKey coplanar_edges_key(uint32_t a0, uint32_t a1, uint32_t b0, uint32_t b1, int axis);
 PointKey three_planes_key(uint32_t t0, uint32_t t1, uint32_t t2);
+
+// The point's exact coordinates when its recipe shows that they are doubles: an input vertex;
+// an axis-parallel edge crossing a plane perpendicular to that axis; two coplanar edges, one
+// parallel to an axis the other is constant along; three planes perpendicular to the three
+// axes. Axis-aligned models (boxes, grids, extrusions' tops and walls) construct mostly such
+// points, and predicates on them take the double paths instead of rational arithmetic.
+// nullopt leaves the question open (the point may still be at doubles).
+std::optional<Vec3> double_point(const PointKey& key, const Soup& soup);
 
 kernel::IntervalPoint3 interval_of(const PointKey& key, const Soup& soup);
 kernel::ExactPoint3 exact_of(const PointKey& key, const Soup& soup);

@@ -142,7 +142,8 @@ void clean(TriangleMesh& m, std::vector<char>& moved, RoundStats& stats) {
   flip_flat_triangles(m, moved, stats);
 }
 
-// Nearest doubles; `moved` flags the vertices that were not input vertices.
+// Nearest doubles; `moved` flags the vertices whose exact position is not doubles (not input
+// vertices nor constructed at doubles: those stay exactly where the arrangement put them).
 TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std::array<uint32_t, 3>>& triangles,
                      std::vector<char>& moved, RoundStats& stats) {
   TriangleMesh m;
@@ -166,7 +167,7 @@ TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std:
     for (size_t i = r.begin(); i < r.end(); ++i) {
       const arrangement::LazyPoint& p = arr.vertices[used[i]];
       m.vertices[i] = arrangement::nearest_doubles(p);
-      moved[i] = !p.is_input();
+      moved[i] = !p.has_doubles();  // at its exact position otherwise
     }
   });
   m.triangles.reserve(triangles.size());

@@ -1,11 +1,14 @@
-// The collinearity the re-triangulation takes from the points' recipes must be exact: every
-// triple it claims collinear is collinear in exact arithmetic (in all three projections), on
-// points constructed as co-refinement constructs them (intersections of edges with planes,
-// crossings of coplanar edges), and it must find the zeros it exists for.
+// What the arrangement takes from the points' recipes must be exact: every triple the
+// re-triangulation claims collinear is collinear in exact arithmetic (in all three
+// projections), and every point a recipe claims at doubles is exactly there, on points
+// constructed as co-refinement constructs them (intersections of edges with planes, crossings
+// of coplanar edges, three planes); and both must find the cases they exist for.
 #include "engine/arrangement/recipe_collinear.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
 #include <random>
 
 #include "engine/arrangement/triangle_intersection.hpp"
@@ -159,6 +162,48 @@ TEST(RecipeCollinear, TheZerosItExistsFor) {
   EXPECT_TRUE(recipes_prove_collinear(soup, 0, vertex_key(T.v[0]), vertex_key(T.v[0]), vertex_key(T.v[1])));
   // Three corners of a triangle are not collinear.
   EXPECT_FALSE(recipes_prove_collinear(soup, 0, vertex_key(T.v[0]), vertex_key(T.v[1]), vertex_key(T.v[2])));
+}
+
+bool same_point(const kernel::ExactPoint3& a, const kernel::ExactPoint3& b) {
+  for (int k = 0; k < 3; ++k)
+    if (kernel::compare_coordinate(a, b, k) != Sign::Zero) return false;
+  return true;
+}
+
+TEST(DoublePoint, ClaimsAreTheExactPoint) {
+  // Axis-aligned boxes at coordinates that are not dyadic, one turned about z, an octahedron:
+  // axis-parallel edges through axis planes, diagonals through them (not at doubles), turned
+  // faces, coplanar crossings in the shared planes z = 0.1 and z = 0.7.
+  std::vector<TriangleMesh> operands{testing::box({0.1, 0.2, 0.1}, {0.7, 0.9, 0.7}),
+                                     testing::box({0.3, -0.3, 0.1}, {1.3, 0.6, 0.7}),
+                                     testing::rotated_z(testing::box({-0.3, -0.3, 0.1}, {0.3, 0.3, 0.7}), 25, {0.5, 0.5, 0}),
+                                     testing::octahedron({0.6, 0.5, 0.4}, 0.45)};
+  Soup soup = make_soup(operands);
+  size_t claimed[4] = {}, open[4] = {};
+  auto check = [&](const PointKey& k) {
+    std::optional<Vec3> d = double_point(k, soup);
+    (d ? claimed : open)[int(k.kind)]++;
+    if (d) {ASSERT_TRUE(same_point(exact_of(k, soup), kernel::exact_point(*d))) << "kind " << int(k.kind);}
+  };
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t)
+    for (const PointKey& k : keys_in_plane(soup, t)) check(k);
+  // Three planes: triples of triangles perpendicular to the three axes, and a few others.
+  for (uint32_t t = 0; t < soup.triangles.size(); t += 2)
+    for (uint32_t u = t + 1; u < soup.triangles.size(); u += 3)
+      for (uint32_t w = u + 1; w < soup.triangles.size(); w += 5) {
+        Vec3 n[3];
+        for (int i = 0; i < 3; ++i) {
+          uint32_t x = i == 0 ? t : i == 1 ? u : w;
+          n[i] = cross(soup.corner(x, 1) - soup.corner(x, 0), soup.corner(x, 2) - soup.corner(x, 0));
+        }
+        if (std::fabs(dot(n[0], cross(n[1], n[2]))) < 1e-6) continue;  // (near) parallel planes: no point
+        check(three_planes_key(t, u, w));
+      }
+  for (PointKind kind : {PointKind::Vertex, PointKind::EdgePlane, PointKind::CoplanarEdges, PointKind::ThreePlanes})
+    EXPECT_GT(claimed[int(kind)], 0u) << "kind " << int(kind);
+  // Diagonals and turned faces: points the recipe leaves open.
+  EXPECT_GT(open[int(PointKind::EdgePlane)], 0u);
+  EXPECT_EQ(open[int(PointKind::Vertex)], 0u);
 }
 
 }  // namespace

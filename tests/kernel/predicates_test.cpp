@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <random>
 #include <vector>
 
@@ -49,6 +51,138 @@ TEST(Orient2dDouble, MatchesRational) {
     // Permutations agree with the determinant's antisymmetry.
     ASSERT_EQ(orient2d(b, a, c, axis), -expected) << "seed " << seed;
   }
+}
+
+// Four points on one circle in the projection: a rectangle's corners or points of a 3-4-5
+// circle, scaled and offset so that they stay exact doubles.
+std::array<Vec3, 4> cocircular(std::mt19937_64& rng, int axis) {
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const double offset = std::ldexp(1.0, int(rng() % 40)) * (rng() % 2 ? 1 : -1);
+  const double scale = std::ldexp(1.0, -int(rng() % 12));
+  std::uniform_int_distribution<int> small(-6, 6);
+  std::array<Vec3, 4> p;
+  for (Vec3& x : p) x = testing::random_lattice_point(rng, offset);  // the projected-away axis: anything
+  double cu = offset + small(rng) * 0.25, cv = offset + small(rng) * 0.25;
+  if (rng() % 2) {
+    double w = (1 + rng() % 8) * scale, h = (1 + rng() % 8) * scale;
+    const double corners[4][2] = {{cu, cv}, {cu + w, cv}, {cu + w, cv + h}, {cu, cv + h}};
+    for (int i = 0; i < 4; ++i) p[i][u] = corners[i][0], p[i][v] = corners[i][1];
+  } else {
+    const int circle[8][2] = {{5, 0}, {4, 3}, {3, 4}, {0, 5}, {-3, 4}, {-4, -3}, {0, -5}, {3, -4}};
+    for (int i = 0; i < 4; ++i) {
+      const int* c = circle[(i * 2 + rng() % 2) % 8];
+      p[i][u] = cu + c[0] * scale, p[i][v] = cv + c[1] * scale;
+    }
+  }
+  std::shuffle(p.begin(), p.end(), rng);
+  return p;
+}
+
+TEST(IncircleDouble, MatchesRational) {
+  for (int i = 0; i < kCases; ++i) {
+    uint64_t seed = 7000000 + i;
+    std::mt19937_64 rng(seed);
+    int kind = i % 6, axis = int(rng() % 3);
+    std::array<Vec3, 4> p;
+    if (kind < 4) {
+      for (Vec3& x : p) x = testing::random_point(rng, testing::kFlavors[kind]);
+    } else {
+      p = cocircular(rng, axis);
+      if (kind == 5) p[3] = testing::nudge(rng, p[3]);
+    }
+    Sign expected = reference::incircle(reference::q(p[0]), reference::q(p[1]), reference::q(p[2]), reference::q(p[3]), axis);
+    if (kind == 4) {ASSERT_EQ(expected, Sign::Zero) << "seed " << seed;}  // (the generator's own check)
+    ASSERT_EQ(incircle_exact(p[0], p[1], p[2], p[3], axis), expected) << "seed " << seed;
+    ASSERT_EQ(incircle_exact(p[1], p[0], p[2], p[3], axis), -expected) << "seed " << seed;
+  }
+}
+
+// The approximate-point filter: whatever exact points lie within r of the doubles m, a decided
+// sign is theirs. Points at random offsets (rational, up to r in each coordinate, corners of the
+// box included) around random, cocircular and nudged configurations, with radii from 0 (exact
+// doubles: then the filter must decide almost every random case) to far beyond the spacing.
+TEST(IncircleNear, DecidedSignsHoldForEveryPointWithinTheRadius) {
+  size_t decided_exact = 0, random_exact = 0;
+  for (int i = 0; i < kCases / 4; ++i) {
+    uint64_t seed = 7500000 + i;
+    std::mt19937_64 rng(seed);
+    int kind = i % 6, axis = int(rng() % 3);
+    std::array<Vec3, 4> m;
+    if (kind < 4) {
+      for (Vec3& x : m) x = testing::random_point(rng, testing::kFlavors[kind]);
+    } else {
+      m = cocircular(rng, axis);
+      if (kind == 5) m[3] = testing::nudge(rng, m[3]);
+    }
+    double scale = std::fabs(m[0][(axis + 1) % 3] - m[3][(axis + 1) % 3]) + 1e-300;
+    double r[4];
+    for (double& x : r) {
+      int e = int(rng() % 80);
+      x = e < 10 || i % 7 == 0 ? 0.0 : std::ldexp(scale, -e);  // every seventh case at exact doubles
+    }
+    Sign got = incircle_near(m[0], r[0], m[1], r[1], m[2], r[2], m[3], r[3], axis);
+    if (r[0] == 0 && r[1] == 0 && r[2] == 0 && r[3] == 0 && kind < 3) {
+      ++random_exact;
+      decided_exact += got != Sign::Zero;
+    }
+    if (got == Sign::Zero) continue;
+    for (int sample = 0; sample < 4; ++sample) {
+      reference::Q3 p[4];
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 3; ++k) {
+          // An offset in [-r, r]: an end (a corner of the box) or a random fraction of r.
+          mpq_class t(sample == 0 ? (rng() % 2 ? 1000 : -1000) : int(rng() % 2001) - 1000);
+          t /= 1000;
+          p[j][k] = reference::q(m[j][k]) + t * reference::q(r[j]);
+        }
+      ASSERT_EQ(got, reference::incircle(p[0], p[1], p[2], p[3], axis)) << "seed " << seed << " sample " << sample;
+    }
+  }
+  // With exact doubles the filter is Shewchuk's: it decides nearly every random case.
+  EXPECT_GT(decided_exact, random_exact * 95 / 100);
+}
+
+// The same for orientations, around random, collinear (lattice) and nudged triples.
+TEST(Orient2dNear, DecidedSignsHoldForEveryPointWithinTheRadius) {
+  size_t decided_exact = 0, random_exact = 0;
+  for (int i = 0; i < kCases / 4; ++i) {
+    uint64_t seed = 7700000 + i;
+    std::mt19937_64 rng(seed);
+    int kind = i % 6, axis = int(rng() % 3);
+    std::array<Vec3, 3> m;
+    if (kind < 4) {
+      for (Vec3& x : m) x = testing::random_point(rng, testing::kFlavors[kind]);
+    } else {
+      double offset = std::ldexp(1.0, int(rng() % 30));
+      m[0] = testing::random_lattice_point(rng, offset);
+      m[1] = testing::random_lattice_point(rng, offset);
+      m[2] = m[0] + double(int(rng() % 7) - 3) * (m[1] - m[0]);
+      if (kind == 5) m[2] = testing::nudge(rng, m[2]);
+    }
+    double scale = std::fabs(m[0][(axis + 1) % 3] - m[1][(axis + 1) % 3]) + 1e-300;
+    double r[3];
+    for (double& x : r) {
+      int e = int(rng() % 80);
+      x = e < 10 || i % 7 == 0 ? 0.0 : std::ldexp(scale, -e);
+    }
+    Sign got = orient2d_near(m[0], r[0], m[1], r[1], m[2], r[2], axis);
+    if (r[0] == 0 && r[1] == 0 && r[2] == 0 && kind < 3) {
+      ++random_exact;
+      decided_exact += got != Sign::Zero;
+    }
+    if (got == Sign::Zero) continue;
+    for (int sample = 0; sample < 4; ++sample) {
+      reference::Q3 p[3];
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) {
+          mpq_class t(sample == 0 ? (rng() % 2 ? 1000 : -1000) : int(rng() % 2001) - 1000);
+          t /= 1000;
+          p[j][k] = reference::q(m[j][k]) + t * reference::q(r[j]);
+        }
+      ASSERT_EQ(got, reference::orient2d(p[0], p[1], p[2], axis)) << "seed " << seed << " sample " << sample;
+    }
+  }
+  EXPECT_GT(decided_exact, random_exact * 95 / 100);
 }
 
 TEST(Orient3dDouble, MatchesRational) {
