@@ -1,10 +1,16 @@
 #include "engine/extract/coplanar_merge.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "engine/arrangement/cdt.hpp"
 #include "engine/arrangement/planar_oracle.hpp"
+#include "engine/arrangement/recipe_collinear.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 #include "kernel/predicates.hpp"
 
@@ -37,11 +43,29 @@ bool same_plane(const arrangement::Soup& soup, uint32_t p, uint32_t q) {
   return true;
 }
 
+// The directed boundary edges of a region (those whose reverse is not in it), sorted by key;
+// `directed` is scratch.
+void boundary_edges(const std::vector<Tri>& region, std::vector<uint64_t>& directed, std::vector<uint64_t>& boundary) {
+  directed.clear();
+  for (const Tri& t : region)
+    for (int k = 0; k < 3; ++k) directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
+  std::sort(directed.begin(), directed.end());
+  boundary.clear();
+  for (uint64_t e : directed) {
+    const uint64_t reverse = (e << 32) | (e >> 32);
+    if (!std::binary_search(directed.begin(), directed.end(), reverse)) boundary.push_back(e);
+  }
+}
+
+uint32_t from(uint64_t e) { return uint32_t(e >> 32); }
+uint32_t to(uint64_t e) { return uint32_t(e); }
+
 // Re-triangulates one region; returns false when it cannot (then it is kept as it is).
 // `uses[v]` counts the output triangles using vertex v: a vertex also used outside the region
-// (a solid touching the face at that point) must stay.
+// (a solid touching the face at that point) must stay. Vertices flagged in `straight` leave
+// the boundary: its two edges there become one (every region at such a vertex does the same).
 bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& region, uint32_t parent,
-                   const std::vector<uint32_t>& uses, std::vector<Tri>& out) {
+                   const std::vector<uint32_t>& uses, const std::vector<char>& straight, std::vector<Tri>& out) {
   // Only a vertex whose every triangle is in the region can go: most regions (a face cut once)
   // have none, and end here.
   std::vector<uint32_t> corners;  // every corner of the region, with repeats, sorted
@@ -51,36 +75,46 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
   for (size_t i = 0; i < corners.size() && !candidate;) {
     size_t j = i;
     while (j < corners.size() && corners[j] == corners[i]) ++j;
-    candidate = j - i == uses[corners[i]];
+    candidate = j - i == uses[corners[i]] || straight[corners[i]];
     i = j;
   }
   if (!candidate) return false;
-  // Regions are small: sorted vectors instead of maps. Directed edges of the region; the
-  // boundary ones are those whose reverse is not in it.
-  std::vector<uint64_t> directed;
-  for (const Tri& t : region)
-    for (int k = 0; k < 3; ++k) directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
-  std::sort(directed.begin(), directed.end());
-  auto has_edge = [&](uint32_t x, uint32_t y) { return std::binary_search(directed.begin(), directed.end(), edge_key(x, y)); };
+  // Regions are small: sorted vectors instead of maps. Boundary edges, with straight vertices
+  // skipped (each has one edge out in this region).
+  std::vector<uint64_t> directed, edges;
+  boundary_edges(region, directed, edges);
+  auto next_of = [&](uint32_t v) {
+    return to(*std::lower_bound(edges.begin(), edges.end(), edge_key(v, 0)));
+  };
   std::vector<std::pair<uint32_t, uint32_t>> boundary;
+  std::vector<uint64_t> directed_boundary;  // the same, as sorted keys
   std::vector<uint32_t> on_boundary;  // sorted, unique once complete
-  for (const Tri& t : region)
-    for (int k = 0; k < 3; ++k) {
-      uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (has_edge(b, a)) continue;
-      boundary.push_back({a, b});
-      on_boundary.push_back(a);
-      on_boundary.push_back(b);
+  bool removed = false;
+  for (uint64_t e : edges) {
+    uint32_t a = from(e), b = to(e);
+    if (straight[a]) {
+      removed = true;
+      continue;
     }
+    while (straight[b]) b = next_of(b);
+    boundary.push_back({a, b});
+    directed_boundary.push_back(edge_key(a, b));
+    on_boundary.push_back(a);
+    on_boundary.push_back(b);
+  }
+  std::sort(directed_boundary.begin(), directed_boundary.end());
+  auto is_boundary = [&](uint32_t x, uint32_t y) {
+    return std::binary_search(directed_boundary.begin(), directed_boundary.end(), edge_key(x, y));
+  };
   std::sort(on_boundary.begin(), on_boundary.end());
   on_boundary.erase(std::unique(on_boundary.begin(), on_boundary.end()), on_boundary.end());
-  bool interior = false;
+  bool interior = removed;
   std::vector<uint32_t> kept;  // interior vertices also used outside the region: they stay
   for (size_t i = 0; i < corners.size();) {
     size_t j = i;
     while (j < corners.size() && corners[j] == corners[i]) ++j;
     uint32_t v = corners[i];
-    if (!std::binary_search(on_boundary.begin(), on_boundary.end(), v)) {
+    if (!straight[v] && !std::binary_search(on_boundary.begin(), on_boundary.end(), v)) {
       if (j - i != uses[v])
         kept.push_back(v);  // (a solid touching the face at that point)
       else
@@ -98,7 +132,7 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
   // Region triangles follow the output orientation; mirror so they are counter-clockwise.
   const Tri& t0 = region.front();
   Sign s = arrangement::orient2d(arr.vertices[t0[0]], arr.vertices[t0[1]], arr.vertices[t0[2]], axis);
-  RegionOracle oracle(axis, s);
+  RegionOracle oracle(axis, s, soup, parent);  // (every region vertex lies in parent's plane)
   // A bounding triangle around the region's projection.
   int u = (axis + 1) % 3, v = (axis + 2) % 3;
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
@@ -133,7 +167,7 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
     for (int k = 0; k < 3; ++k) {
       if (tris[i].c[k] == Cdt::kNone) continue;
       uint32_t x = global[tris[i].v[(k + 1) % 3]], y = global[tris[i].v[(k + 2) % 3]];
-      int verdict = has_edge(x, y) && !has_edge(y, x) ? 1 : 0;
+      int verdict = is_boundary(x, y) ? 1 : 0;
       if (inside[i] == -1) {
         inside[i] = verdict;
         stack.push_back(int(i));
@@ -166,6 +200,86 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
   return true;
 }
 
+// The vertices that the merged regions (of two or more triangles each) can drop from their
+// boundaries: every triangle at the vertex is in such a region, and in each such region the boundary passes the vertex
+// once, straight (its neighbours there on one line through it, on either side), between the
+// same two neighbours. Such a vertex is a point on an edge of the result where co-refinement
+// cut a face's diagonal; the exact surface is the same without it (OpenSCAD's Nef result has no
+// such vertex), and each region at it then joins the two edges into one. Region r lies in the
+// plane of soup triangle `parents[r]`, projected along `axes[r]`.
+std::vector<char> straight_vertices(const arrangement::Arrangement& arr, const std::vector<Tri>& triangles,
+                                    const std::vector<uint32_t>& members, const std::vector<uint32_t>& starts,
+                                    const std::vector<uint32_t>& parents, const std::vector<int>& axes,
+                                    const std::vector<uint32_t>& uses) {
+  const size_t n = arr.vertices.size(), region_count = starts.size() - 1;
+  // Each region's straight boundary vertices with their neighbours, found side by side (blocks
+  // of regions, each block's list in order).
+  struct Straight {
+    uint32_t v;
+    uint64_t neighbours;  // (min, max)
+  };
+  constexpr size_t kBlock = 512;
+  std::vector<std::vector<Straight>> found((region_count + kBlock - 1) / kBlock);
+  tbb::parallel_for(size_t(0), found.size(), [&](size_t block) {
+    std::vector<Tri> region;
+    std::vector<uint64_t> directed, edges, reversed;
+    for (size_t r = block * kBlock; r < std::min(region_count, (block + 1) * kBlock); ++r) {
+      region.clear();
+      for (uint32_t i = starts[r]; i < starts[r + 1]; ++i) region.push_back(triangles[members[i]]);
+      // Boundary vertices with one edge out (edges sorted by their start) and one edge in.
+      boundary_edges(region, directed, edges);
+      reversed.clear();
+      for (uint64_t e : edges) reversed.push_back(edge_key(to(e), from(e)));
+      std::sort(reversed.begin(), reversed.end());
+      for (size_t i = 0; i < edges.size(); ++i) {
+        const uint32_t v = from(edges[i]);
+        if ((i > 0 && from(edges[i - 1]) == v) || (i + 1 < edges.size() && from(edges[i + 1]) == v)) continue;
+        auto in = std::lower_bound(reversed.begin(), reversed.end(), edge_key(v, 0));
+        if (in == reversed.end() || from(*in) != v || (in + 1 != reversed.end() && from(*(in + 1)) == v)) continue;
+        const uint32_t a = to(*in), b = to(edges[i]);  // a -> v -> b
+        const LazyPoint &pa = arr.vertices[a], &pv = arr.vertices[v], &pb = arr.vertices[b];
+        // In the region's plane, collinear in its projection is collinear (the exact zero most
+        // often proven by the points' recipes: v where a's and b's line crosses a diagonal);
+        // v between a and b.
+        if (std::optional<Sign> o = arrangement::orient2d_filtered(pa, pv, pb, axes[r])) {
+          if (*o != Sign::Zero) continue;
+        } else if (!arrangement::recipes_prove_collinear(*arr.soup, parents[r], pa.key(), pv.key(), pb.key()) &&
+                   arrangement::orient2d(pa, pv, pb, axes[r]) != Sign::Zero) {
+          continue;
+        }
+        if (arrangement::lexicographic_compare(pa, pv) != arrangement::lexicographic_compare(pv, pb)) continue;
+        found[block].push_back({v, edge_key(std::min(a, b), std::max(a, b))});
+      }
+    }
+  });
+  // Per vertex: its triangles in regions of two or more, those regions, and how many of them
+  // found it straight between the same neighbours.
+  std::vector<uint32_t> in_regions(n, 0), regions_at(n, 0), last_region(n, ~0u), straight_in(n, 0);
+  for (size_t r = 0; r < region_count; ++r) {
+    for (uint32_t i = starts[r]; i < starts[r + 1]; ++i)
+      for (uint32_t v : triangles[members[i]]) {
+        ++in_regions[v];
+        if (last_region[v] != r) {
+          last_region[v] = uint32_t(r);
+          ++regions_at[v];
+        }
+      }
+  }
+  std::vector<uint64_t> neighbours(n, 0);  // the first region's pair at v
+  std::vector<char> conflict(n, 0);
+  for (const std::vector<Straight>& block : found)
+    for (const Straight& f : block) {
+      if (straight_in[f.v]++ == 0)
+        neighbours[f.v] = f.neighbours;
+      else if (neighbours[f.v] != f.neighbours)
+        conflict[f.v] = 1;
+    }
+  std::vector<char> straight(n, 0);
+  for (size_t v = 0; v < n; ++v)
+    straight[v] = straight_in[v] > 0 && !conflict[v] && straight_in[v] == regions_at[v] && in_regions[v] == uses[v];
+  return straight;
+}
+
 }  // namespace
 
 std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangement& arr, const std::vector<Tri>& triangles,
@@ -173,67 +287,135 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
   auto parent = [&](uint32_t t) { return arr.faces[faces[t]].parent; };
   // Only re-triangulated faces carry scars; input triangles kept whole stay as they are.
   auto remeshed = [&](uint32_t t) { return arr.faces[faces[t]].remeshed; };
-  // Directed edges of the output triangles, sorted, to find the neighbour across each edge of
-  // a re-triangulated face: only edges between vertices of such faces are ever looked up.
+  // The neighbour across each edge of the output triangles where exactly two triangles, in
+  // opposite directions, share it (a manifold edge): half-edges sorted by their undirected edge.
+  // Only edges between vertices of re-triangulated faces are ever crossed.
   std::vector<char> near_remeshed(arr.vertices.size(), 0);
   for (uint32_t t = 0; t < triangles.size(); ++t)
     if (remeshed(t))
       for (uint32_t v : triangles[t]) near_remeshed[v] = 1;
   struct HalfEdge {
-    uint64_t key;
-    uint32_t triangle;
-    bool operator<(const HalfEdge& o) const { return key < o.key || (key == o.key && triangle < o.triangle); }
+    uint64_t edge;  // (min, max) of its ends
+    uint32_t slot;  // 3 * triangle + edge
+    bool operator<(const HalfEdge& o) const { return edge < o.edge || (edge == o.edge && slot < o.slot); }
   };
   std::vector<HalfEdge> half;
   for (uint32_t t = 0; t < triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-      if (near_remeshed[a] && near_remeshed[b]) half.push_back({edge_key(a, b), t});
+      if (near_remeshed[a] && near_remeshed[b]) half.push_back({edge_key(std::min(a, b), std::max(a, b)), 3 * t + k});
     }
-  std::sort(half.begin(), half.end());
-  auto range = [&](uint64_t key) {
-    auto lo = std::lower_bound(half.begin(), half.end(), HalfEdge{key, 0});
-    auto hi = lo;
-    while (hi != half.end() && hi->key == key) ++hi;
-    return std::pair{lo, hi};
-  };
+  tbb::parallel_sort(half.begin(), half.end());
+  constexpr uint32_t kNoNeighbour = ~0u;
+  std::vector<uint32_t> neighbour(3 * triangles.size(), kNoNeighbour);
+  for (size_t i = 0; i < half.size();) {
+    size_t j = i;
+    while (j < half.size() && half[j].edge == half[i].edge) ++j;
+    if (j - i == 2) {
+      const uint32_t s = half[i].slot, r = half[i + 1].slot;
+      if (triangles[s / 3][s % 3] != triangles[r / 3][r % 3]) {  // opposite directions
+        neighbour[s] = r / 3;
+        neighbour[r] = s / 3;
+      }
+    }
+    i = j;
+  }
   std::vector<uint32_t> uses(arr.vertices.size(), 0);
   for (const Tri& t : triangles)
     for (uint32_t v : t) ++uses[v];
+  // The regions of two or more triangles, and the output order: each region at its first
+  // triangle, every other triangle (not re-triangulated, or alone in its plane) where it is.
+  constexpr uint32_t kAlone = 1u << 31;  // (in `order`: a triangle index, not a region)
+  std::vector<uint32_t> members, starts, order;  // region r: members[starts[r] .. starts[r + 1])
   std::vector<char> seen(triangles.size(), 0);
-  std::vector<Tri> out;
-  out.reserve(triangles.size());
-  std::vector<uint32_t> region, stack;  // reused from region to region
-  std::vector<Tri> tris;
+  std::vector<uint32_t> stack;
   for (uint32_t seed = 0; seed < triangles.size(); ++seed) {
     if (seen[seed]) continue;
     seen[seed] = 1;
-    if (!remeshed(seed)) {
-      out.push_back(triangles[seed]);
-      continue;
-    }
-    region.assign(1, seed);
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      uint32_t t = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k) {
-        uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-        // Only across manifold edges of the output.
-        auto [blo, bhi] = range(edge_key(b, a));
-        auto [alo, ahi] = range(edge_key(a, b));
-        if (bhi - blo != 1 || ahi - alo != 1) continue;
-        uint32_t n = blo->triangle;
-        if (seen[n] || !remeshed(n) || !same_plane(*arr.soup, parent(seed), parent(n))) continue;
-        seen[n] = 1;
-        region.push_back(n);
-        stack.push_back(n);
+    const size_t first = members.size();
+    members.push_back(seed);
+    if (remeshed(seed)) {
+      stack.assign(1, seed);
+      while (!stack.empty()) {
+        uint32_t t = stack.back();
+        stack.pop_back();
+        for (int k = 0; k < 3; ++k) {
+          const uint32_t n = neighbour[3 * t + k];  // only across manifold edges of the output
+          if (n == kNoNeighbour || seen[n] || !remeshed(n) || !same_plane(*arr.soup, parent(seed), parent(n))) continue;
+          seen[n] = 1;
+          members.push_back(n);
+          stack.push_back(n);
+        }
       }
     }
-    tris.clear();
-    for (uint32_t t : region) tris.push_back(triangles[t]);
-    bool merged = tris.size() > 1 && retriangulate(arr, tris, parent(seed), uses, out);
-    if (!merged) out.insert(out.end(), tris.begin(), tris.end());
+    if (members.size() - first == 1) {
+      members.pop_back();
+      order.push_back(seed | kAlone);
+      continue;
+    }
+    order.push_back(uint32_t(starts.size()));
+    starts.push_back(uint32_t(first));
+  }
+  starts.push_back(uint32_t(members.size()));
+  const size_t region_count = starts.size() - 1;
+
+  std::vector<uint32_t> parents(region_count);
+  std::vector<int> axes(region_count);
+  for (size_t r = 0; r < region_count; ++r) {
+    const uint32_t p = parents[r] = parent(members[starts[r]]);
+    axes[r] = arrangement::dominant_axis(arr.soup->corner(p, 0), arr.soup->corner(p, 1), arr.soup->corner(p, 2));
+  }
+  std::vector<char> straight = straight_vertices(arr, triangles, members, starts, parents, axes, uses);
+  // Each region re-triangulated; one that cannot be keeps its triangles, and then its straight
+  // vertices too (in every region: both sides of an edge must keep the same vertices), so the
+  // regions at them are done again. (Side by side: each region's result in its own slot, the
+  // flags only read.)
+  std::vector<std::vector<Tri>> result(region_count);
+  std::vector<char> pending(region_count, 1), kept(region_count, 0);
+  for (bool again = true; again;) {
+    again = false;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, region_count, 64), [&](const tbb::blocked_range<size_t>& range) {
+      std::vector<Tri> tris;
+      for (size_t r = range.begin(); r < range.end(); ++r) {
+        if (!pending[r]) continue;
+        tris.clear();
+        for (uint32_t i = starts[r]; i < starts[r + 1]; ++i) tris.push_back(triangles[members[i]]);
+        result[r].clear();
+        kept[r] = !retriangulate(arr, tris, parents[r], uses, straight, result[r]);
+        if (kept[r]) std::vector<Tri>().swap(result[r]);  // (read from `triangles` at the end)
+      }
+    });
+    std::vector<uint32_t> restored;
+    for (size_t r = 0; r < region_count; ++r) {
+      if (!pending[r]) continue;
+      pending[r] = 0;
+      if (!kept[r]) continue;
+      for (uint32_t i = starts[r]; i < starts[r + 1]; ++i)
+        for (uint32_t v : triangles[members[i]])
+          if (straight[v]) {
+            straight[v] = 0;
+            restored.push_back(v);
+          }
+    }
+    if (restored.empty()) break;
+    std::sort(restored.begin(), restored.end());
+    for (size_t r = 0; r < region_count; ++r)
+      for (uint32_t i = starts[r]; i < starts[r + 1] && !pending[r]; ++i)
+        for (uint32_t v : triangles[members[i]])
+          if (std::binary_search(restored.begin(), restored.end(), v)) pending[r] = 1, again = true;
+  }
+  std::vector<Tri> out;
+  out.reserve(triangles.size());
+  for (uint32_t o : order) {
+    if (o & kAlone) {
+      out.push_back(triangles[o & ~kAlone]);
+      continue;
+    }
+    if (!kept[o]) {
+      out.insert(out.end(), result[o].begin(), result[o].end());
+      continue;
+    }
+    for (uint32_t i = starts[o]; i < starts[o + 1]; ++i) out.push_back(triangles[members[i]]);
   }
   return out;
 }

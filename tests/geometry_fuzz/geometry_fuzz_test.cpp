@@ -63,13 +63,15 @@ TEST(GeometryFuzz, RegressionNefRegularization) {
   expect_seed_passes(422326);
 }
 
-// A hull over a boolean whose engine result keeps rounded vertices inside flat faces: within
-// rounding's bound, not exact (92/3 + 3e-7, 7/4 + 8e-7; OpenSCAD hulls the exact Nef vertices).
+// A hull over a boolean whose engine result kept rounded vertices on straight edges of flat
+// faces (where co-refinement cut the faces' diagonals): it was within rounding's bound only
+// (92/3 + 3e-7, 7/4 + 8e-7; OpenSCAD hulls the exact Nef vertices). The coplanar merge drops
+// such vertices now, so the hull is of exact corners and compares exactly.
 TEST(GeometryFuzz, RegressionHullOfRoundedBoolean) {
   for (uint64_t seed : {415497, 410919}) {
     const CaseOutcome o = check_tree(random_tree(seed));
     EXPECT_EQ(o.failure, "") << "seed " << seed;
-    EXPECT_FALSE(o.exact) << "seed " << seed;
+    EXPECT_TRUE(o.exact) << "seed " << seed;
   }
 }
 
