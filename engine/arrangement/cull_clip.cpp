@@ -76,7 +76,7 @@ Clipped clip_to_box(const Soup& soup, const WallPlanes& walls, const ClipSegment
     const Sign c = lexicographic_compare(x.at(soup), y.at(soup));
     return is_forward() ? c == Sign::Negative : c == Sign::Positive;
   };
-  Crossing start{s.from, kernel::Interval(0.0), &a}, end{s.to, kernel::Interval(1.0), &b};
+  Crossing start{s.from, kernel::Interval(0.0), &a, {}}, end{s.to, kernel::Interval(1.0), &b, {}};
   for (int k = 0; k < 3; ++k) {
     const kernel::Interval ak = a.box().c[k], dk = b.box().c[k] - a.box().c[k];
     for (int side = 0; side < 2; ++side) {
@@ -89,9 +89,9 @@ Clipped clip_to_box(const Soup& soup, const WallPlanes& walls, const ClipSegment
       // Crosses this face's plane: entering when a is outside (at b when b lies on it), else
       // leaving (at a when a lies on it).
       Crossing x;
-      if (sa == outside && sb == Sign::Zero) x = {s.to, kernel::Interval(1.0), &b};
-      else if (sb == outside && sa == Sign::Zero) x = {s.from, kernel::Interval(0.0), &a};
-      else x = {s.at_wall(walls.at(k, c)), (kernel::Interval(c) - ak) / dk, nullptr};
+      if (sa == outside && sb == Sign::Zero) x = {s.to, kernel::Interval(1.0), &b, {}};
+      else if (sb == outside && sa == Sign::Zero) x = {s.from, kernel::Interval(0.0), &a, {}};
+      else x = {s.at_wall(walls.at(k, c)), (kernel::Interval(c) - ak) / dk, nullptr, {}};
       if (sa == outside) {
         if (before(start, x)) start = std::move(x);
       } else if (before(x, end)) {

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <string_view>
 
 #include "engine/io/number_text.hpp"
 #include "engine/io/write_mesh.hpp"
@@ -45,18 +47,36 @@ void put_u32(std::ostream& out, uint32_t n) {
 }  // namespace
 
 void write_ascii_stl(const TriangleMesh& mesh, std::ostream& out) {
-  out << "solid OpenSCAD_Model\n";
+  // Facets are formatted into one buffer and written in large blocks: a stream insertion per
+  // word cost more than the numbers' formatting.
+  std::string buf = "solid OpenSCAD_Model\n";
+  buf.reserve(1 << 17);
+  auto put = [&](std::string_view text) { buf.append(text); };
+  auto put_point = [&](const Vec3& p) {
+    put(NumberText(p.x).view());
+    buf.push_back(' ');
+    put(NumberText(p.y).view());
+    buf.push_back(' ');
+    put(NumberText(p.z).view());
+    buf.push_back('\n');
+  };
   for (const Triangle& t : mesh.triangles) {
     const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-    const Vec3 n = unit_normal(a, b, c);
-    out << "  facet normal " << NumberText(n.x) << ' ' << NumberText(n.y) << ' ' << NumberText(n.z) << "\n";
-    out << "    outer loop\n";
-    for (const Vec3* p : {&a, &b, &c})
-      out << "      vertex " << NumberText(p->x) << ' ' << NumberText(p->y) << ' ' << NumberText(p->z) << "\n";
-    out << "    endloop\n";
-    out << "  endfacet\n";
+    put("  facet normal ");
+    put_point(unit_normal(a, b, c));
+    put("    outer loop\n");
+    for (const Vec3* p : {&a, &b, &c}) {
+      put("      vertex ");
+      put_point(*p);
+    }
+    put("    endloop\n  endfacet\n");
+    if (buf.size() > (1 << 17) - 512) {
+      out.write(buf.data(), std::streamsize(buf.size()));
+      buf.clear();
+    }
   }
-  out << "endsolid OpenSCAD_Model\n";
+  put("endsolid OpenSCAD_Model\n");
+  out.write(buf.data(), std::streamsize(buf.size()));
 }
 
 void write_binary_stl(const TriangleMesh& mesh, std::ostream& out) {

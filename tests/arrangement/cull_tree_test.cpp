@@ -136,7 +136,9 @@ TEST(CullTree, ReferenceWindingsAndRestrictedFunctions) {
         for (int k = 0; k < 3; ++k)
           for (int c = 0; c < 3; ++c)
             inside &= soup.corner(t, c)[k] >= leaf.box.lo[k] && soup.corner(t, c)[k] <= leaf.box.hi[k];
-        if (inside) EXPECT_TRUE(tree.keeps(l, t));
+        if (inside) {
+          EXPECT_TRUE(tree.keeps(l, t));
+        }
       }
     }
   }

@@ -243,7 +243,9 @@ TEST(Culling, CoplanarStacksDecidedByTheirPlane) {
       expect_same(b, std::string(c.what) + ", leaves of " + std::to_string(leaf));
       plane_leaves += b.plane_leaves;
     }
-    if (c.faces_stand) EXPECT_GT(plane_leaves, 0u) << c.what;
+    if (c.faces_stand) {
+      EXPECT_GT(plane_leaves, 0u) << c.what;
+    }
   }
 }
 
