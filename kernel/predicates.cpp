@@ -247,32 +247,6 @@ Sign incircle_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const V
   return Sign::Zero;
 }
 
-Sign orient2d_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const Vec3& mc, double rc, int axis) {
-  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-  const double bax = mb[u] - ma[u], bay = mb[v] - ma[v], cax = mc[u] - ma[u], cay = mc[v] - ma[v];
-  const double left = bax * cay, right = bay * cax, det = left - right;
-  constexpr double kEps = detail::kEpsilon;
-  double bound = (3.0 + 16.0 * kEps) * kEps * (std::fabs(left) + std::fabs(right));  // Shewchuk's bound A
-  // As in incircle_near: no under- or overflow within these ranges; each product of two
-  // differences bounded by M moves by at most d (2 M + d) when each difference moves by d.
-  double big = 0;
-  for (double x : {bax, bay, cax, cay}) {
-    const double f = std::fabs(x);
-    if (!(f == 0 || (f >= 0x1p-400 && f <= 0x1p400))) return Sign::Zero;
-    big = std::max(big, f);
-  }
-  if (!(big >= 0x1p-300)) return Sign::Zero;
-  const double r = std::max({ra, rb, rc});
-  if (r > 0) {
-    const double m = big * (1.0 + 4 * kEps), d = std::max(2.0 * r, 0x1p-500);
-    bound += 2.0 * d * (2.0 * m + d);
-  }
-  bound *= 1.0 + 16 * kEps;
-  if (det > bound) return Sign::Positive;
-  if (det < -bound) return Sign::Negative;
-  return Sign::Zero;
-}
-
 // --- interval filters ---
 
 Sign orient2d(const IntervalPoint3& a, const IntervalPoint3& b, const IntervalPoint3& c, int axis) {

@@ -89,8 +89,6 @@ inline Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
 // the range where neither bound can underflow or overflow.
 Sign incircle_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const Vec3& mc, double rc, const Vec3& md,
                    double rd, int axis);
-// The same for the orientation of a, b, c projected along `axis`.
-Sign orient2d_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const Vec3& mc, double rc, int axis);
 
 // --- interval filters: Zero means undecided ---
 Sign orient2d(const IntervalPoint3& a, const IntervalPoint3& b, const IntervalPoint3& c, int axis);

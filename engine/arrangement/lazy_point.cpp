@@ -23,11 +23,7 @@ double near_radius(const LazyPoint& p, Vec3& centre) {
 
 std::optional<Sign> orient2d_filtered(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis) {
   if (a.has_doubles() && b.has_doubles() && c.has_doubles()) return kernel::orient2d(a.doubles(), b.doubles(), c.doubles(), axis);
-  Vec3 ma, mb, mc;
-  const double ra = near_radius(a, ma), rb = near_radius(b, mb), rc = near_radius(c, mc);
-  Sign s = kernel::orient2d_near(ma, ra, mb, rb, mc, rc, axis);
-  if (s != Sign::Zero) return s;
-  s = kernel::orient2d(a.box(), b.box(), c.box(), axis);
+  Sign s = kernel::orient2d(a.box(), b.box(), c.box(), axis);
   if (s != Sign::Zero) return s;
   return std::nullopt;
 }

@@ -142,49 +142,6 @@ TEST(IncircleNear, DecidedSignsHoldForEveryPointWithinTheRadius) {
   EXPECT_GT(decided_exact, random_exact * 95 / 100);
 }
 
-// The same for orientations, around random, collinear (lattice) and nudged triples.
-TEST(Orient2dNear, DecidedSignsHoldForEveryPointWithinTheRadius) {
-  size_t decided_exact = 0, random_exact = 0;
-  for (int i = 0; i < kCases / 4; ++i) {
-    uint64_t seed = 7700000 + i;
-    std::mt19937_64 rng(seed);
-    int kind = i % 6, axis = int(rng() % 3);
-    std::array<Vec3, 3> m;
-    if (kind < 4) {
-      for (Vec3& x : m) x = testing::random_point(rng, testing::kFlavors[kind]);
-    } else {
-      double offset = std::ldexp(1.0, int(rng() % 30));
-      m[0] = testing::random_lattice_point(rng, offset);
-      m[1] = testing::random_lattice_point(rng, offset);
-      m[2] = m[0] + double(int(rng() % 7) - 3) * (m[1] - m[0]);
-      if (kind == 5) m[2] = testing::nudge(rng, m[2]);
-    }
-    double scale = std::fabs(m[0][(axis + 1) % 3] - m[1][(axis + 1) % 3]) + 1e-300;
-    double r[3];
-    for (double& x : r) {
-      int e = int(rng() % 80);
-      x = e < 10 || i % 7 == 0 ? 0.0 : std::ldexp(scale, -e);
-    }
-    Sign got = orient2d_near(m[0], r[0], m[1], r[1], m[2], r[2], axis);
-    if (r[0] == 0 && r[1] == 0 && r[2] == 0 && kind < 3) {
-      ++random_exact;
-      decided_exact += got != Sign::Zero;
-    }
-    if (got == Sign::Zero) continue;
-    for (int sample = 0; sample < 4; ++sample) {
-      reference::Q3 p[3];
-      for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k) {
-          mpq_class t(sample == 0 ? (rng() % 2 ? 1000 : -1000) : int(rng() % 2001) - 1000);
-          t /= 1000;
-          p[j][k] = reference::q(m[j][k]) + t * reference::q(r[j]);
-        }
-      ASSERT_EQ(got, reference::orient2d(p[0], p[1], p[2], axis)) << "seed " << seed << " sample " << sample;
-    }
-  }
-  EXPECT_GT(decided_exact, random_exact * 95 / 100);
-}
-
 TEST(Orient3dDouble, MatchesRational) {
   for (int i = 0; i < kCases; ++i) {
     uint64_t seed = 2000000 + i;
