@@ -1,6 +1,7 @@
 #include "engine/arrangement/box_intersection.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_group.h>
 
@@ -136,6 +137,34 @@ void BoxTree::self_pairs(PairList& out) const {
 
 void BoxTree::pairs_with(const BoxTree& other, PairList& out, bool ordered) const {
   if (!empty() && !other.empty()) traverse_other(other, 1, 0, order_.size(), 1, 0, other.order_.size(), out, ordered);
+}
+
+PairList BoxTree::parallel_pairs_with(const BoxTree& other, bool ordered) const {
+  if (empty() || other.empty()) return {};
+  // Subtrees of about a 64th of the slots each: every pair lies in exactly one of them.
+  struct Subtree {
+    size_t n, b, e;
+  };
+  std::vector<Subtree> tops, next{{1, 0, order_.size()}};
+  const size_t small = std::max<size_t>(order_.size() / 64, kLeaf);
+  while (!next.empty()) {
+    Subtree s = next.back();
+    next.pop_back();
+    if (is_leaf(s.b, s.e) || s.e - s.b <= small) {
+      tops.push_back(s);
+      continue;
+    }
+    const size_t m = s.b + (s.e - s.b) / 2;
+    next.push_back({2 * s.n, s.b, m});
+    next.push_back({2 * s.n + 1, m, s.e});
+  }
+  std::vector<PairList> found(tops.size());
+  tbb::parallel_for(size_t(0), tops.size(), [&](size_t i) {
+    traverse_other(other, tops[i].n, tops[i].b, tops[i].e, 1, 0, other.order_.size(), found[i], ordered);
+  });
+  PairList all;
+  for (const PairList& f : found) all.insert(all.end(), f.begin(), f.end());
+  return all;
 }
 
 PairList intersecting_pairs(std::span<const Box3> boxes) {

@@ -32,6 +32,8 @@ class BoxTree {
   // Every intersecting pair (box of this tree, box of `other`), as (smaller id, larger id),
   // or with `ordered` as (id in this tree, id in `other`).
   void pairs_with(const BoxTree& other, PairList& out, bool ordered = false) const;
+  // The same pairs, found side by side (this tree's top split into subtrees), in no set order.
+  PairList parallel_pairs_with(const BoxTree& other, bool ordered = false) const;
 
  private:
   static constexpr size_t kLeaf = 8;  // slots per leaf: fewer nodes, brute force inside

@@ -1,6 +1,10 @@
 #include "engine/mesh/mesh_checks.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
+#include <functional>
 #include <numeric>
 #include <set>
 #include <utility>
@@ -50,16 +54,20 @@ bool edges_cancel(std::span<const Triangle> triangles) {
 }
 
 size_t count_degenerate_triangles(const TriangleMesh& mesh) {
-  size_t n = 0;
-  for (const Triangle& t : mesh.triangles) {
-    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
-      ++n;
-      continue;
-    }
-    Vec3 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
-    n += kernel::collinear(a, b, c);
-  }
-  return n;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, mesh.triangles.size(), 8192), size_t(0),
+      [&](const tbb::blocked_range<size_t>& r, size_t n) {
+        for (size_t i = r.begin(); i < r.end(); ++i) {
+          const Triangle& t = mesh.triangles[i];
+          if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
+            ++n;
+            continue;
+          }
+          n += kernel::collinear(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+        }
+        return n;
+      },
+      std::plus<>());
 }
 
 size_t count_components(const TriangleMesh& mesh) {

@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <map>
@@ -37,7 +38,7 @@ void merge_equal_vertices(TriangleMesh& m, std::vector<char>& moved, RoundStats&
   auto less = [&](uint32_t a, uint32_t b) {
     return m.vertices[a] < m.vertices[b] || (m.vertices[a] == m.vertices[b] && a < b);
   };
-  std::sort(order.begin(), order.end(), less);
+  tbb::parallel_sort(order.begin(), order.end(), less);  // (a total order: the same result)
   // The unmoved vertices at a moved one's coordinates join its run.
   if (!order.empty()) {
     size_t moved_count = order.size();
@@ -48,7 +49,7 @@ void merge_equal_vertices(TriangleMesh& m, std::vector<char>& moved, RoundStats&
       });
       if (it != order.begin() + moved_count && m.vertices[*it] == m.vertices[v]) order.push_back(v);
     }
-    std::sort(order.begin(), order.end(), less);
+    tbb::parallel_sort(order.begin(), order.end(), less);  // (a total order: the same result)
   }
   // Each run of equal coordinates becomes its first vertex (in index order: stable output).
   std::vector<uint32_t> keep_as(m.vertices.size());

@@ -1,6 +1,9 @@
 #include "engine/round/self_intersections.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -74,7 +77,7 @@ PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* move
   std::vector<Box3> boxes(mesh.triangles.size());
   for (uint32_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(mesh, mesh.triangles[t]);
   PairList pairs;
-  auto keep = [&](uint32_t t, uint32_t u) {
+  auto keep = [&](uint32_t t, uint32_t u, PairList& into) {
     const Triangle &a = mesh.triangles[t], &b = mesh.triangles[u];
     // The plane sieve first (cheaper; the mesh's vertices are distinct, so ids tell shared
     // corners), then the projection, which also settles neighbours in one plane.
@@ -82,10 +85,10 @@ PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* move
     const Vec3 pa[3] = {mesh.vertices[a[0]], mesh.vertices[a[1]], mesh.vertices[a[2]]};
     const Vec3 pb[3] = {mesh.vertices[b[0]], mesh.vertices[b[1]], mesh.vertices[b[2]]};
     if (certainly_apart(pa, ia, pb, ib)) return;  // (never for the same three corners: none is left)
-    if (!separated_in_projection(mesh, a, b)) pairs.push_back({std::min(t, u), std::max(t, u)});
+    if (!separated_in_projection(mesh, a, b)) into.push_back({std::min(t, u), std::max(t, u)});
   };
   if (!moved) {
-    for (auto [t, u] : intersecting_pairs(boxes)) keep(t, u);
+    for (auto [t, u] : intersecting_pairs(boxes)) keep(t, u, pairs);
     return pairs;
   }
   std::vector<char> touched(boxes.size(), 0);
@@ -110,12 +113,18 @@ PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* move
       near_boxes.push_back(boxes[t]);
     }
   BoxTree near_tree(near_boxes, near_ids);
-  PairList hits;
-  moved_tree.pairs_with(near_tree, hits, /*ordered=*/true);
-  // (moved t, u): once for each pair, u either unmoved or after t.
-  for (auto [t, u] : hits)
-    if (u != t && (!touched[u] || t < u)) keep(t, u);
-  std::sort(pairs.begin(), pairs.end());
+  const PairList hits = moved_tree.parallel_pairs_with(near_tree, /*ordered=*/true);
+  // (moved t, u): once for each pair, u either unmoved or after t; sieved side by side.
+  tbb::enumerable_thread_specific<PairList> kept;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, hits.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    PairList& mine = kept.local();
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      const auto [t, u] = hits[i];
+      if (u != t && (!touched[u] || t < u)) keep(t, u, mine);
+    }
+  });
+  for (const PairList& k : kept) pairs.insert(pairs.end(), k.begin(), k.end());
+  tbb::parallel_sort(pairs.begin(), pairs.end());
   return pairs;
 }
 
