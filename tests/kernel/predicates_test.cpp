@@ -78,18 +78,24 @@ std::array<Vec3, 4> cocircular(std::mt19937_64& rng, int axis) {
   return p;
 }
 
+// Kinds 0-3: random points of a flavor; 4: cocircular; 5: cocircular with one point nudged.
+std::array<Vec3, 4> incircle_case(std::mt19937_64& rng, int kind, int axis) {
+  std::array<Vec3, 4> p;
+  if (kind < 4) {
+    for (Vec3& x : p) x = testing::random_point(rng, testing::kFlavors[kind]);
+    return p;
+  }
+  p = cocircular(rng, axis);
+  if (kind == 5) p[3] = testing::nudge(rng, p[3]);
+  return p;
+}
+
 TEST(IncircleDouble, MatchesRational) {
   for (int i = 0; i < kCases; ++i) {
     uint64_t seed = 7000000 + i;
     std::mt19937_64 rng(seed);
     int kind = i % 6, axis = int(rng() % 3);
-    std::array<Vec3, 4> p;
-    if (kind < 4) {
-      for (Vec3& x : p) x = testing::random_point(rng, testing::kFlavors[kind]);
-    } else {
-      p = cocircular(rng, axis);
-      if (kind == 5) p[3] = testing::nudge(rng, p[3]);
-    }
+    const std::array<Vec3, 4> p = incircle_case(rng, kind, axis);
     Sign expected = reference::incircle(reference::q(p[0]), reference::q(p[1]), reference::q(p[2]), reference::q(p[3]), axis);
     if (kind == 4) {ASSERT_EQ(expected, Sign::Zero) << "seed " << seed;}  // (the generator's own check)
     ASSERT_EQ(incircle_exact(p[0], p[1], p[2], p[3], axis), expected) << "seed " << seed;
@@ -107,13 +113,7 @@ TEST(IncircleNear, DecidedSignsHoldForEveryPointWithinTheRadius) {
     uint64_t seed = 7500000 + i;
     std::mt19937_64 rng(seed);
     int kind = i % 6, axis = int(rng() % 3);
-    std::array<Vec3, 4> m;
-    if (kind < 4) {
-      for (Vec3& x : m) x = testing::random_point(rng, testing::kFlavors[kind]);
-    } else {
-      m = cocircular(rng, axis);
-      if (kind == 5) m[3] = testing::nudge(rng, m[3]);
-    }
+    const std::array<Vec3, 4> m = incircle_case(rng, kind, axis);
     double scale = std::fabs(m[0][(axis + 1) % 3] - m[3][(axis + 1) % 3]) + 1e-300;
     double r[4];
     for (double& x : r) {
