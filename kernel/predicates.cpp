@@ -220,12 +220,8 @@ Sign incircle_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const V
                            (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
   constexpr double kEps = detail::kEpsilon;
   double bound = (10.0 + 96.0 * kEps) * kEps * permanent;
-  // D(m) against D(p) for points p within r of m: with M >= every exact difference of the
-  // m's and each difference moved by at most d = 2 max r, every lift and every 2x2 minor
-  // moves by at most e = 2 d (2 M + d) while staying below 2 M^2 at m, so each of the three
-  // products moves by at most e (4 M^2 + e).
   // No operation here under- or overflows when every difference is zero or within
-  // [2^-200, 2^200] and the largest within [2^-100, 2^100] (products of two stay normal, their
+  // [2^-200, 2^100] and the largest within [2^-100, 2^100] (products of two stay normal, their
   // differences are multiples of a normal ulp, and so on): Shewchuk's analysis holds.
   double big = 0;
   for (double x : {adx, ady, bdx, bdy, cdx, cdy}) {
@@ -234,6 +230,10 @@ Sign incircle_near(const Vec3& ma, double ra, const Vec3& mb, double rb, const V
     big = std::max(big, f);
   }
   if (!(big >= 0x1p-100)) return Sign::Zero;
+  // D(m) against D(p) for points p within r of m: with M >= every exact difference of the
+  // m's and each difference moved by at most d = 2 max r, every lift and every 2x2 minor
+  // moves by at most e = 2 d (2 M + d) while staying below 2 M^2 at m, so each of the three
+  // products moves by at most e (4 M^2 + e).
   const double r = std::max({ra, rb, rc, rd});
   if (r > 0) {
     // (d raised to 2^-400 at least: the bound only grows, and its products stay normal.)

@@ -52,9 +52,6 @@ class LazyPoint {
   const PointKey& key() const { return key_; }
   bool in_soup() const { return soup_ != nullptr; }
   const Soup* soup() const { return soup_; }
-  bool is_input() const { return key_.kind == PointKind::Vertex; }
-  // Precondition: is_input(). A free point is its own (exact) box.
-  Vec3 input() const { return soup_ ? soup_->point(key_.id[0]) : doubles(); }
   // Whether the exact coordinates are known to be doubles (an input vertex, a free point, or a
   // recipe that shows it: double_point); then the box is that point.
   bool has_doubles() const { return doubles_; }

@@ -71,9 +71,6 @@ Result construct(const PointKey& k, const Soup& s, Vertex vertex, EdgePlane edge
   }
   return vertex(Vec3{});
 }
-}  // namespace
-
-namespace {
 
 // The one axis along which p and q differ, or -1.
 int parallel_axis(Vec3 p, Vec3 q) {

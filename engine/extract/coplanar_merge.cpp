@@ -57,6 +57,13 @@ void boundary_edges(const std::vector<Tri>& region, std::vector<uint64_t>& direc
   }
 }
 
+// Region r's triangles (members[starts[r] .. starts[r + 1]) of `triangles`) into `region`.
+void region_triangles(const std::vector<Tri>& triangles, const std::vector<uint32_t>& members,
+                      const std::vector<uint32_t>& starts, size_t r, std::vector<Tri>& region) {
+  region.clear();
+  for (uint32_t i = starts[r]; i < starts[r + 1]; ++i) region.push_back(triangles[members[i]]);
+}
+
 uint32_t from(uint64_t e) { return uint32_t(e >> 32); }
 uint32_t to(uint64_t e) { return uint32_t(e); }
 
@@ -64,7 +71,8 @@ uint32_t to(uint64_t e) { return uint32_t(e); }
 // `uses[v]` counts the output triangles using vertex v: a vertex also used outside the region
 // (a solid touching the face at that point) must stay. Vertices flagged in `straight` leave
 // the boundary: its two edges there become one (every region at such a vertex does the same).
-bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& region, uint32_t parent,
+// The region lies in the plane of soup triangle `parent`, projected along `axis`.
+bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& region, uint32_t parent, int axis,
                    const std::vector<uint32_t>& uses, const std::vector<char>& straight, std::vector<Tri>& out) {
   // Only a vertex whose every triangle is in the region can go: most regions (a face cut once)
   // have none, and end here.
@@ -127,8 +135,6 @@ bool retriangulate(const arrangement::Arrangement& arr, const std::vector<Tri>& 
   std::sort(on_boundary.begin(), on_boundary.end());
 
   const arrangement::Soup& soup = *arr.soup;
-  Vec3 a = soup.corner(parent, 0), b = soup.corner(parent, 1), c = soup.corner(parent, 2);
-  int axis = arrangement::dominant_axis(a, b, c);
   // Region triangles follow the output orientation; mirror so they are counter-clockwise.
   const Tri& t0 = region.front();
   Sign s = arrangement::orient2d(arr.vertices[t0[0]], arr.vertices[t0[1]], arr.vertices[t0[2]], axis);
@@ -224,8 +230,7 @@ std::vector<char> straight_vertices(const arrangement::Arrangement& arr, const s
     std::vector<Tri> region;
     std::vector<uint64_t> directed, edges, reversed;
     for (size_t r = block * kBlock; r < std::min(region_count, (block + 1) * kBlock); ++r) {
-      region.clear();
-      for (uint32_t i = starts[r]; i < starts[r + 1]; ++i) region.push_back(triangles[members[i]]);
+      region_triangles(triangles, members, starts, r, region);
       // Boundary vertices with one edge out (edges sorted by their start) and one edge in.
       boundary_edges(region, directed, edges);
       reversed.clear();
@@ -369,20 +374,18 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
   // Each region re-triangulated; one that cannot be keeps its triangles, and then its straight
   // vertices too (in every region: both sides of an edge must keep the same vertices), so the
   // regions at them are done again. (Side by side: each region's result in its own slot, the
-  // flags only read.)
+  // flags only read. A kept region's triangles are read from `triangles` at the end:
+  // retriangulate adds nothing to its result when it fails.)
   std::vector<std::vector<Tri>> result(region_count);
   std::vector<char> pending(region_count, 1), kept(region_count, 0);
-  for (bool again = true; again;) {
-    again = false;
+  for (;;) {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, region_count, 64), [&](const tbb::blocked_range<size_t>& range) {
       std::vector<Tri> tris;
       for (size_t r = range.begin(); r < range.end(); ++r) {
         if (!pending[r]) continue;
-        tris.clear();
-        for (uint32_t i = starts[r]; i < starts[r + 1]; ++i) tris.push_back(triangles[members[i]]);
+        region_triangles(triangles, members, starts, r, tris);
         result[r].clear();
-        kept[r] = !retriangulate(arr, tris, parents[r], uses, straight, result[r]);
-        if (kept[r]) std::vector<Tri>().swap(result[r]);  // (read from `triangles` at the end)
+        kept[r] = !retriangulate(arr, tris, parents[r], axes[r], uses, straight, result[r]);
       }
     });
     std::vector<uint32_t> restored;
@@ -402,7 +405,7 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
     for (size_t r = 0; r < region_count; ++r)
       for (uint32_t i = starts[r]; i < starts[r + 1] && !pending[r]; ++i)
         for (uint32_t v : triangles[members[i]])
-          if (std::binary_search(restored.begin(), restored.end(), v)) pending[r] = 1, again = true;
+          if (std::binary_search(restored.begin(), restored.end(), v)) pending[r] = 1;
   }
   std::vector<Tri> out;
   out.reserve(triangles.size());
