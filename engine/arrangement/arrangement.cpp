@@ -4,6 +4,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <chrono>
+#include <algorithm>
 #include <functional>
 #include <cstdlib>
 #include <optional>
@@ -191,6 +192,25 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
   return arr;
 }
 
+// The caller's pairs (ArrangementOptions::only_pairs) as pairs of soup triangles, in the order
+// corefine takes; pairs with a triangle the soup left out (degenerate) go.
+PairList soup_pairs(const Soup& soup, std::span<const TriangleMesh> operands, const PairList& given) {
+  std::vector<size_t> offset(operands.size() + 1, 0);
+  for (size_t i = 0; i < operands.size(); ++i) offset[i + 1] = offset[i] + operands[i].triangles.size();
+  std::vector<uint32_t> soup_of(offset.back(), ~0u);
+  for (uint32_t s = 0; s < soup.triangles.size(); ++s)
+    soup_of[offset[soup.triangles[s].operand] + soup.triangles[s].source] = s;
+  PairList pairs;
+  pairs.reserve(given.size());
+  for (auto [a, b] : given) {
+    const uint32_t t = soup_of.at(a), u = soup_of.at(b);
+    if (t != ~0u && u != ~0u && t != u) pairs.push_back({std::min(t, u), std::max(t, u)});
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
 }  // namespace
 
 bool always_cull_from_environment() { return std::getenv("CSGEVAL_CULL_ALWAYS") != nullptr; }
@@ -200,6 +220,10 @@ Arrangement build_arrangement(std::span<const TriangleMesh> operands, const Arra
   for (bool c : options.clean_operands) trusting |= c;
   try {
     Prepared p = prepare(operands, options.clean_operands);
+    if (options.only_pairs) {
+      const PairList given = soup_pairs(*p.soup, operands, *options.only_pairs);
+      return build_full(std::move(p), &given);
+    }
     PairList pairs;
     if (options.formula && !options.formula->is_constant() && p.all_closed && !std::getenv("CSGEVAL_NO_CULL"))
       if (std::optional<Arrangement> culled = try_culled(p, *options.formula, options, pairs))

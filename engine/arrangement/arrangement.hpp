@@ -114,6 +114,11 @@ struct ArrangementOptions {
   // would not pay (tests).
   CullOptions cull = CullOptions::from_environment();
   bool always_cull = always_cull_from_environment();
+  // When set, only these pairs of triangles are intersected: the caller knows that every other
+  // pair meets at most in corners or an edge they share by index (rounding's repair, which found
+  // the crossing pairs exactly). A triangle is named by its index in the operands' triangles
+  // taken one operand after another. No culling then.
+  const std::vector<std::pair<uint32_t, uint32_t>>* only_pairs = nullptr;
 };
 
 // Builds the arrangement of the operands (each a PWN triangle mesh). Throws NotClosedError.

@@ -17,6 +17,7 @@
 namespace csgeval::round {
 
 using kernel::Sign;
+using PairList = std::vector<std::pair<uint32_t, uint32_t>>;
 
 namespace {
 
@@ -180,17 +181,21 @@ TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std:
 // The exact self-union of a closed double mesh, rounded again. The mesh is the engine's own
 // result: when it is not closed, that is a bug upstream, never the user's operand -- reported as
 // such (a NotClosedError escaping would read as "operand 0 not closed" and drop a user's leaf).
-TriangleMesh self_union(const TriangleMesh& m, std::vector<char>& moved, RoundStats& stats) {
+// `crossing`, when known: every pair of triangles that meets beyond corners or an edge it shares
+// (find_self_intersections over a mesh whose other pairs are known not to); only those are
+// intersected. The result's triangles at exact doubles are pieces of the exact union's boundary,
+// which does not cross itself: `moved` flags, as for the first rounding, the other vertices.
+TriangleMesh self_union(const TriangleMesh& m, const PairList* crossing, std::vector<char>& moved, RoundStats& stats) {
   arrangement::Arrangement arr;
+  arrangement::ArrangementOptions options;
+  options.only_pairs = crossing;
   try {
-    arr = arrangement::build_arrangement(std::span<const TriangleMesh>(&m, 1));
+    arr = arrangement::build_arrangement(std::span<const TriangleMesh>(&m, 1), options);
   } catch (const arrangement::NotClosedError& e) {
     throw RoundingError(std::string("the exact result is not closed (") + e.what() + ")");
   }
   auto tris = extract::extract_boundary(arr, [](const arrangement::WindingVector& w) { return w[0] > 0; });
-  TriangleMesh out = rounded(arr, tris, moved, stats);
-  std::fill(moved.begin(), moved.end(), 1);  // the input of this arrangement was not valid: check all
-  return out;
+  return rounded(arr, tris, moved, stats);
 }
 
 }  // namespace
@@ -209,8 +214,9 @@ TriangleMesh round_solid(const arrangement::Arrangement& arr, const std::vector<
   std::vector<char> moved;
   TriangleMesh m = rounded(arr, triangles, moved, stats);
   for (int pass = 0; pass < 8; ++pass) {
-    auto crossing = find_self_intersections(m, &moved);
-    if (crossing.empty() && count_degenerate_triangles(m) == 0) return m;
+    PairList crossing = find_self_intersections(m, &moved);
+    size_t degenerate = count_degenerate_triangles(m);
+    if (crossing.empty() && degenerate == 0) return m;
     ++stats.repair_passes;
     if (pass > 0) {
       // Coarser coordinates for the vertices of crossing triangles (Zhou 6.1).
@@ -223,8 +229,12 @@ TriangleMesh round_solid(const arrangement::Arrangement& arr, const std::vector<
         moved[v] = 1;
       }
       clean(m, moved, stats);
+      // (Moved vertices, renumbered triangles: the pairs that now cross.)
+      crossing = find_self_intersections(m, &moved);
+      degenerate = count_degenerate_triangles(m);
     }
-    m = self_union(m, moved, stats);
+    // Degenerate triangles are left out of the crossing pairs: then every pair is intersected.
+    m = self_union(m, degenerate == 0 ? &crossing : nullptr, moved, stats);
   }
   throw RoundingError("could not round the exact result to a valid double-precision mesh");
 }
