@@ -10,6 +10,7 @@ csgeval_stage(compile
     leaf_mesh.cpp
     program.cpp
     provenance.cpp
+    same_boolean.cpp
     nested_jobs.cpp
     tree_walk.cpp
   DEPENDS geometry

@@ -14,6 +14,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -64,14 +65,37 @@ class NestedJobs {
     uint32_t waiting = 0;        // children not finished yet
     int parent = -1;             // the job that has this one's result among its leaves
     bool done = false;
+    bool uncached = false;       // evaluated on its own (the same job's result was not kept)
+  };
+  // A boolean evaluated once for every job that is the same (same_boolean.hpp): by its first
+  // job, the leader; jobs that come while it runs follow it and take its result when it is done.
+  struct Entry {
+    uint64_t hash = 0;
+    uint32_t leader = 0;
+    Compiled input;          // the leader's leaves and expression, once it is done
+    bool done = false;
+    bool usable = false;     // done without messages or failure: the result stands for every same job
+    TriangleMesh result;
+    std::vector<uint32_t> followers;
   };
   void run(uint32_t job);
   void launch(uint32_t job);
+  // Under mutex_: the entry `job` (its leaves in place, `hash` theirs) is the same as, or leads
+  // (`leads` set; nullptr when it is not kept: more than the entries may hold).
+  Entry* entry_for(uint32_t job, uint64_t hash, bool& leads);
+  // Ends a job: done, and its parent launched when it was the last child the parent waited for.
+  void complete(Job& job);
+  // The leader is done: its entry takes its input and result, its followers end with the result
+  // (or, when it is not usable, run on their own).
+  void settle(Entry& entry, Job& leader, bool usable);
 
   const BooleanEvaluator& evaluate_;
   Warnings& warnings_;
   const bool concurrent_;
   std::deque<Job> jobs_;  // (a deque: jobs do not move when more start; indexed under mutex_)
+  std::deque<Entry> entries_;
+  std::unordered_multimap<uint64_t, uint32_t> entry_of_hash_;
+  size_t kept_triangles_ = 0;  // in the entries' inputs and results
   std::mutex mutex_;
   tbb::task_group group_;
 };

@@ -182,7 +182,8 @@ TEST(EvaluateModel, NestedBooleansOnTwoThreadsGiveTheSequentialResultAndMessages
     const double c = std::cos(0.3 * (i + 1)), s = std::sin(0.3 * (i + 1));
     csg += " multmatrix([[" + std::to_string(c) + ", " + std::to_string(-s) + ", 0, " + std::to_string(i) + "], [" +
            std::to_string(s) + ", " + std::to_string(c) + ", 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) union() { "
-           "sphere($fn = 24, r = 0.8); multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) "
+           "sphere($fn = 24, r = " + std::to_string(0.8 + 0.01 * i) +  // (six different booleans)
+           "); multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) "
            "cube(size = [1, 1, 1]);" + (i % 2 == 0 ? " " + open_tetrahedron : std::string()) + " }";
   }
   csg += " square(size = [1, 1]); }";  // the walk's own warning, after every nested boolean
@@ -204,6 +205,33 @@ TEST(EvaluateModel, NestedBooleansOnTwoThreadsGiveTheSequentialResultAndMessages
   // In the order of the nested booleans: their columns are those of the polyhedra.
   const auto column = [](const std::string& m) { return std::stoi(m.substr(m.find("t.csg:1:") + 8)); };
   for (int i = 0; i + 1 < 3; ++i) EXPECT_LT(column(messages[1][i]), column(messages[1][i + 1]));
+}
+
+// Nested booleans that are the same in their own frames (a tree's repeated branches) are
+// evaluated once (nested_jobs.hpp, same_boolean.hpp), on one thread and on two: six rotated
+// copies of one union, apart from each other, make two boolean calls (the copy and the top
+// level), and the result is six times the copy's volume, the same mesh on one and two threads.
+TEST(EvaluateModel, RepeatedNestedBooleansAreEvaluatedOnce) {
+  const std::string copy = "union() { sphere($fn = 24, r = 0.8); multmatrix([[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], "
+                           "[0, 0, 0, 1]]) cube(size = [1, 1, 1]); }";
+  const std::string rotated = "multmatrix([[0.6, -0.8, 0, 0], [0.8, 0.6, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) " + copy;
+  std::string csg = "union() {";
+  for (int i = 0; i < 6; ++i)
+    csg += " multmatrix([[1, 0, 0, " + std::to_string(4 * i) + "], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) " + rotated;
+  csg += " }";
+  const double one = tools::mesh_figures(evaluate_text(rotated).model.mesh).volume;
+  EXPECT_GT(one, 2.5);
+  TriangleMesh meshes[2];
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    const Evaluated e = evaluate_text(csg);
+    EXPECT_EQ(e.stats.boolean_calls, 2u) << threads << " threads";
+    EXPECT_TRUE(e.warnings.messages().empty());
+    meshes[threads - 1] = e.model.mesh;
+  }
+  EXPECT_NEAR(tools::mesh_figures(meshes[0]).volume, 6 * one, 1e-9 * one);
+  EXPECT_EQ(meshes[0].vertices, meshes[1].vertices);
+  EXPECT_EQ(meshes[0].triangles, meshes[1].triangles);
 }
 
 // The leaves of one boolean are meshed side by side (tree_walk.cpp, operands_of): on two

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <atomic>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -116,6 +117,84 @@ TEST(NestedJobs, TheFirstFailureOfASequentialWalkIsThrown) {
     jobs.start(named("fails"), {}, {}, {});
     EXPECT_THROW(jobs.wait(std::make_exception_ptr(std::logic_error("walk failed")), at_walk_error), std::logic_error);
   }
+}
+
+// Jobs that are the same boolean (the same leaves and expression, whatever their provenance)
+// are evaluated once: on two threads, a job that comes while the same one runs takes its result
+// when it is done; on one, it finds the result kept. Each still gets its own Finish.
+TEST(NestedJobs, TheSameBooleanIsEvaluatedOnce) {
+  for (bool concurrent : {true, false}) {
+    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, concurrent ? 2 : 1);
+    Engine engine;
+    std::atomic<int> calls{0};
+    const BooleanEvaluator evaluate = [&](const Compiled& sub, Warnings&) {
+      ++calls;
+      std::this_thread::sleep_for(std::chrono::milliseconds(sub.provenance.at(0).node == "slow" ? 60 : 0));
+      ModelStats stats;
+      return evaluate_compiled(sub, engine.ctx, engine.options, stats, false);
+    };
+    // Each job's provenance says which job it is: Finish sees the job's own leaves.
+    const NestedJobs::Finish finish = [](const TriangleMesh& mesh, const Compiled& sub) {
+      return std::vector<Provenance>(mesh.triangles.size(), sub.provenance.at(0));
+    };
+    auto two_cubes = [](const char* node) {
+      Compiled c = union_of({testing::cube(1), testing::cube(1, {0.5, 0, 0})});  // volume 1.5
+      c.provenance[0].node = node;
+      return c;
+    };
+    Warnings walk;
+    NestedJobs jobs(evaluate, walk, concurrent);
+    const uint32_t a = jobs.start(two_cubes("slow"), {}, {}, finish);
+    const uint32_t b = jobs.start(two_cubes("b"), {}, {}, finish);
+    const uint32_t c = jobs.start(union_of({testing::cube(2)}), {}, {}, finish);  // another boolean
+    auto moved_by_10 = [] {
+      PendingTransforms shift;
+      geometry::Matrix4 m{};
+      for (int k = 0; k < 4; ++k) m[k][k] = 1;
+      m[0][3] = 10;
+      shift.add(0, 1, m);
+      return shift;
+    };
+    // Over two more of a's kind (their results are taken as d's and e's leaves), moved alike:
+    // the same boolean again.
+    const uint32_t a2 = jobs.start(two_cubes("a2"), {}, {}, finish);
+    const uint32_t a3 = jobs.start(two_cubes("a3"), {}, {}, finish);
+    const uint32_t d = jobs.start(union_of({TriangleMesh{}, testing::cube(1)}), {{0, a2}}, moved_by_10(), finish);
+    const uint32_t e = jobs.start(union_of({TriangleMesh{}, testing::cube(1)}), {{0, a3}}, moved_by_10(), finish);
+    jobs.wait();
+    EXPECT_EQ(calls.load(), 3) << "concurrent " << concurrent;  // a, c and d
+    const TriangleMesh ra = jobs.take(a), rb = jobs.take(b), rd = jobs.take(d), re = jobs.take(e);
+    EXPECT_EQ(ra.triangles, rb.triangles);
+    EXPECT_EQ(ra.vertices, rb.vertices);
+    EXPECT_DOUBLE_EQ(tools::mesh_figures(rb).volume, 1.5);
+    EXPECT_DOUBLE_EQ(tools::mesh_figures(jobs.take(c)).volume, 8);
+    EXPECT_EQ(rd.vertices, re.vertices);
+    EXPECT_DOUBLE_EQ(tools::mesh_figures(re).volume, 2.5);
+    const std::vector<Provenance> pa = jobs.take_provenance(a), pb = jobs.take_provenance(b);
+    ASSERT_EQ(pb.size(), rb.triangles.size());
+    EXPECT_EQ(pa.at(0).node, "slow");
+    EXPECT_EQ(pb.at(0).node, "b");
+    EXPECT_TRUE(walk.messages().empty());
+  }
+}
+
+// A boolean whose evaluation has messages is not taken for another: each same job is evaluated
+// and says what it says, in walk order.
+TEST(NestedJobs, BooleansWithMessagesAreEachEvaluated) {
+  const tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+  Engine engine;
+  const BooleanEvaluator evaluate = engine.evaluator();  // says the volume
+  Warnings walk;
+  NestedJobs jobs(evaluate, walk, true);
+  Compiled slow = union_of({testing::cube(1)});
+  slow.provenance[0].node = "slow";
+  jobs.start(std::move(slow), {}, {}, {});
+  walk.add("t.csg", {}, "walk 1");
+  jobs.start(union_of({testing::cube(1)}), {}, {}, {});
+  jobs.wait();
+  const std::vector<std::string> expected = {"WARNING: t.csg:0: volume 1.000000", "WARNING: t.csg:0: walk 1",
+                                             "WARNING: t.csg:0: volume 1.000000"};
+  EXPECT_EQ(walk.messages(), expected);
 }
 
 }  // namespace
