@@ -3,6 +3,7 @@
 // --frontend=openscad), evaluates it, writes the solid to each output; the outputs it does not
 // make are handed to openscad. OpenSCAD 2021.01's command line.
 // Exit status: 0 success, 1 error (message on stderr), 2 bad usage.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -242,9 +244,21 @@ int run_with_large_stack(const std::function<int()>& body) {
   return status;
 }
 
+// One process, one model: memory it frees is soon asked for again (each leaf's meshing, each
+// phase's arrays). glibc would give large blocks back to the kernel and take fresh, zeroed pages
+// for the next (a page fault per 4 KiB); kept, they are reused. Blocks up to 32 MiB (glibc's
+// largest setting) come from the heap, which is not trimmed. Measured one thread: fibo_sphere_100
+// 6.56 -> 6.21 s, linkCup_Fine 3.42 -> 3.24 s, YAF_body4grommet 7.19 -> 6.99 s; peak memory
+// within a few percent. (The library leaves the allocator as its host configured it.)
+void keep_freed_memory() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory();
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporary_and_die);
   CommandLine cl;
   try {
