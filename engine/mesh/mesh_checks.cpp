@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/mesh/edge_buckets.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval {
@@ -34,6 +35,17 @@ std::vector<uint32_t> merged_vertices(const TriangleMesh& m) {
 bool is_closed(const TriangleMesh& mesh) { return edges_cancel(mesh.triangles); }
 
 bool edges_cancel(std::span<const Triangle> triangles) {
+  const uint32_t vertices = vertex_bound(triangles);
+  if (EdgeBuckets::dense(vertices, triangles.size())) {
+    const EdgeBuckets buckets(triangles, vertices);
+    bool cancel = true;
+    buckets.for_each_edge([&](uint32_t first, uint32_t last) {
+      long sum = 0;
+      for (uint32_t i = first; i < last; ++i) sum += buckets.entries[i].forward ? 1 : -1;
+      cancel &= sum == 0;
+    });
+    return cancel;
+  }
   // (smaller index, larger index) with +1 / -1 by direction, sorted: each edge must sum to zero.
   std::vector<std::pair<uint64_t, int>> edges;
   edges.reserve(3 * triangles.size());

@@ -11,6 +11,7 @@
 #include <numeric>
 #include <optional>
 
+#include "engine/mesh/edge_buckets.hpp"
 #include "kernel/big_float.hpp"
 #include "kernel/predicates.hpp"
 
@@ -93,14 +94,15 @@ size_t find(std::vector<size_t>& parent, size_t i) {
 std::vector<size_t> triangle_shells(const TriangleMesh& m) {
   std::vector<size_t> parent(m.triangles.size());
   std::iota(parent.begin(), parent.end(), 0);
-  std::map<std::pair<uint32_t, uint32_t>, size_t> first;
-  for (size_t t = 0; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      uint32_t a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      auto [it, inserted] = first.emplace(std::pair{a, b}, t);
-      if (!inserted) parent[find(parent, t)] = find(parent, it->second);
-    }
+  // Triangles that share an edge join; each set's root is its smallest triangle.
+  const auto join = [&](size_t a, size_t b) {
+    a = find(parent, a), b = find(parent, b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
+  const EdgeBuckets buckets(m.triangles, uint32_t(m.vertices.size()));
+  buckets.for_each_edge([&](uint32_t first, uint32_t last) {
+    for (uint32_t i = first + 1; i < last; ++i) join(buckets.entries[first].triangle, buckets.entries[i].triangle);
+  });
   for (size_t t = 0; t < parent.size(); ++t) parent[t] = find(parent, t);
   return parent;
 }

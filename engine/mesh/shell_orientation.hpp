@@ -19,7 +19,7 @@ namespace csgeval {
 size_t misoriented_shells(const TriangleMesh& mesh);
 
 // The shell of every triangle (triangles connected through edges, vertices compared by index): a
-// representative triangle index per triangle.
+// representative triangle index per triangle (the shell's smallest).
 std::vector<size_t> triangle_shells(const TriangleMesh& mesh);
 
 }  // namespace csgeval

@@ -9,6 +9,7 @@ csgeval_add_gtest(e2e_tests
     io_test.cpp
     meshdiff_test.cpp
     nested_jobs_test.cpp
+    mesh_checks_test.cpp
   LIBS csgeval_engine csgeval_meshdiff)
 target_sources(e2e_tests PRIVATE cli_test.cpp cli_openscad_test.cpp soft_failures_test.cpp resource_limits_test.cpp)
 target_compile_definitions(e2e_tests PRIVATE CSGEVAL_CLI_PATH="$<TARGET_FILE:csgeval>")
