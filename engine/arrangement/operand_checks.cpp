@@ -1,5 +1,6 @@
 #include "engine/arrangement/operand_checks.hpp"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -30,16 +31,30 @@ std::vector<Range> operand_ranges(const Soup& soup) {
   return r;
 }
 
-// The range's triangles are one operand's and their edges cancel (mesh_checks.hpp).
-bool closed_operand(const Soup& soup, Range r) {
+// The range's triangles are one operand's and their edges cancel (mesh_checks.hpp). The soup's
+// vertex ids are renumbered densely for the check (`local`: soup vertex -> ~0u, a scratch the
+// size of the soup's vertices, left as it was found).
+bool closed_operand(const Soup& soup, Range r, std::vector<uint32_t>& local) {
   std::vector<Triangle> triangles;
+  std::vector<uint32_t> used;
   triangles.reserve(r.end - r.begin);
-  for (uint32_t t = r.begin; t < r.end; ++t) {
+  bool contiguous = true;
+  for (uint32_t t = r.begin; t < r.end && contiguous; ++t) {
     const SoupTriangle& s = soup.triangles[t];
-    if (s.operand != soup.triangles[r.begin].operand) return false;  // not contiguous
-    triangles.push_back({s.v[0], s.v[1], s.v[2]});
+    contiguous = s.operand == soup.triangles[r.begin].operand;
+    Triangle tri;
+    for (int k = 0; k < 3; ++k) {
+      uint32_t& id = local[s.v[k]];
+      if (id == ~0u) {
+        id = uint32_t(used.size());
+        used.push_back(s.v[k]);
+      }
+      tri[k] = id;
+    }
+    triangles.push_back(tri);
   }
-  return edges_cancel(triangles);
+  for (uint32_t v : used) local[v] = ~0u;
+  return contiguous && edges_cancel(triangles);
 }
 
 // Every triangle has c strictly on the same side (behind, or in front for an inside-out
@@ -107,12 +122,14 @@ bool proven_clean(const Soup& soup, Range r) {
 std::vector<OperandFacts> check_operands(const Soup& soup) {
   const std::vector<Range> ranges = operand_ranges(soup);
   std::vector<OperandFacts> facts(soup.operand_count);
+  tbb::enumerable_thread_specific<std::vector<uint32_t>> scratch(
+      [&] { return std::vector<uint32_t>(soup.vertices.size(), ~0u); });
   tbb::parallel_for(size_t(0), ranges.size(), [&](size_t op) {
     if (ranges[op].begin == ranges[op].end) {
       facts[op] = {true, true};  // nothing left of it: empty, trivially closed
       return;
     }
-    facts[op].closed = closed_operand(soup, ranges[op]);
+    facts[op].closed = closed_operand(soup, ranges[op], scratch.local());
     facts[op].clean = facts[op].closed && proven_clean(soup, ranges[op]);
   });
   return facts;
