@@ -67,14 +67,15 @@ std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces
         i = j;
       }
   });
-  size_t total = 0;
-  for (const auto& part : parts) total += part.size();
-  std::vector<ArrangementFace> out;
-  out.reserve(total);  // growth would copy and touch fresh pages again
-  for (auto& part : parts) {
-    std::move(part.begin(), part.end(), std::back_inserter(out));
-    std::vector<ArrangementFace>().swap(part);
-  }
+  // Joined side by side too: each part moved to its offset (the copy and the fresh pages it
+  // touches were a serial pass over every face).
+  std::vector<size_t> offset(blocks + 1, 0);
+  for (uint32_t b = 0; b < blocks; ++b) offset[b + 1] = offset[b] + parts[b].size();
+  std::vector<ArrangementFace> out(offset[blocks]);
+  tbb::parallel_for(uint32_t(0), blocks, [&](uint32_t block) {
+    std::move(parts[block].begin(), parts[block].end(), out.begin() + long(offset[block]));
+    std::vector<ArrangementFace>().swap(parts[block]);
+  });
   return out;
 }
 
