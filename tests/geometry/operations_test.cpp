@@ -9,6 +9,8 @@
 
 #include "engine/geometry/degree_trig.hpp"
 #include "engine/geometry/grid.hpp"
+#include "engine/geometry/operations.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/geometry/geometry.hpp"
 
 namespace csgeval::geometry::test {
@@ -100,6 +102,51 @@ TEST(Quantize, GridMatchesPlainNeighbourSearch) {
       ASSERT_EQ(v, snapped) << trial << " " << i;
     }
   }
+}
+
+}  // namespace
+}  // namespace csgeval::geometry::test
+
+namespace csgeval::geometry::test {
+namespace {
+
+// OpenSCAD's convexity test (convexity.cpp), which decides whether a leaf goes into a boolean as
+// its convex hull: convex solids pass; a dented one, two pieces, an open or non-manifold one do
+// not; a coordinate -0 is the same as 0 (its edges still meet their twins).
+TEST(Convexity, ApproximatelyConvexAsOpenscad) {
+  const Resolution fine{24, 12, 2};
+  EXPECT_TRUE(is_approximately_convex(tessellate_faces(mesh_cube(1, 2, 3, false))));
+  EXPECT_TRUE(is_approximately_convex(tessellate_faces(mesh_sphere(2, fine))));
+  EXPECT_TRUE(is_approximately_convex(tessellate_faces(mesh_cylinder(3, 2, 1, true, fine))));
+  // -0 where 0 was, in every other polygon (its quads as they are: tessellation would merge the
+  // two zeros into one vertex).
+  PolySet signed_zero = mesh_cube(1, 1, 1, false);
+  for (size_t i = 0; i < signed_zero.polygon_count(); i += 2)
+    for (Vec3& v : signed_zero.polygon(i))
+      for (int k = 0; k < 3; ++k)
+        if (v[k] == 0) v[k] = -0.0;
+  EXPECT_TRUE(is_approximately_convex(signed_zero));
+  // A corner pushed in towards the centre: concave there.
+  PolySet dented = mesh_cube(1, 1, 1, false);
+  for (Vec3& v : dented.points)
+    if (v == Vec3{1, 1, 1}) v = Vec3{0.6, 0.6, 0.6};
+  EXPECT_FALSE(is_approximately_convex(tessellate_faces(dented)));
+  // Two cubes apart: the second's faces are not reached from the first's.
+  PolySet two = mesh_cube(1, 1, 1, false), other = mesh_cube(1, 1, 1, false);
+  for (Vec3& v : other.points) v.x += 3;
+  two.append(other);
+  EXPECT_FALSE(is_approximately_convex(tessellate_faces(two)));
+  // A face missing (open), a face twice (an edge used twice in one direction).
+  PolySet cube = tessellate_faces(mesh_cube(1, 1, 1, false));
+  PolySet open, doubled = cube;
+  for (size_t i = 1; i < cube.polygon_count(); ++i) {
+    open.begin_polygon();
+    for (const Vec3& v : cube.polygon(i)) open.append_vertex(v);
+  }
+  doubled.begin_polygon();
+  for (const Vec3& v : cube.polygon(0)) doubled.append_vertex(v);
+  EXPECT_FALSE(is_approximately_convex(open));
+  EXPECT_FALSE(is_approximately_convex(doubled));
 }
 
 }  // namespace
