@@ -6,12 +6,14 @@ namespace csgeval::compile {
 
 namespace {
 
-// One 64-bit word into the running hash (a multiply-xorshift mix: every input bit reaches every
+// One 64-bit word into the running hash (splitmix64's finalizer: every input bit reaches every
 // output bit).
 uint64_t mix(uint64_t h, uint64_t word) {
-  h ^= word + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-  h *= 0xbf58476d1ce4e5b9ull;
-  return h ^ (h >> 31);
+  uint64_t x = h ^ word;
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
 }
 
 uint64_t bits(double x) { return std::bit_cast<uint64_t>(x); }
