@@ -1,5 +1,6 @@
 // The path of a PolySet into a CGAL boolean in OpenSCAD 2021.01
 // (cgalutils.cc createNefPolyhedronFromPolySet, cgalutils-polyhedron.cc CGAL_Build_PolySet).
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <set>
@@ -67,29 +68,48 @@ class MeshBuilder {
 // Why CGAL's Polyhedron builder + is_closed() would refuse the mesh: an edge used twice in one
 // direction, an edge without its opposite, or a vertex whose faces form more than one fan.
 std::string closedness_problem(const TriangleMesh& m) {
-  std::unordered_set<uint64_t> directed;
-  directed.reserve(m.triangles.size() * 3);
+  // Each corner v of triangle (v, x, y) as (x, y) in v's bucket: v's directed edge to x, and v's
+  // link going x -> y. Buckets sorted by x (a counting sort by v, then each small bucket).
+  struct Corner {
+    uint32_t x, y;
+  };
+  const size_t n = m.vertices.size();
+  std::vector<uint32_t> start(n + 1, 0);
   for (const Triangle& t : m.triangles)
-    for (int k = 0; k < 3; ++k)
-      if (!directed.insert(edge_key(t[k], t[(k + 1) % 3])).second) return "an edge is used twice in the same direction";
+    for (uint32_t v : t) ++start[v + 1];
+  for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<Corner> corners(start[n]);
+  std::vector<uint32_t> next(start.begin(), start.end() - 1);
   for (const Triangle& t : m.triangles)
-    for (int k = 0; k < 3; ++k)
-      if (!directed.count(edge_key(t[(k + 1) % 3], t[k]))) return "The given mesh is not closed!";
-  // Link of each vertex: in triangle (a, v, b) the link goes b -> a around v.
-  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> link(m.vertices.size());
-  for (const Triangle& t : m.triangles)
-    for (int k = 0; k < 3; ++k) link[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
-  for (const auto& l : link) {
-    if (l.empty()) continue;
-    std::unordered_map<uint32_t, uint32_t> next;
-    for (const auto& [a, b] : l) next[a] = b;
+    for (int k = 0; k < 3; ++k) corners[next[t[k]]++] = {t[(k + 1) % 3], t[(k + 2) % 3]};
+  const auto by_x = [](const Corner& a, const Corner& b) { return a.x < b.x; };
+  for (size_t v = 0; v < n; ++v) std::sort(corners.begin() + start[v], corners.begin() + start[v + 1], by_x);
+  // The corner of v whose edge goes to x, or nullptr.
+  const auto find = [&](uint32_t v, uint32_t x) -> const Corner* {
+    const auto first = corners.begin() + start[v], last = corners.begin() + start[v + 1];
+    const auto it = std::lower_bound(first, last, Corner{x, 0}, by_x);
+    return it != last && it->x == x ? &*it : nullptr;
+  };
+  for (size_t v = 0; v < n; ++v)
+    for (uint32_t i = start[v] + 1; i < start[v + 1]; ++i)
+      if (corners[i].x == corners[i - 1].x) return "an edge is used twice in the same direction";
+  for (uint32_t v = 0; v < n; ++v)
+    for (uint32_t i = start[v]; i < start[v + 1]; ++i)
+      if (!find(corners[i].x, v)) return "The given mesh is not closed!";
+  // Every edge once each way: each link is a permutation of the neighbours; one fan is one cycle.
+  for (uint32_t v = 0; v < n; ++v) {
+    const size_t size = start[v + 1] - start[v];
+    if (size == 0) continue;
+    const uint32_t first = corners[start[v]].x;
+    uint32_t cur = first;
     size_t steps = 0;
-    uint32_t start = l[0].first, cur = start;
     do {
-      cur = next[cur];
+      const Corner* c = find(v, cur);
+      if (!c) return "a vertex is not manifold (its faces form several fans)";
+      cur = c->y;
       ++steps;
-    } while (cur != start && steps <= l.size());
-    if (steps != l.size()) return "a vertex is not manifold (its faces form several fans)";
+    } while (cur != first && steps <= size);
+    if (steps != size) return "a vertex is not manifold (its faces form several fans)";
   }
   return {};
 }
