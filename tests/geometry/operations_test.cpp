@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <vector>
 
 #include "engine/geometry/degree_trig.hpp"
 #include "engine/geometry/grid.hpp"
@@ -147,6 +148,45 @@ TEST(Convexity, ApproximatelyConvexAsOpenscad) {
   for (const Vec3& v : cube.polygon(0)) doubled.append_vertex(v);
   EXPECT_FALSE(is_approximately_convex(open));
   EXPECT_FALSE(is_approximately_convex(doubled));
+}
+
+// Why OpenSCAD's CGAL would refuse a leaf (to_boolean_operand's note): a closed non-convex solid
+// passes; an open one is "not closed"; two solids sharing one corner have a vertex whose faces
+// form two fans.
+TEST(BooleanOperand, ClosednessAsCgalsBuilder) {
+  auto polyset = [](const std::vector<std::vector<Vec3>>& faces) {
+    PolySet ps;
+    for (const auto& f : faces) {
+      ps.begin_polygon();
+      for (const Vec3& v : f) ps.append_vertex(v);
+    }
+    return ps;
+  };
+  // A tetrahedron's faces as OpenSCAD's polyhedron() makes them (clockwise from outside).
+  auto tetrahedron = [](Vec3 o, double s) {
+    const Vec3 a = o, b{o.x + s, o.y, o.z}, c{o.x, o.y + s, o.z}, d{o.x, o.y, o.z + s};
+    return std::vector<std::vector<Vec3>>{{a, b, c}, {a, d, b}, {a, c, d}, {b, d, c}};
+  };
+  const auto closed = [&](const PolySet& ps) { return to_boolean_operand(ps, false); };
+  // Two tetrahedra apart: closed, not convex (two pieces).
+  auto apart = tetrahedron({0, 0, 0}, 1), far = tetrahedron({5, 0, 0}, 1);
+  apart.insert(apart.end(), far.begin(), far.end());
+  const BooleanOperand two = closed(polyset(apart));
+  EXPECT_FALSE(two.convex_hull);
+  EXPECT_EQ(two.note, "");
+  EXPECT_FALSE(two.openscad_drops);
+  // One face missing.
+  auto open = tetrahedron({0, 0, 0}, 1);
+  open.pop_back();
+  const BooleanOperand o = closed(polyset(open));
+  EXPECT_TRUE(o.openscad_drops);
+  EXPECT_EQ(o.note, "The given mesh is not closed!");
+  // Sharing the corner (1, 0, 0): two fans there.
+  auto touching = tetrahedron({0, 0, 0}, 1), other = tetrahedron({1, 0, 0}, 1);
+  touching.insert(touching.end(), other.begin(), other.end());
+  const BooleanOperand t = closed(polyset(touching));
+  EXPECT_TRUE(t.openscad_drops);
+  EXPECT_EQ(t.note, "a vertex is not manifold (its faces form several fans)");
 }
 
 }  // namespace
