@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "engine/arrangement/vertex_bucket_sort.hpp"
+#include "engine/mesh/vertex_bucket_sort.hpp"
 
 namespace csgeval::arrangement {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <iterator>
 
-#include "engine/arrangement/vertex_bucket_sort.hpp"
+#include "engine/mesh/vertex_bucket_sort.hpp"
 
 namespace csgeval::arrangement {
 

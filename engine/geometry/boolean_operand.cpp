@@ -11,6 +11,7 @@
 #include "engine/geometry/grid.hpp"
 #include "engine/geometry/operations.hpp"
 #include "engine/geometry/planarity.hpp"
+#include "engine/mesh/vertex_bucket_sort.hpp"
 
 namespace csgeval::geometry {
 namespace {
@@ -69,28 +70,28 @@ class MeshBuilder {
 // direction, an edge without its opposite, or a vertex whose faces form more than one fan.
 std::string closedness_problem(const TriangleMesh& m) {
   // Each corner v of triangle (v, x, y) as (x, y) in v's bucket: v's directed edge to x, and v's
-  // link going x -> y. Buckets sorted by x (a counting sort by v, then each small bucket).
+  // link going x -> y. Buckets sorted by x (vertex_bucket_sort.hpp).
   struct Corner {
     uint32_t x, y;
   };
-  const size_t n = m.vertices.size();
-  std::vector<uint32_t> start(n + 1, 0);
-  for (const Triangle& t : m.triangles)
-    for (uint32_t v : t) ++start[v + 1];
-  for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<Corner> corners(start[n]);
-  std::vector<uint32_t> next(start.begin(), start.end() - 1);
-  for (const Triangle& t : m.triangles)
-    for (int k = 0; k < 3; ++k) corners[next[t[k]]++] = {t[(k + 1) % 3], t[(k + 2) % 3]};
+  const uint32_t n = uint32_t(m.vertices.size());
   const auto by_x = [](const Corner& a, const Corner& b) { return a.x < b.x; };
-  for (size_t v = 0; v < n; ++v) std::sort(corners.begin() + start[v], corners.begin() + start[v + 1], by_x);
+  const VertexBuckets<Corner> buckets = bucket_by_vertex<Corner>(
+      n,
+      [&](auto emit) {
+        for (const Triangle& t : m.triangles)
+          for (int k = 0; k < 3; ++k) emit(t[k], Corner{t[(k + 1) % 3], t[(k + 2) % 3]});
+      },
+      by_x);
+  const std::vector<uint32_t>& start = buckets.start;
+  const std::vector<Corner>& corners = buckets.items;
   // The corner of v whose edge goes to x, or nullptr.
   const auto find = [&](uint32_t v, uint32_t x) -> const Corner* {
     const auto first = corners.begin() + start[v], last = corners.begin() + start[v + 1];
     const auto it = std::lower_bound(first, last, Corner{x, 0}, by_x);
     return it != last && it->x == x ? &*it : nullptr;
   };
-  for (size_t v = 0; v < n; ++v)
+  for (uint32_t v = 0; v < n; ++v)
     for (uint32_t i = start[v] + 1; i < start[v + 1]; ++i)
       if (corners[i].x == corners[i - 1].x) return "an edge is used twice in the same direction";
   for (uint32_t v = 0; v < n; ++v)

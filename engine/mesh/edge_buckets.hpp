@@ -1,12 +1,9 @@
-// A mesh's edges grouped by their smaller vertex (a counting sort by vertex, each bucket then
-// sorted by the other vertex and the triangle): the edges shared by triangles come out as runs,
+// A mesh's edges grouped by their smaller vertex (vertex_bucket_sort.hpp, each bucket sorted by
+// the other vertex and the triangle): the edges shared by triangles come out as runs,
 // in O(n + vertices) where a std::map or a sort of all edges costs O(n log n). For meshes
 // whose vertex indices are dense (a mesh's own, an arrangement's extracted boundary); callers
 // with sparse indices (a soup's subset) sort instead.
 #pragma once
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -14,6 +11,7 @@
 #include <vector>
 
 #include "engine/mesh/triangle_mesh.hpp"
+#include "engine/mesh/vertex_bucket_sort.hpp"
 
 namespace csgeval {
 
@@ -29,23 +27,20 @@ struct EdgeBuckets {
   // Whether indices below `vertex_count` make buckets worth it for this many triangles.
   static bool dense(size_t vertex_count, size_t triangles) { return vertex_count <= 8 * triangles + 1024; }
 
-  EdgeBuckets(std::span<const Triangle> triangles, uint32_t vertex_count) : start(size_t(vertex_count) + 1, 0) {
-    for (const Triangle& t : triangles)
-      for (int k = 0; k < 3; ++k) ++start[std::min(t[k], t[(k + 1) % 3]) + 1];
-    for (size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
-    entries.resize(start[vertex_count]);
-    std::vector<uint32_t> next(start.begin(), start.end() - 1);
-    for (uint32_t i = 0; i < triangles.size(); ++i)
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t a = triangles[i][k], b = triangles[i][(k + 1) % 3];
-        entries[next[std::min(a, b)]++] = {std::max(a, b), i, a < b};
-      }
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, vertex_count, 4096), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t v = r.begin(); v < r.end(); ++v)
-        std::sort(entries.begin() + start[v], entries.begin() + start[v + 1], [](const Entry& x, const Entry& y) {
-          return x.other != y.other ? x.other < y.other : x.triangle < y.triangle;
-        });
-    });
+  EdgeBuckets(std::span<const Triangle> triangles, uint32_t vertex_count) {
+    auto produce = [&](auto emit) {
+      for (uint32_t i = 0; i < triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k) {
+          const uint32_t a = triangles[i][k], b = triangles[i][(k + 1) % 3];
+          emit(std::min(a, b), Entry{std::max(a, b), i, a < b});
+        }
+    };
+    auto less = [](const Entry& x, const Entry& y) {
+      return x.other != y.other ? x.other < y.other : x.triangle < y.triangle;
+    };
+    VertexBuckets<Entry> b = bucket_by_vertex<Entry>(vertex_count, produce, less);
+    start = std::move(b.start);
+    entries = std::move(b.items);
   }
 
   // f(first, last) for each edge: the entries [first, last) of one (smaller, larger) pair.

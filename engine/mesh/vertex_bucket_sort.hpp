@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace csgeval::arrangement {
+namespace csgeval {
 
 template <class T>
 struct VertexBuckets {
@@ -39,4 +39,4 @@ VertexBuckets<T> bucket_by_vertex(uint32_t vertex_count, Produce produce, Less l
   return b;
 }
 
-}  // namespace csgeval::arrangement
+}  // namespace csgeval
