@@ -9,7 +9,7 @@
 
 #include "engine/arrangement/nesting.hpp"
 #include "engine/arrangement/radial_sort.hpp"
-#include "engine/arrangement/union_find.hpp"
+#include "engine/mesh/union_find.hpp"
 #include "kernel/interval.hpp"
 
 namespace csgeval::arrangement {

@@ -12,7 +12,7 @@
 #include "engine/arrangement/corefine.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 #include "engine/arrangement/triangle_remesh.hpp"
-#include "engine/arrangement/union_find.hpp"
+#include "engine/mesh/union_find.hpp"
 
 namespace csgeval::arrangement::detail {
 

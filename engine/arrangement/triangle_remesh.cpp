@@ -10,7 +10,7 @@
 #include "engine/arrangement/morton.hpp"
 #include "engine/arrangement/planar_oracle.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
-#include "engine/arrangement/union_find.hpp"
+#include "engine/mesh/union_find.hpp"
 
 namespace csgeval::arrangement {
 

@@ -11,6 +11,7 @@ csgeval_stage(compile
     program.cpp
     provenance.cpp
     same_boolean.cpp
+    same_solid.cpp
     nested_jobs.cpp
     tree_walk.cpp
   DEPENDS geometry

@@ -23,7 +23,10 @@ struct Expression {
 };
 
 // The Program of `e` where the leaves with `absent[leaf]` set are the empty set; `operand_leaf`
-// receives the leaf of each operand of the program, in operand order.
-Program build_program(const Expression& e, const std::vector<bool>& absent, std::vector<uint32_t>& operand_leaf);
+// receives the leaf of each operand of the program, in operand order. With `same`, the first
+// leaf that is the same solid as each leaf (same_solid.hpp): a leaf that repeats a sibling is
+// dropped, as the operation's meaning allows (`same_dropped` counts them).
+Program build_program(const Expression& e, const std::vector<bool>& absent, std::vector<uint32_t>& operand_leaf,
+                      const std::vector<uint32_t>* same = nullptr, size_t* same_dropped = nullptr);
 
 }  // namespace csgeval::compile

@@ -8,6 +8,7 @@
 
 #include "engine/arrangement/program_formula.hpp"
 #include "engine/compile/compile.hpp"
+#include "engine/compile/same_solid.hpp"
 #include "engine/extract/boolean_functions.hpp"
 #include "engine/geometry/memory_budget.hpp"
 #include "engine/mesh/shell_orientation.hpp"
@@ -35,6 +36,7 @@ void add(ModelStats& total, const ModelStats& s) {
   total.seconds_round += s.seconds_round;
   total.boolean_calls += s.boolean_calls;
   total.dropped_operands += s.dropped_operands;
+  total.same_operands += s.same_operands;
 }
 
 void add(ModelStats& total, const EvaluateStats& s) {
@@ -82,9 +84,12 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
       ctx.warnings.add(ctx.file_of(p.location), p.location, p.node + "(): non-finite coordinates after its transformations; removed");
     }
   }
+  // Copies of a solid among an operation's operands are one operand (same_solid.hpp).
+  const std::vector<uint32_t> same = same_solid_leaves(compiled);
   for (;;) {
     std::vector<uint32_t> operand_leaf;
-    const Program program = build_program(compiled.expression, absent, operand_leaf);
+    size_t same_dropped = 0;
+    const Program program = build_program(compiled.expression, absent, operand_leaf, &same, &same_dropped);
     if (program.is_false()) return {};
     std::vector<TriangleMesh> subset;
     bool identity = operand_leaf.size() == n;
@@ -104,6 +109,7 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
     geometry::check_boolean_budget(ctx, operands.size(), triangles);
     EvaluateStats es;
     EvaluateOptions engine = options.engine;
+    stats.same_operands += same_dropped;
     engine.formula = arrangement::formula_of(program);
     try {
       TriangleMesh mesh = evaluate_boolean(operands, extract::inside_function(program), engine, &es);
@@ -114,14 +120,19 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
       // OpenSCAD drops operands CGAL cannot convert; drop these and evaluate again.
       add(stats, es);
       if (e.operands().empty()) throw Error(std::string("internal error in the arrangement: ") + e.what());
+      stats.same_operands -= same_dropped;  // counted once, in the evaluation that succeeds
       for (uint32_t op : e.operands()) {
-        const uint32_t l = operand_leaf.at(op);
-        const Provenance& p = compiled.provenance[l];
-        ctx.warnings.add(ctx.file_of(p.location), p.location,
-                         p.node + "(): the mesh is not closed (its edges do not cancel); dropped from the boolean, "
-                                  "as OpenSCAD 2021.01 does");
-        absent[l] = true;
-        ++stats.dropped_operands;
+        // The operand and the copies of it that were merged into it.
+        const uint32_t solid = same[operand_leaf.at(op)];
+        for (uint32_t l = solid; l < n; ++l) {
+          if (same[l] != solid || absent[l]) continue;
+          const Provenance& p = compiled.provenance[l];
+          ctx.warnings.add(ctx.file_of(p.location), p.location,
+                           p.node + "(): the mesh is not closed (its edges do not cancel); dropped from the boolean, "
+                                    "as OpenSCAD 2021.01 does");
+          absent[l] = true;
+          ++stats.dropped_operands;
+        }
       }
     } catch (const arrangement::ArrangementError& e) {
       throw Error(std::string("internal error in the arrangement: ") + e.what());

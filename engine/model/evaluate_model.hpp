@@ -34,6 +34,7 @@ struct ModelStats {
   size_t leaves = 0;            // operands of the top-level expression
   size_t input_triangles = 0;   // their triangles
   size_t dropped_operands = 0;  // operands that are not closed, dropped as OpenSCAD does
+  size_t same_operands = 0;     // copies of a sibling operand's solid, merged into it (same_solid.hpp)
   size_t misoriented_shells = 0;  // nested shells in the engine's result, resolved by a self-union
   EvaluateStats top;            // the top-level call
 };

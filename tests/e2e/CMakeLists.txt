@@ -4,6 +4,7 @@ csgeval_add_gtest(e2e_tests
   SOURCES
     support.cpp
     program_test.cpp
+    same_solid_test.cpp
     compile_test.cpp
     evaluate_model_test.cpp
     io_test.cpp

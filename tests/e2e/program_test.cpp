@@ -2,6 +2,7 @@
 // every inside-vector; build_program folds empty sets and merges nested operations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "engine/compile/expression.hpp"
@@ -81,6 +82,74 @@ TEST(Program, SparseEvaluationEqualsTheExpressionOnRandomTrees) {
       ASSERT_EQ(p.evaluate_dense(inside_operand), want);
     }
   }
+}
+
+// Leaves that are the same solid (same_solid.hpp) have the same inside flag everywhere: with
+// them merged the program means what the expression means, and no operation keeps two leaves of
+// one solid among its operands.
+TEST(Program, SameSolidSiblingsMergeWithoutChangingTheMeaning) {
+  std::mt19937 rng(2026);
+  size_t merged = 0;
+  for (int round = 0; round < 300; ++round) {
+    uint32_t leaves = 0;
+    const Expression e = random_expression(rng, leaves, 5);
+    std::vector<bool> absent(leaves);
+    std::vector<uint32_t> same(leaves);
+    for (uint32_t l = 0; l < leaves; ++l) {
+      absent[l] = rng() % 9 == 0;
+      same[l] = l > 0 && rng() % 2 ? same[rng() % l] : l;  // some leaves copies of earlier ones
+    }
+    std::vector<uint32_t> operand_leaf;
+    size_t dropped = 0;
+    const Program p = build_program(e, absent, operand_leaf, &same, &dropped);
+    merged += dropped;
+    for (uint32_t leaf : operand_leaf) EXPECT_FALSE(absent[leaf]);
+    // Siblings: the leaves among each operation's operands.
+    std::vector<std::vector<uint32_t>> solids_under(p.nodes().size());
+    for (const Program::Node& n : p.nodes())
+      if (n.op == Op::kLeaf && n.parent != Program::kNone) solids_under[n.parent].push_back(same[operand_leaf[n.operand]]);
+    for (auto& s : solids_under) {
+      std::sort(s.begin(), s.end());
+      EXPECT_EQ(std::adjacent_find(s.begin(), s.end()), s.end()) << "round " << round;
+    }
+    for (int trial = 0; trial < 40; ++trial) {
+      std::vector<bool> inside_solid(leaves), inside(leaves);
+      for (uint32_t l = 0; l < leaves; ++l) inside_solid[l] = rng() % 2;
+      for (uint32_t l = 0; l < leaves; ++l) inside[l] = inside_solid[same[l]];
+      std::vector<bool> inside_operand;
+      for (uint32_t leaf : operand_leaf) inside_operand.push_back(inside[leaf]);
+      ASSERT_EQ(p.evaluate_dense(inside_operand), meaning(e, inside, absent)) << "round " << round;
+    }
+  }
+  EXPECT_GT(merged, 100u);
+}
+
+TEST(Program, SameSolidRules) {
+  const auto leaf = Expression::of_leaf;
+  std::vector<uint32_t> operands;
+  size_t dropped = 0;
+  const std::vector<bool> none(4, false);
+  // 0 | 1 | 2 with 1 a copy of 0: 0 | 2.
+  std::vector<uint32_t> same = {0, 0, 2, 3};
+  build_program(Expression::operation(Kind::kUnion, {leaf(0), leaf(1), leaf(2)}), none, operands, &same, &dropped);
+  EXPECT_EQ(operands, (std::vector<uint32_t>{0, 2}));
+  EXPECT_EQ(dropped, 1u);
+  // 2 - 0 - 1: one subtrahend; 0 - 1: nothing.
+  build_program(Expression::operation(Kind::kDifference, {leaf(2), leaf(0), leaf(1)}), none, operands, &same, &dropped);
+  EXPECT_EQ(operands, (std::vector<uint32_t>{2, 0}));
+  EXPECT_TRUE(build_program(Expression::operation(Kind::kDifference, {leaf(0), leaf(1)}), none, operands, &same, &dropped)
+                  .is_false());
+  EXPECT_EQ(dropped, 1u);
+  // Not siblings: 0 & (1 | 3) keeps both copies (merging them would need absorption).
+  build_program(Expression::operation(Kind::kIntersection,
+                                      {leaf(0), Expression::operation(Kind::kUnion, {leaf(1), leaf(3)})}),
+                none, operands, &same, &dropped);
+  EXPECT_EQ(operands, (std::vector<uint32_t>{0, 1, 3}));
+  EXPECT_EQ(dropped, 0u);
+  // Siblings once nested unions merge: (0 | (1 | 3)).
+  build_program(Expression::operation(Kind::kUnion, {leaf(0), Expression::operation(Kind::kUnion, {leaf(1), leaf(3)})}),
+                none, operands, &same, &dropped);
+  EXPECT_EQ(operands, (std::vector<uint32_t>{0, 3}));
 }
 
 TEST(Program, EmptySetsFoldAndNestedOperationsMerge) {

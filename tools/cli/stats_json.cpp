@@ -68,6 +68,7 @@ std::string stats_json(const std::string& input, const compile::Model& model, co
       .integer("input_triangles", int64_t(s.input_triangles))
       .integer("boolean_calls", int64_t(s.boolean_calls))
       .integer("dropped_operands", int64_t(s.dropped_operands))
+      .integer("same_operands", int64_t(s.same_operands))
       .integer("misoriented_shells", int64_t(s.misoriented_shells))
       .integer("warnings", int64_t(warnings))
       .integer("peak_memory_bytes", peak_resident_bytes())

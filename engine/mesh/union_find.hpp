@@ -5,7 +5,7 @@
 #include <numeric>
 #include <vector>
 
-namespace csgeval::arrangement {
+namespace csgeval {
 
 class UnionFind {
  public:
@@ -28,4 +28,4 @@ class UnionFind {
   std::vector<uint32_t> parent_;
 };
 
-}  // namespace csgeval::arrangement
+}  // namespace csgeval
