@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "engine/geometry/imports.hpp"
@@ -18,13 +17,46 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-// boost::lexical_cast<double>: the whole token must be a number.
+// boost::lexical_cast<double>: the whole token must be a number (one stream per thread: making
+// a stream and its locale per token cost more than the rest of the parse).
 bool parse_double(const std::string& s, double& out) {
   if (s.empty()) return false;
-  std::istringstream in(s);
-  in.imbue(std::locale::classic());
+  thread_local std::istringstream in = [] {
+    std::istringstream i;
+    i.imbue(std::locale::classic());
+    return i;
+  }();
+  in.clear();
+  in.str(s);
   in >> out;
   return !in.fail() && in.peek() == std::char_traits<char>::eof();
+}
+
+// What the regular expressions OpenSCAD matches lines with find, written out (std::regex took
+// half of an import's time). \s is the classic locale's space class.
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
+
+bool contains(const std::string& line, const char* word) { return line.find(word) != std::string::npos; }
+
+// regex_search(line, "\s*vertex\s+([^\s]+)\s+([^\s]+)\s+([^\s]+)"): the first "vertex" that
+// spaces and three tokens follow (a token is a maximal run of non-spaces, so the match at a
+// given "vertex" is the only one there, and the leftmost match is at the first such "vertex").
+bool vertex_tokens(const std::string& line, std::string (&token)[3]) {
+  const size_t n = line.size();
+  for (size_t p = line.find("vertex"); p != std::string::npos; p = line.find("vertex", p + 1)) {
+    size_t q = p + 6;
+    bool ok = true;
+    for (int k = 0; ok && k < 3; ++k) {
+      const size_t spaces = q;
+      while (q < n && is_space(line[q])) ++q;
+      const size_t start = q;
+      while (q < n && !is_space(line[q])) ++q;
+      ok = q > start && start > spaces;
+      if (ok) token[k].assign(line, start, q - start);
+    }
+    if (ok) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -46,25 +78,22 @@ PolySet import_stl(const std::filesystem::path& file) {
   char head[5] = {};
   f.read(head, 5);
   if (!binary && f.good() && std::memcmp(head, "solid", 5) == 0) {
-    static const std::regex sfe("solid|facet|endloop"), outer("outer loop");
-    static const std::regex vertex(R"(\s*vertex\s+([^\s]+)\s+([^\s]+)\s+([^\s]+))");
-    std::string line;
+    std::string line, token[3];
     std::getline(f, line);
     int i = 0, lineno = 1;
     double v[3][3];
     while (std::getline(f, line)) {
       ++lineno;
       line = trim(line);
-      if (line.empty() || std::regex_search(line, sfe)) continue;
-      if (std::regex_search(line, outer)) {
+      if (line.empty() || contains(line, "solid") || contains(line, "facet") || contains(line, "endloop")) continue;
+      if (contains(line, "outer loop")) {
         i = 0;
         continue;
       }
       if (i >= 3) throw ImportFailure("STL line " + std::to_string(lineno) + ", extra vertex line '" + line + "'");
-      std::smatch m;
-      if (!std::regex_search(line, m, vertex)) continue;
+      if (!vertex_tokens(line, token)) continue;
       for (int k = 0; k < 3; ++k)
-        if (!parse_double(m[k + 1].str(), v[i][k]))
+        if (!parse_double(token[k], v[i][k]))
           throw ImportFailure("STL line " + std::to_string(lineno) + ", can't parse vertex line '" + line + "'");
       if (++i == 3) {
         p.begin_polygon();

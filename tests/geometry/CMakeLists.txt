@@ -6,6 +6,7 @@ csgeval_add_gtest(geometry_tests
     primitives_vs_openscad_test.cpp
     extrusions_2d_vs_openscad_test.cpp
     imports_vs_openscad_test.cpp
+    import_stl_test.cpp
     bad_input_test.cpp
     operations_test.cpp
     exact_hull_vs_cgal_test.cpp
