@@ -4,6 +4,7 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <atomic>
 #include <numeric>
 
 #include "kernel/predicates.hpp"
@@ -34,14 +35,24 @@ bool edge_in_plane(const Soup& soup, const SoupTriangle& t, uint8_t e, uint32_t 
 
 // Adds what the intersection of `self` with `other` puts into `self`'s re-triangulation.
 // `mine(ip)` is the point's simplex in self, `theirs(ip)` in other.
-template <class Mine, class Theirs>
-void add_to(const Soup& soup, uint32_t other, const TriangleIntersection& r, const std::vector<PointKey>& keys,
-            Mine mine, Theirs theirs, RemeshInput& in) {
+// `open(e)`: self's edge simplex e is an open edge.
+template <class Mine, class Theirs, class Open>
+void add_to(const Soup& soup, uint32_t self, uint32_t other, const TriangleIntersection& r,
+            const std::vector<PointKey>& keys, Mine mine, Theirs theirs, Open open, RemeshInput& in) {
   for (size_t i = 0; i < keys.size(); ++i)
     if (!is_vertex(mine(r.points[i]))) in.points.push_back(keys[i]);
   for (auto [i, j] : r.segments) {
     const IntersectionPoint &p = r.points[i], &q = r.points[j];
-    if (on_same_edge(mine(p), mine(q))) continue;  // along self's boundary: its points suffice
+    if (on_same_edge(mine(p), mine(q))) {
+      // Along self's boundary: its points suffice, unless that edge is open (no constraint):
+      // then the segment is one, on the edge's line.
+      const uint8_t e = common_edge(mine(p), mine(q));
+      if (open(e)) {
+        auto [a, b] = edge_vertices(soup.triangles[self], e);
+        in.segments.push_back({keys[i], keys[j], {Support::Kind::Line, a, b}});
+      }
+      continue;
+    }
     Support s;
     if (r.coplanar) {
       uint8_t e = common_edge(theirs(p), theirs(q));
@@ -128,6 +139,54 @@ RemeshPlan::RemeshPlan(const Soup& soup, uint32_t triangle_count, const PairList
         uint32_t a = soup.triangles[t].v[k], b = soup.triangles[t].v[(k + 1) % 3];
         group_edges_[g].insert({std::min(a, b), std::max(a, b)});
       }
+  find_open_edges();
+}
+
+void RemeshPlan::find_open_edges() {
+  // Candidates: member edges that two members of one operand share in opposite directions
+  // (coplanar, as the group is, so on opposite sides of the edge with the same orientation).
+  struct Use {
+    uint64_t edge;
+    uint32_t operand;
+    bool forward;  // runs from the smaller vertex
+  };
+  std::vector<std::pair<uint64_t, size_t>> candidates;  // (edge, group)
+  std::vector<Use> uses;
+  for (size_t g = 0; g < group_count_; ++g) {
+    uses.clear();
+    for (uint32_t t : inputs_[g].triangles)
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = soup_.triangles[t].v[k], b = soup_.triangles[t].v[(k + 1) % 3];
+        uses.push_back({uint64_t(std::min(a, b)) << 32 | std::max(a, b), soup_.triangles[t].operand, a < b});
+      }
+    std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) { return x.edge < y.edge; });
+    for (size_t i = 0; i < uses.size();) {
+      size_t j = i;
+      while (j < uses.size() && uses[j].edge == uses[i].edge) ++j;
+      if (j - i == 2 && uses[i].operand == uses[i + 1].operand && uses[i].forward != uses[i + 1].forward)
+        candidates.push_back({uses[i].edge, g});
+      i = j;
+    }
+  }
+  if (candidates.empty()) return;
+  // ... that no other triangle of the soup uses (an edge another face meets the plane along
+  // must stay an edge of the triangulation).
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<std::atomic<uint32_t>> count(candidates.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, soup_.triangles.size()), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t t = r.begin(); t < r.end(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = soup_.triangles[t].v[k], b = soup_.triangles[t].v[(k + 1) % 3];
+        const uint64_t e = uint64_t(std::min(a, b)) << 32 | std::max(a, b);
+        auto it = std::lower_bound(candidates.begin(), candidates.end(), std::pair<uint64_t, size_t>{e, 0});
+        if (it != candidates.end() && it->first == e) count[size_t(it - candidates.begin())].fetch_add(1);
+      }
+  });
+  for (size_t i = 0; i < candidates.size(); ++i)
+    if (count[i].load() == 2)
+      inputs_[candidates[i].second].open_edges.push_back(
+          {uint32_t(candidates[i].first >> 32), uint32_t(candidates[i].first & 0xffffffffu)});
+  for (size_t g = 0; g < group_count_; ++g) std::sort(inputs_[g].open_edges.begin(), inputs_[g].open_edges.end());
 }
 
 RemeshInput& RemeshPlan::input_for(uint32_t t) {
@@ -155,6 +214,20 @@ bool RemeshPlan::along_group_edge(uint32_t self, uint32_t other, const TriangleI
   return false;
 }
 
+template <class Mine>
+void RemeshPlan::add_open_edge_points(uint32_t self, const TriangleIntersection& r, const std::vector<PointKey>& keys,
+                                      Mine mine, RemeshInput& in) const {
+  for (size_t i = 0; i < keys.size(); ++i)
+    if (on_open_edge(self, mine(r.points[i]))) in.points.push_back(keys[i]);
+}
+
+bool RemeshPlan::on_open_edge(uint32_t self, uint8_t simplex) const {
+  if (!is_edge(simplex) || slot_[self] < 0) return false;
+  const auto& open = inputs_[slot_[self]].open_edges;
+  auto [a, b] = edge_vertices(soup_.triangles[self], simplex);
+  return !open.empty() && std::binary_search(open.begin(), open.end(), std::pair{std::min(a, b), std::max(a, b)});
+}
+
 bool RemeshPlan::add_pair(uint32_t t, uint32_t u, const TriangleIntersection& r, const std::vector<PointKey>& keys) {
   auto first = [](const IntersectionPoint& ip) { return ip.in_first; };
   auto second = [](const IntersectionPoint& ip) { return ip.in_second; };
@@ -162,8 +235,16 @@ bool RemeshPlan::add_pair(uint32_t t, uint32_t u, const TriangleIntersection& r,
     s->points.clear();
     s->segments.clear();
   }
-  if (!along_group_edge(t, u, r)) add_to(soup_, u, r, keys, first, second, scratch_t_);
-  if (!along_group_edge(u, t, r)) add_to(soup_, t, r, keys, second, first, scratch_u_);
+  // Along a group edge of t, u's points where that edge crosses t's open edges are made by u's
+  // re-triangulation; t's group, whose triangulation makes the crossings of its constraints
+  // only (an open edge is none), takes them from here.
+  const bool t_along = along_group_edge(t, u, r), u_along = along_group_edge(u, t, r);
+  const auto open_t = [&](uint8_t e) { return on_open_edge(t, e); };
+  const auto open_u = [&](uint8_t e) { return on_open_edge(u, e); };
+  if (!t_along) add_to(soup_, t, u, r, keys, first, second, open_t, scratch_t_);
+  else add_open_edge_points(t, r, keys, first, scratch_t_);
+  if (!u_along) add_to(soup_, u, t, r, keys, second, first, open_u, scratch_u_);
+  else add_open_edge_points(u, r, keys, second, scratch_u_);
   bool any = false;
   for (auto [s, self] : {std::pair{&scratch_t_, t}, std::pair{&scratch_u_, u}}) {
     if (s->points.empty() && s->segments.empty()) continue;

@@ -50,6 +50,15 @@ class RemeshPlan {
   const std::vector<RemeshInput>& inputs() const { return inputs_; }
 
  private:
+  // Each group's open edges (RemeshInput::open_edges).
+  void find_open_edges();
+  // Whether `simplex` of triangle `self` is an open edge of its group.
+  bool on_open_edge(uint32_t self, uint8_t simplex) const;
+  // The points of `r` on open edges of `self` (`mine`: a point's simplex in self), into `in`.
+  template <class Mine>
+  void add_open_edge_points(uint32_t self, const TriangleIntersection& r, const std::vector<PointKey>& keys, Mine mine,
+                            RemeshInput& in) const;
+
   const Soup& soup_;
   UnionFind groups_;
   std::vector<int> slot_, group_slot_;

@@ -450,6 +450,7 @@ std::optional<Corefinement> corefine_culled(Soup& soup, const CullTree& tree, co
   for (RemeshInput& in : plan.inputs()) {
     in.culling = &tree;
     in.group_edges_given = in.triangles.size() > 1;
+    in.open_edges.clear();  // member edges come as segments over the kept regions only
   }
   std::vector<RemeshOutput> outputs(plan.inputs().size());
   tbb::parallel_for(size_t(0), outputs.size(), [&](size_t i) { outputs[i] = remesh(soup, plan.inputs()[i]); });

@@ -120,10 +120,28 @@ class VertexIndex {
 };
 
 // Which input triangles of a group cover a CDT triangle: its centroid lies strictly inside
-// them (the group's edges are constraints, so a CDT triangle is inside or outside each).
+// them (the group's edges are constraints, so a CDT triangle is inside or outside each). An
+// open edge (RemeshInput::open_edges) is no constraint: a CDT triangle may straddle it, inside
+// the two members' union; a centroid on it counts for the first of the two only.
 class Coverage {
  public:
-  Coverage(const Soup& soup, const std::vector<uint32_t>& group, int axis) : soup_(soup), group_(group), axis_(axis) {
+  Coverage(const Soup& soup, const std::vector<uint32_t>& group, int axis,
+           const std::vector<std::pair<uint32_t, uint32_t>>& open_edges)
+      : soup_(soup), group_(group), axis_(axis) {
+    // For each member, which of its edges are open and it covers (the first of the two).
+    std::vector<char> claimed(open_edges.size(), 0);
+    for (uint32_t g : group) {
+      uint8_t mask = 0;
+      for (int e = 0; e < 3 && !open_edges.empty(); ++e) {
+        uint32_t a = soup.triangles[g].v[(e + 1) % 3], b = soup.triangles[g].v[(e + 2) % 3];
+        const std::pair<uint32_t, uint32_t> edge{std::min(a, b), std::max(a, b)};
+        auto it = std::lower_bound(open_edges.begin(), open_edges.end(), edge);
+        if (it == open_edges.end() || *it != edge || claimed[size_t(it - open_edges.begin())]) continue;
+        claimed[size_t(it - open_edges.begin())] = 1;
+        mask |= uint8_t(1 << e);
+      }
+      closed_on_.push_back(mask);
+    }
     for (uint32_t g : group) {
       Vec3 a = soup.corner(g, 0), b = soup.corner(g, 1), c = soup.corner(g, 2);
       orientation_.push_back(projected_orientation(a, b, c, axis) > 0 ? Sign::Positive : Sign::Negative);
@@ -190,7 +208,7 @@ class Coverage {
           if (!exact) exact = kernel::centroid(p.exact(), q.exact(), r.exact());
           s = kernel::orient2d(kernel::exact_point(a), kernel::exact_point(b), *exact, axis_);
         }
-        inside = s == orientation_[i];
+        inside = s == orientation_[i] || (s == Sign::Zero && (closed_on_[i] >> e & 1));
       }
       if (inside) out.push_back(i);
     }
@@ -203,6 +221,7 @@ class Coverage {
   const std::vector<uint32_t>& group_;
   int axis_;
   std::vector<Sign> orientation_;
+  std::vector<uint8_t> closed_on_;  // per member: the open edges (bit e: opposite corner e) it covers
   std::vector<Box3> boxes_;
   std::vector<uint32_t> everyone_;
 };
@@ -297,6 +316,9 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
       const SoupTriangle& tri = soup.triangles[t];
       for (int k = 0; k < 3; ++k) {
         uint32_t a = tri.v[(k + 1) % 3], b = tri.v[(k + 2) % 3];
+        if (!input.open_edges.empty() &&
+            std::binary_search(input.open_edges.begin(), input.open_edges.end(), std::pair{std::min(a, b), std::max(a, b)}))
+          continue;
         cdt->insert_constraint(vertex_for(vertex_key(a)), vertex_for(vertex_key(b)),
                                geometry.add_constraint({Support::Kind::Line, a, b}));
       }
@@ -319,7 +341,7 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
     for (auto& j : jumps) j = unit;
     for (auto& c : covered_by) c = {plane};
   } else {
-    Coverage coverage(soup, input.triangles, geometry.axis());
+    Coverage coverage(soup, input.triangles, geometry.axis(), input.open_edges);
     Sign frame = coverage.orientation(0);  // output triangles are oriented like `plane`
     // Every group edge is a constraint, so triangles joined by unconstrained edges make a region
     // that the same group triangles cover: it is tested once, at its first triangle (a large

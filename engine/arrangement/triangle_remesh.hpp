@@ -37,6 +37,12 @@ struct RemeshInput {
   // regions only.
   const CullTree* culling = nullptr;
   bool group_edges_given = false;
+  // Member edges that are not constraints (vertex pairs, smaller first, sorted): each is shared
+  // by exactly two members of one operand, on opposite sides of it, and by no other triangle, so
+  // the operand's face continues across it and the same jump lies on both sides. A face's
+  // triangulation then costs its outline, not its diagonals (which crossed every other face's
+  // edges in a coplanar stack). Of the two members, the first in `triangles` covers the edge.
+  std::vector<std::pair<uint32_t, uint32_t>> open_edges;
 };
 
 struct RemeshOutput {
