@@ -42,9 +42,19 @@ std::string show(const ExactPoint& p) {
 }  // namespace
 
 std::filesystem::path process_scratch_folder() {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("csgeval_geom_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
+  // Removed when the process ends, unless a test failed (its files are then there to look at;
+  // the failure says where).
+  struct Scratch {
+    std::filesystem::path dir = std::filesystem::temp_directory_path() / ("csgeval_geom_" + std::to_string(getpid()));
+    ~Scratch() {
+      if (!::testing::UnitTest::GetInstance()->Passed()) return;
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  };
+  static const Scratch scratch;
+  std::filesystem::create_directories(scratch.dir);
+  return scratch.dir;
 }
 
 OpenscadRun run_openscad(const std::string& csg, const std::string& ext, const std::string& folder) {
