@@ -1,5 +1,6 @@
 #include "engine/arrangement/corefine_parts.hpp"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
@@ -279,9 +280,11 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
     }
   tbb::parallel_sort(constructed.begin(), constructed.end());
   constructed.erase(std::unique(constructed.begin(), constructed.end()), constructed.end());
-  std::vector<LazyPoint> points;
-  points.reserve(constructed.size());
-  for (const PointKey& k : constructed) points.emplace_back(k, soup);
+  // Their enclosures side by side (each from its recipe, some from exact coordinates).
+  std::vector<LazyPoint> points(constructed.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, constructed.size()), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) points[i] = LazyPoint(constructed[i], soup);
+  });
   std::vector<uint32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0u);
   // A strict total order (ties by index): the same permutation whatever sorts it. Equal points
@@ -340,13 +343,17 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
                          WindingVector::unit(st.operand, 1),
                          false};
   }
+  // Each re-triangulation's vertices looked up once (a vertex is a corner of several of its
+  // triangles).
+  tbb::enumerable_thread_specific<std::vector<uint32_t>> scratch;
   tbb::parallel_for(size_t(0), outputs.size(), [&](size_t i) {
     const RemeshOutput& o = outputs[i];
+    std::vector<uint32_t>& global = scratch.local();
+    global.resize(o.vertices.size());
+    for (size_t v = 0; v < o.vertices.size(); ++v) global[v] = global_of(o.vertices[v]);
     for (size_t k = 0; k < o.triangles.size(); ++k) {
       const auto& tri = o.triangles[k];
-      result.faces[start[i] + k] = {
-          {global_of(o.vertices[tri[0]]), global_of(o.vertices[tri[1]]), global_of(o.vertices[tri[2]])}, o.parent, o.jumps[k],
-          true};
+      result.faces[start[i] + k] = {{global[tri[0]], global[tri[1]], global[tri[2]]}, o.parent, o.jumps[k], true};
     }
   });
   return result;

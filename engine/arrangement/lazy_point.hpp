@@ -26,6 +26,8 @@ class LazyPoint {
     box_ = interval_of(key, soup);
     if (!tight(box_)) box_ = kernel::interval_point(exact());  // near-degenerate
   }
+  // A placeholder (an array's slot before it is assigned).
+  LazyPoint() : key_(vertex_key(~0u)), soup_(nullptr), box_(kernel::interval_point(Vec3{})), doubles_(true) {}
   // An auxiliary point that is not in the soup (e.g. a bounding triangle's corner).
   explicit LazyPoint(Vec3 free_point)
       : key_(vertex_key(~0u)), soup_(nullptr), box_(kernel::interval_point(free_point)), doubles_(true) {}
