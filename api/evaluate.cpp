@@ -25,6 +25,7 @@ Stats stats_of(const compile::ModelStats& s) {
   out.input_triangles = s.input_triangles;
   out.boolean_calls = s.boolean_calls;
   out.dropped_operands = s.dropped_operands;
+  out.same_operands = s.same_operands;
   out.arrangement_faces = s.top.arrangement.faces;
   return out;
 }

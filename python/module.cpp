@@ -72,6 +72,7 @@ nb::dict stats_dict(const csgeval::Stats& s) {
   d["input_triangles"] = s.input_triangles;
   d["boolean_calls"] = s.boolean_calls;
   d["dropped_operands"] = s.dropped_operands;
+  d["same_operands"] = s.same_operands;
   d["arrangement_faces"] = s.arrangement_faces;
   return d;
 }

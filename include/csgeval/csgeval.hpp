@@ -106,6 +106,7 @@ struct Stats {
   size_t input_triangles = 0;   // their triangles
   size_t boolean_calls = 0;     // engine calls: the top level and the nested booleans
   size_t dropped_operands = 0;  // not closed, dropped from a boolean as OpenSCAD does (warned)
+  size_t same_operands = 0;     // copies of a sibling operand's solid, evaluated once with it
   size_t arrangement_faces = 0;  // faces of the top level's arrangement
 };
 

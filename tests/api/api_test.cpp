@@ -39,8 +39,19 @@ TEST(Api, EvaluatesCsgTextToAMeshWithStats) {
   EXPECT_TRUE(r.warnings().empty());
   EXPECT_EQ(r.stats().leaves, 2u);
   EXPECT_EQ(r.stats().boolean_calls, 1u);
+  EXPECT_EQ(r.stats().same_operands, 0u);
   EXPECT_GT(r.stats().arrangement_faces, 0u);
   EXPECT_GE(r.stats().seconds, r.stats().seconds_booleans);
+}
+
+TEST(Api, CopiesOfASolidAreOneOperand) {
+  // The second cube is the first turned by 180 degrees about z: the same solid.
+  const csgeval::Result r = csgeval::evaluate_csg(
+      "union() { cube(size = [2, 1, 1], center = true); multmatrix([[-1, 0, 0, 0], [0, -1, 0, 0], [0, 0, 1, 0], [0, 0, 0, "
+      "1]]) cube(size = [2, 1, 1], center = true); cube(size = [1, 2, 1], center = true); }");
+  EXPECT_DOUBLE_EQ(r.mesh().volume(), 3.0);
+  EXPECT_EQ(r.stats().leaves, 2u);
+  EXPECT_EQ(r.stats().same_operands, 1u);
 }
 
 TEST(Api, TwoDimensionalResultIsPolygons) {

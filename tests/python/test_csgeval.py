@@ -40,6 +40,7 @@ def test_corpus_model_volume_matches_the_cli():
     assert r.volume == pytest.approx(stats["volume"], rel=1e-12)
     assert volume(r.vertices, r.triangles) == pytest.approx(r.volume, rel=1e-12)
     assert r.stats["leaves"] == stats["leaves"] == 2
+    assert r.stats["same_operands"] == stats["same_operands"] == 0
     assert r.warnings == []
 
 
