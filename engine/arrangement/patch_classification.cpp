@@ -34,11 +34,12 @@ class FaceExact {
  public:
   FaceExact(const Arrangement& arr, const ArrangementFace& f) : arr_(arr), f_(f) {}
   const kernel::ExactPoint3& vertex(int k) const { return arr_.vertices[f_.v[k]].exact(); }
-  Sign side(const kernel::IntervalPoint3& box, const kernel::ExactPoint3& exact) {
+  // The side of point p (exact coordinates made only when the boxes cannot tell).
+  Sign side(Vec3 p) {
     const LazyPoint &a = arr_.vertices[f_.v[0]], &b = arr_.vertices[f_.v[1]], &c = arr_.vertices[f_.v[2]];
-    const Sign s = kernel::orient3d(a.box(), b.box(), c.box(), box);
+    const Sign s = kernel::orient3d(a.box(), b.box(), c.box(), kernel::interval_point(p));
     if (s != Sign::Zero) return s;
-    return kernel::orient3d(vertex(0), vertex(1), vertex(2), exact);
+    return kernel::orient3d(vertex(0), vertex(1), vertex(2), kernel::exact_point(p));
   }
 
  private:
@@ -77,14 +78,14 @@ std::optional<Sides> trace_face_point(const Arrangement& arr, const CullTree& tr
   // it whose winding numbers are traced first.
   Vec3 from = leaf.reference;
   WindingVector w_from = leaf.winding;
-  Sign side = fx.side(kernel::interval_point(from), kernel::exact_point(from));
+  Sign side = fx.side(from);
   for (int attempt = 0; side == Sign::Zero && attempt < 32; ++attempt) {
     const std::optional<Vec3> y = point_in_box(leaf.box, attempt + 211);
     if (!y) break;
     WindingVector change;
     if (trace_segment(*arr.soup, leaf.triangles, TracePoint{leaf.reference}, TracePoint{*y}, change) != Trace::Counted)
       continue;
-    const Sign s = fx.side(kernel::interval_point(*y), kernel::exact_point(*y));
+    const Sign s = fx.side(*y);
     if (s == Sign::Zero) continue;
     from = *y;
     w_from = leaf.winding;

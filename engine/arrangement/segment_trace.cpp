@@ -18,9 +18,17 @@ class Orient {
 
   // Sign of orient3d(a, b, c, p) for corners a, b, c and p one of the ends.
   Sign plane(Vec3 a, Vec3 b, Vec3 c, const TracePoint& p) const {
+    if (std::optional<Sign> s = plane_filtered(a, b, c, p)) return *s;
+    return plane_exact(a, b, c, p);
+  }
+  // The same, or nullopt when only p's exact coordinates can tell.
+  std::optional<Sign> plane_filtered(Vec3 a, Vec3 b, Vec3 c, const TracePoint& p) const {
     if (!p.box) return kernel::orient3d(a, b, c, p.input);
     Sign s = kernel::orient3d(kernel::interval_point(a), kernel::interval_point(b), kernel::interval_point(c), *p.box);
     if (s != Sign::Zero) return s;
+    return std::nullopt;
+  }
+  Sign plane_exact(Vec3 a, Vec3 b, Vec3 c, const TracePoint& p) const {
     return kernel::orient3d(kernel::exact_point(a), kernel::exact_point(b), kernel::exact_point(c), (*p.exact)());
   }
   // Sign of orient3d(x, y, a, b).
@@ -70,7 +78,16 @@ Trace trace_segment(const Soup& soup, std::span<const uint32_t> triangles, const
     for (int k = 0; k < 3 && !apart; ++k)
       apart = std::max({a[k], b[k], c[k]}) < span.lo[k] || std::min({a[k], b[k], c[k]}) > span.hi[k];
     if (apart) continue;
-    const Sign sx = orient.plane(a, b, c, x), sy = orient.plane(a, b, c, y);
+    const Sign sx = orient.plane(a, b, c, x);
+    const std::optional<Sign> fy = orient.plane_filtered(a, b, c, y);
+    // y is in the end plane (a point of the face classified): a triangle in that plane has y in
+    // its plane, which its corners show without y's exact coordinates; then the cases below
+    // come to this.
+    if (!fy && options.end_plane != std::numeric_limits<uint32_t>::max() && coplanar(a, b, c, soup, options.end_plane)) {
+      if (sx == Sign::Zero) return Trace::Degenerate;
+      continue;
+    }
+    const Sign sy = fy ? *fy : orient.plane_exact(a, b, c, y);
     if (sx == Sign::Zero && sy == Sign::Zero) return Trace::Degenerate;  // in the triangle's plane
     if (sx == sy) continue;
     // The line through x and y meets the plane at one point; where, relative to the edges.
