@@ -318,6 +318,35 @@ Cuts cuts_of(const Soup& soup, const WallPlanes& walls, const CullTree& tree, ui
   Cuts out;
   const std::span<const Box3> dropped = tree.dropped_boxes(t);
   if (dropped.empty()) return out;
+  // t's cut by each wall plane, made once: several (kept leaf, dropped box) faces lie in one.
+  struct Cut {
+    uint32_t wall;
+    bool crosses;  // two of t's edges cross the plane (no vertex lies on it)
+    PointKey from, to;
+    std::optional<LazyPoint> a, b;
+  };
+  std::vector<Cut> by_wall;
+  const auto cut_by = [&](int k, double c) -> Cut& {
+    const uint32_t w = walls.at(k, c);
+    for (Cut& x : by_wall)
+      if (x.wall == w) return x;
+    Cut& x = by_wall.emplace_back();
+    x.wall = w;
+    PointKey ends[3];
+    int n = 0;
+    const SoupTriangle& st = soup.triangles[t];
+    for (int e = 0; e < 3; ++e) {
+      const uint32_t a = st.v[e], b = st.v[(e + 1) % 3];
+      if ((soup.point(a)[k] < c) != (soup.point(b)[k] < c)) ends[n++] = edge_plane_key(a, b, w);
+    }
+    x.crosses = n == 2;
+    if (x.crosses) {
+      x.from = ends[0], x.to = ends[1];
+      x.a.emplace(x.from, soup);
+      x.b.emplace(x.to, soup);
+    }
+    return x;
+  };
   for (uint32_t l : tree.kept_leaves(t))
     for (const Box3& d : dropped) {
       const std::optional<std::pair<int, Box3>> face = shared_face(tree.leaves[l].box, d);
@@ -325,17 +354,11 @@ Cuts cuts_of(const Soup& soup, const WallPlanes& walls, const CullTree& tree, ui
       const auto& [k, f] = *face;
       const double c = f.lo[k];
       if (!(tb.lo[k] < c && c < tb.hi[k])) continue;  // t does not cross the plane
-      const uint32_t w = walls.at(k, c);
-      // t's two edges that cross the plane (no vertex lies on it).
-      std::vector<PointKey> ends;
-      const SoupTriangle& st = soup.triangles[t];
-      for (int e = 0; e < 3; ++e) {
-        const uint32_t a = st.v[e], b = st.v[(e + 1) % 3];
-        if ((soup.point(a)[k] < c) != (soup.point(b)[k] < c)) ends.push_back(edge_plane_key(a, b, w));
-      }
-      if (ends.size() != 2) continue;
-      const ClipSegment s{ends[0], ends[1], [t, w](uint32_t w2) { return three_planes_key(t, w, w2); }};
-      const Clipped cut = clip_to_box(soup, walls, s, LazyPoint(s.from, soup), LazyPoint(s.to, soup), f);
+      const Cut& x = cut_by(k, c);
+      if (!x.crosses) continue;
+      const uint32_t w = x.wall;
+      const ClipSegment s{x.from, x.to, [t, w](uint32_t w2) { return three_planes_key(t, w, w2); }};
+      const Clipped cut = clip_to_box(soup, walls, s, *x.a, *x.b, f);
       if (cut.kind == Clipped::Kind::Empty) continue;
       out.points.push_back(cut.from);
       if (cut.kind == Clipped::Kind::Segment) {
