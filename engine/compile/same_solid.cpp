@@ -164,22 +164,26 @@ std::vector<uint32_t> same_solid_leaves(const Compiled& compiled) {
   for (uint32_t l = 0; l < n; ++l)
     if (!compiled.meshes[l].empty() && !has_triangle_provenance(compiled, l))
       groups[key_of(compiled.meshes[l])].push_back(l);
-  std::vector<uint32_t> candidates;
+  // Each group on its own (side by side): a leaf's form is compared with the forms of the
+  // solids met so far in its group and kept only when it is a new one, so that many copies of a
+  // large leaf cost one form in memory, not one each.
+  std::vector<const std::vector<uint32_t>*> shared;
   for (const auto& [key, leaves] : groups)
-    if (leaves.size() > 1) candidates.insert(candidates.end(), leaves.begin(), leaves.end());
-  if (candidates.empty()) return same;
-  std::vector<SolidForm> forms(n);
-  tbb::parallel_for(size_t(0), candidates.size(),
-                    [&](size_t i) { forms[candidates[i]] = form_of(compiled.meshes[candidates[i]]); });
-  for (const auto& [key, leaves] : groups)
-    for (size_t i = 1; i < leaves.size(); ++i)
-      for (size_t j = 0; j < i; ++j) {
-        const uint32_t a = leaves[j], b = leaves[i];
-        if (same[a] != a) continue;  // compared with the first of each solid only
-        if (compiled.provenance[a].color != compiled.provenance[b].color || !(forms[a] == forms[b])) continue;
-        same[b] = a;
-        break;
-      }
+    if (leaves.size() > 1) shared.push_back(&leaves);
+  tbb::parallel_for(size_t(0), shared.size(), [&](size_t g) {
+    std::vector<std::pair<uint32_t, SolidForm>> solids;
+    for (uint32_t b : *shared[g]) {
+      SolidForm f = form_of(compiled.meshes[b]);
+      bool found = false;
+      for (const auto& [a, form] : solids)
+        if (compiled.provenance[a].color == compiled.provenance[b].color && form == f) {
+          same[b] = a;
+          found = true;
+          break;
+        }
+      if (!found) solids.emplace_back(b, std::move(f));
+    }
+  });
   return same;
 }
 
