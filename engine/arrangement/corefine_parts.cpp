@@ -101,7 +101,7 @@ std::vector<TriangleIntersection> intersect_pairs(const Soup& soup, const PairLi
 }
 
 RemeshPlan::RemeshPlan(const Soup& soup, uint32_t triangle_count, const PairList& pairs,
-                       const std::vector<TriangleIntersection>& hits, bool identical)
+                       const std::vector<TriangleIntersection>& hits, bool identical, bool open_edges)
     : soup_(soup), groups_(triangle_count), slot_(triangle_count, -1), group_slot_(triangle_count, -1) {
   // Coplanar triangles that overlap (more than shared corners) are remeshed as one group.
   for (size_t i = 0; i < pairs.size(); ++i) {
@@ -140,7 +140,7 @@ RemeshPlan::RemeshPlan(const Soup& soup, uint32_t triangle_count, const PairList
         uint32_t a = soup.triangles[t].v[k], b = soup.triangles[t].v[(k + 1) % 3];
         group_edges_[g].insert({std::min(a, b), std::max(a, b)});
       }
-  find_open_edges();
+  if (open_edges) find_open_edges();
 }
 
 void RemeshPlan::find_open_edges() {

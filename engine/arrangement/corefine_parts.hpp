@@ -31,8 +31,10 @@ class RemeshPlan {
   // Groups the triangles of the coplanar pairs that overlap (more than in shared corners), and
   // with `identical`, copies of one triangle too (the full arrangement merges their equal
   // faces; culled, a copy may be cut where the other is not).
+  // With `open_edges`, the groups' open edges are found (RemeshInput::open_edges); culled
+  // co-refinement has none (a member's edges are constraints only over the regions kept).
   RemeshPlan(const Soup& soup, uint32_t triangle_count, const PairList& pairs,
-             const std::vector<TriangleIntersection>& hits, bool identical = false);
+             const std::vector<TriangleIntersection>& hits, bool identical = false, bool open_edges = true);
 
   int slot(uint32_t t) const { return slot_[t]; }
   const std::vector<int>& slots() const { return slot_; }

@@ -416,7 +416,7 @@ std::optional<Corefinement> corefine_culled(Soup& soup, const CullTree& tree, co
   if (!worth_it(lp.pairs.size())) return std::nullopt;
   const WallPlanes walls = make_walls(soup, tree);
   const std::vector<TriangleIntersection> hits = detail::intersect_pairs(soup, lp.pairs);
-  detail::RemeshPlan plan(soup, n, lp.pairs, hits, true);
+  detail::RemeshPlan plan(soup, n, lp.pairs, hits, /*identical=*/true, /*open_edges=*/false);
 
   // Each pair's intersection where both are kept (in parallel), then added in pair order.
   std::vector<ClippedPair> clipped(lp.pairs.size());
@@ -473,7 +473,6 @@ std::optional<Corefinement> corefine_culled(Soup& soup, const CullTree& tree, co
   for (RemeshInput& in : plan.inputs()) {
     in.culling = &tree;
     in.group_edges_given = in.triangles.size() > 1;
-    in.open_edges.clear();  // member edges come as segments over the kept regions only
   }
   std::vector<RemeshOutput> outputs(plan.inputs().size());
   tbb::parallel_for(size_t(0), outputs.size(), [&](size_t i) { outputs[i] = remesh(soup, plan.inputs()[i]); });
