@@ -8,6 +8,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "engine/mesh/edge_buckets.hpp"
 #include "engine/mesh/union_find.hpp"
 #include "kernel/predicates.hpp"
 
@@ -56,71 +57,60 @@ SolidForm form_of(const TriangleMesh& m) {
     if (f.points.empty() || f.points.back() != coordinates(v)) f.points.push_back(coordinates(v));
     number[v] = uint32_t(f.points.size() - 1);
   }
-  // Half-edges of the triangles that have an area, grouped by undirected edge.
-  struct HalfEdge {
-    uint32_t lo, hi, triangle;
-    int8_t sign;  // +1: runs lo -> hi
-    uint8_t corner;  // the triangle's corner opposite it
-  };
-  std::vector<HalfEdge> half;
-  half.reserve(3 * m.triangles.size());
-  std::vector<uint32_t> solid_triangles;
+  // The triangles that have an area, numbered so; the others are kept as they are.
+  std::vector<Triangle> solid;
+  std::vector<uint32_t> source;  // each one's triangle in m
   for (uint32_t t = 0; t < m.triangles.size(); ++t) {
     const Triangle& tri = m.triangles[t];
-    const std::array<uint32_t, 3> n{number[tri[0]], number[tri[1]], number[tri[2]]};
+    const Triangle n{number[tri[0]], number[tri[1]], number[tri[2]]};
     if (kernel::collinear(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]])) {
       const int r = int(std::min_element(n.begin(), n.end()) - n.begin());
       f.flat.push_back({n[r], n[(r + 1) % 3], n[(r + 2) % 3]});
       continue;
     }
-    for (uint8_t k = 0; k < 3; ++k) {
-      const uint32_t a = n[k], b = n[(k + 1) % 3];
-      half.push_back({std::min(a, b), std::max(a, b), t, int8_t(a < b ? 1 : -1), uint8_t((k + 2) % 3)});
-    }
+    solid.push_back(n);
+    source.push_back(t);
   }
   std::sort(f.flat.begin(), f.flat.end());
-  const auto by_edge = [](const HalfEdge& x, const HalfEdge& y) {
-    return std::tie(x.lo, x.hi, x.sign) < std::tie(y.lo, y.hi, y.sign);
+  // Their edges as runs (edge_buckets.hpp). Regions: across manifold edges whose two triangles
+  // are coplanar (the second's corner off the edge in the first's plane).
+  const EdgeBuckets edges(solid, uint32_t(f.points.size()));
+  const auto smaller_vertex = [&](uint32_t entry) {
+    return uint32_t(std::upper_bound(edges.start.begin(), edges.start.end(), entry) - edges.start.begin() - 1);
   };
-  std::sort(half.begin(), half.end(), by_edge);
-  // Regions: across manifold edges whose two triangles are coplanar.
-  UnionFind regions(uint32_t(m.triangles.size()));
-  const auto corner = [&](const HalfEdge& h, int k) { return m.vertices[m.triangles[h.triangle][k]]; };
-  for (size_t i = 0; i < half.size();) {
-    size_t j = i;
-    while (j < half.size() && half[j].lo == half[i].lo && half[j].hi == half[i].hi) ++j;
-    if (j - i == 2 && half[i].sign != half[i + 1].sign &&
-        kernel::orient3d(corner(half[i], 0), corner(half[i], 1), corner(half[i], 2),
-                         corner(half[i + 1], half[i + 1].corner)) == kernel::Sign::Zero)
-      regions.unite(half[i].triangle, half[i + 1].triangle);
-    i = j;
-  }
-  // Each region's boundary: the net count of each of its edges.
-  std::vector<std::pair<uint32_t, HalfEdge>> owned;
-  owned.reserve(half.size());
-  for (const HalfEdge& h : half) owned.push_back({regions.find(h.triangle), h});
-  std::sort(owned.begin(), owned.end(), [&](const auto& x, const auto& y) {
-    return x.first != y.first ? x.first < y.first : by_edge(x.second, y.second);
+  const auto corner = [&](uint32_t s, int k) { return m.vertices[m.triangles[source[s]][k]]; };
+  UnionFind regions(uint32_t(solid.size()));
+  edges.for_each_edge([&](uint32_t first, uint32_t last) {
+    if (last - first != 2) return;
+    const EdgeBuckets::Entry &x = edges.entries[first], &y = edges.entries[first + 1];
+    if (x.forward == y.forward) return;
+    const uint32_t lo = smaller_vertex(first), hi = x.other;
+    int off = 0;
+    while (solid[y.triangle][off] == lo || solid[y.triangle][off] == hi) ++off;
+    if (kernel::orient3d(corner(x.triangle, 0), corner(x.triangle, 1), corner(x.triangle, 2), corner(y.triangle, off)) ==
+        kernel::Sign::Zero)
+      regions.unite(x.triangle, y.triangle);
   });
-  for (size_t i = 0; i < owned.size();) {
-    std::vector<Edge> boundary;
-    size_t j = i;
-    while (j < owned.size() && owned[j].first == owned[i].first) {
-      size_t k = j;
-      int net = 0;
-      while (k < owned.size() && owned[k].first == owned[j].first && owned[k].second.lo == owned[j].second.lo &&
-             owned[k].second.hi == owned[j].second.hi)
-        net += owned[k++].second.sign;
-      const HalfEdge& h = owned[j].second;
-      for (int c = 0; c < std::abs(net); ++c) boundary.push_back(net > 0 ? Edge{h.lo, h.hi} : Edge{h.hi, h.lo});
-      j = k;
+  // Each region's boundary: each edge with its net count in the region.
+  std::vector<std::vector<Edge>> boundary(solid.size());
+  std::vector<std::pair<uint32_t, int>> net;  // (region, count) at one edge
+  edges.for_each_edge([&](uint32_t first, uint32_t last) {
+    net.clear();
+    for (uint32_t i = first; i < last; ++i) {
+      const uint32_t region = regions.find(edges.entries[i].triangle);
+      auto it = std::find_if(net.begin(), net.end(), [&](const auto& e) { return e.first == region; });
+      if (it == net.end()) it = net.insert(net.end(), {region, 0});
+      it->second += edges.entries[i].forward ? 1 : -1;
     }
-    if (!boundary.empty()) {
-      std::sort(boundary.begin(), boundary.end());
-      f.regions.push_back(std::move(boundary));
+    const uint32_t lo = smaller_vertex(first), hi = edges.entries[first].other;
+    for (const auto& [region, count] : net)
+      for (int c = 0; c < std::abs(count); ++c) boundary[region].push_back(count > 0 ? Edge{lo, hi} : Edge{hi, lo});
+  });
+  for (std::vector<Edge>& b : boundary)
+    if (!b.empty()) {
+      std::sort(b.begin(), b.end());
+      f.regions.push_back(std::move(b));
     }
-    i = j;
-  }
   std::sort(f.regions.begin(), f.regions.end());
   return f;
 }

@@ -1,7 +1,8 @@
-// Leaves that are the same solid: the same triangles, vertex for vertex (bit for bit), whatever
-// their order in the mesh and whichever corner each triangle starts at. A union or an
-// intersection of a solid with itself is that solid, and subtracting it twice is subtracting it
-// once, so such siblings are one operand (expression.hpp): a model that places copies of a part
+// Leaves that are the same solid: the same points (bit for bit) and the same boundary in every
+// planar region of their triangles, whatever the order of the triangles, their first corners or
+// the diagonals that split their planar faces (same_solid.cpp says why that is exact). A union
+// or an intersection of a solid with itself is that solid, and subtracting it twice is
+// subtracting it once, so such siblings are one operand (expression.hpp): a model that places copies of a part
 // at positions that coincide (a ring of squares turned by multiples of 180/k degrees, a mirror of
 // a symmetric part) co-refines one copy instead of every copy against every other.
 #pragma once
