@@ -109,18 +109,17 @@ TriangleMesh evaluate_compiled(const Compiled& compiled, const geometry::Context
     geometry::check_boolean_budget(ctx, operands.size(), triangles);
     EvaluateStats es;
     EvaluateOptions engine = options.engine;
-    stats.same_operands += same_dropped;
     engine.formula = arrangement::formula_of(program);
     try {
       TriangleMesh mesh = evaluate_boolean(operands, extract::inside_function(program), engine, &es);
       add(stats, es);
+      stats.same_operands += same_dropped;  // of the evaluation that succeeded
       if (top_level) stats.top = es;
       return mesh;
     } catch (const arrangement::NotClosedError& e) {
       // OpenSCAD drops operands CGAL cannot convert; drop these and evaluate again.
       add(stats, es);
       if (e.operands().empty()) throw Error(std::string("internal error in the arrangement: ") + e.what());
-      stats.same_operands -= same_dropped;  // counted once, in the evaluation that succeeds
       for (uint32_t op : e.operands()) {
         // The operand and the copies of it that were merged into it.
         const uint32_t solid = same[operand_leaf.at(op)];
