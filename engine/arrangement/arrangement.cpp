@@ -45,6 +45,14 @@ constexpr size_t kMinCulledTriangles = 2000;
 constexpr double kSmallPairsPerTriangle = 40;
 constexpr double kStackedShare = 0.1;
 constexpr size_t kMinStackedTriangles = 500;
+// Nor when the tree's first 12 levels (CullOptions::preview_depth) still keep more than this
+// share of the full pairs together: finishing a tree parted at most 2.7x more of them in the
+// corpus (seven_sins_3 0.35 -> 0.13; gear 0.56 -> 0.24, the highest share among the 14 culled
+// models), not enough to come under the gain. Trees declined or given up had cost 10 s over the
+// corpus (one thread); 33 of the 58 models with such trees are over this share at 12 levels
+// (camel 1.00, dragonbas 0.99, fractal_sierpinski_spiral 0.98, Round_Ducting 0.87, 50x50 0.83),
+// and take 51.2 -> 47.2 s with the preview, outputs byte-identical.
+constexpr double kPreviewTogether = 0.8;
 
 // Seconds since `t`, which is then reset to now.
 double lap(std::chrono::steady_clock::time_point& t) {
@@ -61,6 +69,7 @@ struct Prepared {
   std::vector<bool> clean;
   bool all_closed = true;
   ArrangementStats stats;
+  double seconds_pairs = 0;  // the full arrangement's candidate pairs, found deciding on culling
 };
 
 Prepared prepare(std::span<const TriangleMesh> operands, const std::vector<bool>& claimed) {
@@ -97,6 +106,7 @@ Arrangement build_full(Prepared p, const PairList* pairs) {
   arr.soup = std::move(p.soup);
   auto t = std::chrono::steady_clock::now();
   take_corefinement(arr, corefine(*arr.soup, p.clean, pairs), t);  // its faces go on return
+  arr.stats.seconds_corefine += p.seconds_pairs;
   EdgeFans fans = build_edge_fans(arr.faces, uint32_t(arr.vertices.size()));
   check_closed(fans, arr.faces);
   arr.stats.seconds_fans = lap(t);
@@ -118,6 +128,7 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
   CullOptions cull = options.cull;
   if (!options.always_cull) {
     full_pairs = candidate_pairs(soup, p.clean);
+    p.seconds_pairs = lap(t);
     const double per_triangle = double(full_pairs.size()) / double(std::max<size_t>(triangles, 1));
     if (per_triangle < kPairsPerTriangle) return std::nullopt;
     // Coplanar stacks: the tree decides boxes by their planes (cull_plane.hpp), which pays
@@ -127,19 +138,41 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     if (triangles < kMinCulledTriangles && !(stacked && per_triangle >= kSmallPairsPerTriangle)) return std::nullopt;
     // The tree may then visit about as many (box, triangle) pairs as co-refining everything tests.
     if (stacked) cull.work_bonus = full_pairs.size();
-    t = std::chrono::steady_clock::now();
   }
+  const auto cull_start = t;
+  const auto culling_seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - cull_start).count();
+  };
   Arrangement arr;
   arr.stats = p.stats;
-  // Declined after the tree was built: the soup without the tree's wall triangles and vertices.
+  // Declined after the tree was built: the soup without the tree's wall triangles and vertices;
+  // the time spent on the tree is still culling's.
   const auto decline = [&] {
+    p.stats.seconds_cull = culling_seconds();
     soup.triangles.resize(triangles);
     soup.vertices.resize(vertices);
     return std::nullopt;
   };
   try {
-    const CullTree tree = build_cull_tree(soup, formula, cull);
-    arr.stats.seconds_cull = p.stats.seconds_cull = lap(t);
+    const auto count_together = [&](const auto& tree) {
+      return tbb::parallel_reduce(
+          tbb::blocked_range<size_t>(0, full_pairs.size()), size_t(0),
+          [&](const tbb::blocked_range<size_t>& r, size_t n) {
+            for (size_t i = r.begin(); i < r.end(); ++i) n += tree.kept_together(full_pairs[i].first, full_pairs[i].second);
+            return n;
+          },
+          std::plus<>());
+    };
+    // The tree's first levels keep pairs together that its finished leaves will part; but when
+    // they part only a few, the finished tree will not part enough (kPreviewTogether).
+    CullPreviewCheck go_on;
+    if (!options.always_cull)
+      go_on = [&](const CullPreview& preview) {
+        const size_t together = count_together(preview);
+        return double(together) <= kPreviewTogether * double(full_pairs.size());
+      };
+    const CullTree tree = build_cull_tree(soup, formula, cull, go_on);
+    const auto tree_done = std::chrono::steady_clock::now();
     arr.stats.cull_leaves = tree.stats.leaves;
     arr.stats.cull_dead_leaves = tree.stats.dead_leaves;
     arr.stats.cull_plane_leaves = tree.stats.plane_leaves;
@@ -154,22 +187,20 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     // The full pairs whose triangles some leaf keeps together bound the culled ones from above
     // (found for a fraction of what finding those costs): when even they are too many, stop.
     if (!options.always_cull) {
-      const size_t together = tbb::parallel_reduce(
-          tbb::blocked_range<size_t>(0, full_pairs.size()), size_t(0),
-          [&](const tbb::blocked_range<size_t>& r, size_t n) {
-            for (size_t i = r.begin(); i < r.end(); ++i) n += tree.kept_together(full_pairs[i].first, full_pairs[i].second);
-            return n;
-          },
-          std::plus<>());
+      const size_t together = count_together(tree);
       if (!(double(together) < cull.gain * double(full_pairs.size()))) return decline();
     }
     CulledCorefineStats cs;
     const auto worth_it = [&](size_t culled_pairs) {
       return options.always_cull || double(culled_pairs) < cull.gain * double(full_pairs.size());
     };
+    // Culled: the full pairs were found to decide on culling, and are not needed further.
+    arr.stats.seconds_cull = p.seconds_pairs + std::chrono::duration<double>(tree_done - cull_start).count();
+    t = tree_done;
     std::optional<Corefinement> co = corefine_culled(soup, tree, p.clean, worth_it, &cs);
     if (!co) return decline();
-    PairList().swap(full_pairs);  // culled: the full arrangement's pairs are not needed
+    p.seconds_pairs = 0;
+    PairList().swap(full_pairs);
     arr.stats.wall_segments = cs.wall_segments;
     take_corefinement(arr, std::move(*co), t);
     co.reset();
@@ -181,6 +212,7 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     classify_patches(arr, tree);
     arr.stats.seconds_cells = lap(t);
   } catch (const CullingFailed&) {
+    p.stats.seconds_cull = culling_seconds();
     if (!p.soup) p.soup = std::move(arr.soup);
     p.soup->triangles.resize(triangles);
     p.soup->vertices.resize(vertices);

@@ -1,5 +1,6 @@
 #include "engine/arrangement/cull_tree.hpp"
 
+#include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -108,6 +109,7 @@ struct Built {
   std::unique_ptr<Built> child[2];
   Task task;  // a leaf's data; inner nodes keep only `dropped`
   std::unique_ptr<PlaneLeaf> plane;
+  bool frontier = false;  // a box at the preview's depth, its task not yet built
 };
 
 class Builder {
@@ -183,6 +185,13 @@ class Builder {
   }
 
   std::unique_ptr<Built> build(Task task) const {
+    if (task.depth >= stop_depth_) {  // left for later, exactly as it would be built now
+      auto b = std::make_unique<Built>();
+      b->box = task.box;
+      b->task = std::move(task);
+      b->frontier = true;
+      return b;
+    }
     // A tree that keeps most triangles in very many boxes (crossing stacks of large coplanar
     // triangles, say) costs more than it saves: given up. (The count only grows, so whichever
     // thread passes the limit, the outcome is the same.)
@@ -357,7 +366,59 @@ class Builder {
  public:
   mutable std::atomic<size_t> work_{0};
   size_t work_limit_ = 0;
+  uint32_t stop_depth_ = UINT32_MAX;  // boxes this deep are left as frontier leaves
 };
+
+// Builds the frontier leaves below `b` (in parallel: their subtrees are independent).
+void build_frontier(const Builder& builder, std::unique_ptr<Built>& root) {
+  std::vector<std::unique_ptr<Built>*> frontier;
+  std::vector<std::unique_ptr<Built>*> stack{&root};
+  while (!stack.empty()) {
+    std::unique_ptr<Built>& b = *stack.back();
+    stack.pop_back();
+    if (b->frontier) frontier.push_back(&b);
+    else if (b->axis >= 0)
+      for (auto& c : b->child) stack.push_back(&c);
+  }
+  tbb::parallel_for(size_t(0), frontier.size(), [&](size_t i) {
+    std::unique_ptr<Built>& slot = *frontier[i];
+    slot = builder.build(std::move(slot->task));
+  });
+}
+
+}  // namespace
+
+// The preview of a tree built down to its frontier: per triangle the boxes keeping it, the
+// boxes numbered in preorder (so that each triangle's come ascending).
+class CullPreviewMaker {
+ public:
+  static CullPreview make(const Built& root, size_t triangle_count) {
+    std::vector<const Built*> boxes;
+    std::vector<const Built*> stack{&root};
+    while (!stack.empty()) {
+      const Built& b = *stack.back();
+      stack.pop_back();
+      if (b.axis >= 0) {
+        stack.push_back(b.child[1].get());
+        stack.push_back(b.child[0].get());
+      } else {
+        boxes.push_back(&b);  // a plane leaf as reduced (resolve_plane_leaves undoes few)
+      }
+    }
+    CullPreview p;
+    p.kept_start_.assign(triangle_count + 1, 0);
+    for (const Built* b : boxes)
+      for (uint32_t t : b->task.triangles) ++p.kept_start_[t + 1];
+    for (size_t t = 0; t < triangle_count; ++t) p.kept_start_[t + 1] += p.kept_start_[t];
+    p.kept_.resize(p.kept_start_[triangle_count]);
+    std::vector<uint32_t> fill(p.kept_start_.begin(), p.kept_start_.end() - 1);
+    for (uint32_t i = 0; i < boxes.size(); ++i)
+      for (uint32_t t : boxes[i]->task.triangles) p.kept_[fill[t]++] = i;
+    return p;
+  }
+};
+
+namespace {
 
 // The triangles dropped at a node, in preorder; a leaf's are taken from its LeafExtra.
 struct Drops {
@@ -461,10 +522,21 @@ void CullTree::leaves_containing(const kernel::IntervalPoint3& box, const kernel
   std::sort(out.begin(), out.end());
 }
 
-CullTree build_cull_tree(const Soup& soup, const BooleanFormula& formula, const CullOptions& options) {
+CullTree build_cull_tree(const Soup& soup, const BooleanFormula& formula, const CullOptions& options,
+                         const CullPreviewCheck& go_on) {
   Builder builder(soup, options);
   builder.work_limit_ = size_t(options.work_per_triangle) * soup.triangles.size() + options.work_bonus + 100000;
-  std::unique_ptr<Built> root = builder.build(builder.root_task(formula));
+  std::unique_ptr<Built> root;
+  if (go_on) {
+    builder.stop_depth_ = options.preview_depth;
+    root = builder.build(builder.root_task(formula));
+    if (!go_on(CullPreviewMaker::make(*root, soup.triangles.size())))
+      throw CullingFailed("the tree's first levels show that culling would not pay");
+    builder.stop_depth_ = UINT32_MAX;
+    build_frontier(builder, root);
+  } else {
+    root = builder.build(builder.root_task(formula));
+  }
 
   CullTree tree;
   std::vector<Drops> dropped_at;

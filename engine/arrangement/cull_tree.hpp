@@ -42,6 +42,7 @@ struct CullOptions {
   uint32_t nodes_per_triangle = 512;  // the tree's size limit
   uint32_t work_per_triangle = 100;   // (box, triangle) visits before culling is given up
   size_t work_bonus = 0;              // and this many more (the full arrangement's candidate pairs)
+  uint32_t preview_depth = 12;        // where build_cull_tree shows its caller a CullPreview
 };
 
 // Thrown when no reference point can be found for a box (the caller builds the arrangement
@@ -57,6 +58,35 @@ struct CullStats {
   size_t dropped_triangles = 0;                    // kept in no leaf at all
   size_t plane_leaves = 0;                         // whose function a plane decides (cull_plane.hpp)
 };
+
+// Whether two ascending lists share an element.
+inline bool sorted_lists_meet(std::span<const uint32_t> a, std::span<const uint32_t> b) {
+  for (size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+    if (a[i] == b[j]) return true;
+    if (a[i] < b[j]) ++i;
+    else ++j;
+  }
+  return false;
+}
+
+// The tree's first levels (down to CullOptions::preview_depth) before the rest is built, for the
+// caller to give culling up early. A box's refinement only narrows what it keeps, so the pairs
+// kept together here bound the finished tree's from above -- but for plane leaves
+// (cull_plane.hpp), counted as reduced, whose reduction the finished tree may undo.
+class CullPreview {
+ public:
+  bool kept_together(uint32_t t, uint32_t u) const {
+    return sorted_lists_meet({kept_.data() + kept_start_[t], kept_start_[t + 1] - kept_start_[t]},
+                             {kept_.data() + kept_start_[u], kept_start_[u + 1] - kept_start_[u]});
+  }
+
+ private:
+  friend class CullPreviewMaker;
+  std::vector<uint32_t> kept_start_, kept_;  // per triangle, the boxes keeping it (ascending)
+};
+
+// Whether to go on building the tree, given its preview.
+using CullPreviewCheck = std::function<bool(const CullPreview&)>;
 
 class CullTree {
  public:
@@ -89,15 +119,7 @@ class CullTree {
   }
   bool keeps(uint32_t leaf, uint32_t t) const;
   // Some leaf keeps both t and u: only then can their pair survive culling.
-  bool kept_together(uint32_t t, uint32_t u) const {
-    const std::span<const uint32_t> a = kept_leaves(t), b = kept_leaves(u);
-    for (size_t i = 0, j = 0; i < a.size() && j < b.size();) {
-      if (a[i] == b[j]) return true;
-      if (a[i] < b[j]) ++i;
-      else ++j;
-    }
-    return false;
-  }
+  bool kept_together(uint32_t t, uint32_t u) const { return sorted_lists_meet(kept_leaves(t), kept_leaves(u)); }
   // The leaf holding a point (on a split plane: the lower side), given its box and, for when
   // the box cannot decide, its exact coordinates.
   uint32_t locate(const kernel::IntervalPoint3& box, const kernel::ExactPoint3* exact) const;
@@ -108,14 +130,17 @@ class CullTree {
                          std::vector<uint32_t>& out) const;
 
  private:
-  friend CullTree build_cull_tree(const Soup&, const BooleanFormula&, const CullOptions&);
+  friend CullTree build_cull_tree(const Soup&, const BooleanFormula&, const CullOptions&, const CullPreviewCheck&);
   std::vector<uint32_t> kept_start_, kept_;
   std::vector<uint32_t> dropped_start_;
   std::vector<Box3> dropped_;
 };
 
-// Precondition: every operand of the soup is closed (operand_checks.hpp).
-CullTree build_cull_tree(const Soup& soup, const BooleanFormula& formula, const CullOptions& options = {});
+// Precondition: every operand of the soup is closed (operand_checks.hpp). With `go_on`, the
+// tree's first levels are shown to it, and when it says no, CullingFailed is thrown; the tree
+// built on is the same as without it.
+CullTree build_cull_tree(const Soup& soup, const BooleanFormula& formula, const CullOptions& options = {},
+                         const CullPreviewCheck& go_on = {});
 
 // The attempt-th point of a low-discrepancy sequence (the plastic number's R3 sequence) strictly
 // inside `b`, off its middle planes; nullopt where doubles cannot place it strictly inside. The

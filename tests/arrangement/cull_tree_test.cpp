@@ -170,6 +170,78 @@ TEST(CullTree, KeptTogetherIsSomeLeafKeepingBoth) {
   EXPECT_GT(apart, 1000u);
 }
 
+// The same tree, node by node and leaf by leaf.
+void expect_same_tree(const Soup& soup, const CullTree& a, const CullTree& b, uint64_t seed) {
+  ASSERT_EQ(a.nodes.size(), b.nodes.size()) << "seed " << seed;
+  ASSERT_EQ(a.leaves.size(), b.leaves.size()) << "seed " << seed;
+  for (size_t i = 0; i < a.nodes.size(); ++i) {
+    ASSERT_EQ(a.nodes[i].axis, b.nodes[i].axis);
+    ASSERT_EQ(a.nodes[i].split, b.nodes[i].split);
+    ASSERT_EQ(a.nodes[i].leaf, b.nodes[i].leaf);
+    ASSERT_EQ(a.nodes[i].child[0], b.nodes[i].child[0]);
+  }
+  for (size_t l = 0; l < a.leaves.size(); ++l) {
+    ASSERT_EQ(a.leaves[l].triangles, b.leaves[l].triangles) << "seed " << seed << " leaf " << l;
+    ASSERT_EQ(a.leaves[l].formula.nodes().size(), b.leaves[l].formula.nodes().size());
+    ASSERT_TRUE(a.leaves[l].reference == b.leaves[l].reference);
+    ASSERT_TRUE(a.leaves[l].winding == b.leaves[l].winding);
+  }
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t) {
+    ASSERT_EQ(a.dropped_boxes(t).size(), b.dropped_boxes(t).size()) << "seed " << seed << " triangle " << t;
+    const auto ka = a.kept_leaves(t), kb = b.kept_leaves(t);
+    ASSERT_TRUE(std::equal(ka.begin(), ka.end(), kb.begin(), kb.end()));
+  }
+}
+
+// A tree shown to its caller at some depth and built on is the tree built at once; what its
+// first levels keep together bounds what its leaves do, and a caller that says no stops it.
+TEST(CullTree, APreviewChangesNothingAndBoundsTheFinishedTree) {
+  size_t previews = 0, bounded = 0, narrowed = 0, declined = 0;
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    const std::vector<TriangleMesh> solids = testing::random_configuration(seed);
+    const Soup soup = make_soup(solids);
+    std::mt19937_64 rng(seed * 31 + 1);
+    const F formula = random_formula(rng, uint32_t(solids.size()));
+    CullOptions options;
+    options.leaf_triangles = 4;
+    const CullTree whole = build_cull_tree(soup, formula, options);
+    const uint32_t n = uint32_t(soup.triangles.size());
+    // Plane leaves count as reduced in the preview, and the finished tree may undo a reduction.
+    const bool bounds = whole.stats.plane_leaves == 0;
+    bounded += bounds;
+    for (uint32_t depth : {0u, 2u, 5u}) {
+      options.preview_depth = depth;
+      bool shown = false;
+      const CullTree tree = build_cull_tree(soup, formula, options, [&](const CullPreview& preview) {
+        shown = true;
+        if (!bounds) return true;
+        bool wider = false;
+        for (uint32_t t = 0; t < std::min(n, 150u); ++t)
+          for (uint32_t u = t + 1; u < std::min(n, 150u); ++u) {
+            const bool p = preview.kept_together(t, u), w = whole.kept_together(t, u);
+            EXPECT_TRUE(p || !w) << "seed " << seed << " depth " << depth << " pair " << t << ", " << u;
+            wider |= p && !w;
+          }
+        narrowed += wider;
+        return true;
+      });
+      ASSERT_TRUE(shown);
+      ++previews;
+      expect_same_tree(soup, whole, tree, seed);
+    }
+    options.preview_depth = 2;
+    try {
+      build_cull_tree(soup, formula, options, [](const CullPreview&) { return false; });
+    } catch (const CullingFailed&) {
+      ++declined;
+    }
+  }
+  EXPECT_EQ(previews, 120u);
+  EXPECT_GT(bounded, 20u);
+  EXPECT_GT(narrowed, 40u);  // the finished trees part pairs that the previews keep together
+  EXPECT_EQ(declined, 40u);
+}
+
 TEST(OperandChecks, ConvexAndStarShapedSolidsAreProvenClean) {
   const std::vector<TriangleMesh> solids = {testing::cube(1.0), testing::sphere({0, 0, 0}, 1.0, 12, 8),
                                             testing::reversed(testing::octahedron({3, 0, 0}, 1.0))};
