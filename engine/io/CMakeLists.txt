@@ -10,6 +10,7 @@ csgeval_stage(io
     write_polygon.cpp
     write_stl.cpp
     write_text_meshes.cpp
-  DEPENDS round)
+  DEPENDS round
+  PRIVATE TBB::tbb)
 target_include_directories(csgeval_io PRIVATE ${PC_LIB3MF_INCLUDE_DIRS})
 target_link_libraries(csgeval_io PRIVATE ${pkgcfg_lib_PC_LIB3MF_3MF})

@@ -2,7 +2,11 @@
 // layouts follow OpenSCAD's, output files appear only complete, float formats stay valid.
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "engine/io/output_file.hpp"
@@ -90,6 +94,60 @@ TEST(Io, LayoutsFollowOpenSCAD) {
   io::write_dxf(square, dxf);
   EXPECT_NE(dxf.str().find("LINE\n  8\n0\n 10\n2\n 20\n0\n 11\n2\n 21\n1.5\n"), std::string::npos) << dxf.str();
   EXPECT_TRUE(dxf.str().ends_with("  0\nEOF\n"));
+}
+
+// ASCII STL facet by facet, as a reader sees it: the corners to every bit (the shortest
+// decimal that reads back), the normal as OpenSCAD prints it (printf's %g: 6 digits). The
+// writer formats blocks side by side and each vertex once; a mesh over many blocks and vertex
+// chunks, with repeated and unused vertices, must come out the same.
+TEST(Io, AsciiStlIsEveryFacetInOrder) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coordinate(-1000, 1000);
+  TriangleMesh m;
+  for (int i = 0; i < 30000; ++i) m.vertices.push_back({coordinate(rng), coordinate(rng), coordinate(rng) * 1e-9});
+  m.vertices.push_back({0, 0, 0});
+  for (int i = 0; i < 70000; ++i) {
+    const uint32_t a = uint32_t(rng() % 30000), b = uint32_t(rng() % 30000);
+    m.triangles.push_back({a, b, i % 7 ? uint32_t(rng() % 30000) : a});  // some degenerate: normal 0 0 0
+  }
+  const std::string stl = written(m, io::Format::kAsciiStl);
+  std::istringstream in(stl);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  ASSERT_EQ(line, "solid OpenSCAD_Model");
+  auto shortest = [](double v) {
+    char buf[32];
+    return std::string(buf, std::to_chars(buf, buf + 32, v == 0 ? 0.0 : v).ptr);
+  };
+  auto g6 = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v == 0 ? 0.0 : v);
+    return std::string(buf);
+  };
+  size_t degenerate = 0;
+  for (const Triangle& t : m.triangles) {
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    Vec3 n = cross(b - a, c - a);
+    const double length = std::sqrt(dot(n, n));
+    if (length > 0) n = Vec3{n.x / length, n.y / length, n.z / length};
+    else ++degenerate;
+    ASSERT_TRUE(std::getline(in, line));
+    ASSERT_EQ(line, "  facet normal " + g6(n.x) + " " + g6(n.y) + " " + g6(n.z));
+    ASSERT_TRUE(std::getline(in, line));
+    ASSERT_EQ(line, "    outer loop");
+    for (const Vec3* p : {&a, &b, &c}) {
+      ASSERT_TRUE(std::getline(in, line));
+      ASSERT_EQ(line, "      vertex " + shortest(p->x) + " " + shortest(p->y) + " " + shortest(p->z));
+    }
+    ASSERT_TRUE(std::getline(in, line));
+    ASSERT_EQ(line, "    endloop");
+    ASSERT_TRUE(std::getline(in, line));
+    ASSERT_EQ(line, "  endfacet");
+  }
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "endsolid OpenSCAD_Model");
+  EXPECT_FALSE(std::getline(in, line));
+  EXPECT_GT(degenerate, 9000u);
 }
 
 TEST(Io, ColorsInOffAndAmf) {
