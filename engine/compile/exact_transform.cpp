@@ -1,5 +1,6 @@
 #include "engine/compile/exact_transform.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace csgeval::compile {
@@ -58,8 +59,96 @@ kernel::Sign ExactAffine::determinant_sign() const {
   return det.sign();
 }
 
+namespace {
+
+// Error-free transformations: a + b = s + e and a * b = p + e exactly (no overflow or underflow).
+inline void two_sum(double a, double b, double& s, double& e) {
+  s = a + b;
+  const double bb = s - a;
+  e = (a - (s - bb)) + (b - bb);
+}
+
+inline void two_product(double a, double b, double& p, double& e) {
+  p = a * b;
+  e = std::fma(a, b, -p);
+}
+
+constexpr double kTiny = 0x1p-900;  // below it a product or a sum's error may be inexact (underflow)
+constexpr double kHuge = 0x1p+900;  // above it a sum may overflow
+constexpr double kRounding = 0x1p-52;  // a bound on one operation's relative rounding error
+
+// |x| when it is safely inside the normal range (or zero), else infinity: every bound below then
+// fails and the exact path is taken.
+inline double checked(double x) {
+  const double a = std::fabs(x);
+  return (a == 0 || (a > kTiny && a < kHuge)) ? a : INFINITY;
+}
+
+}  // namespace
+
+RoundedImage::RoundedImage(const ExactAffine& t) : exact_(t) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const BigFloat& x = t.entry(i, j);
+      Entry& e = m_[i][j];
+      e.hi = nearest_double(x);
+      const BigFloat rest = x - BigFloat(e.hi);
+      e.lo = nearest_double(rest);
+      const kernel::Interval left = (rest - BigFloat(e.lo)).to_interval();
+      e.err = std::max(std::fabs(left.lo), std::fabs(left.hi));
+      if (!std::isfinite(e.hi) || !std::isfinite(e.lo) || !std::isfinite(e.err)) e.err = INFINITY;
+    }
+}
+
+Vec3 RoundedImage::operator()(const Vec3& v) const {
+  Vec3 out;
+  for (int i = 0; i < 3; ++i) {
+    const Entry& t = m_[i][3];
+    // sh + sl accumulates the components exactly but for sl's own roundings; `bound` holds
+    // every error (the entries' truncation, lo * p's rounding, sl's roundings).
+    double sh = t.hi, sl = t.lo, bound = t.err;
+    double size = checked(t.hi) + checked(t.lo);
+    auto add = [&](double x) {
+      double s, e;
+      two_sum(sh, x, s, e);
+      sh = s;
+      sl += e;
+      size += checked(x);
+      bound += checked(sl) * kRounding;
+    };
+    for (int k = 0; k < 3; ++k) {
+      const Entry& m = m_[i][k];
+      const double p = v[k];
+      if (p == 0 || (m.hi == 0 && m.lo == 0 && m.err == 0)) continue;
+      double ph, pl;
+      two_product(m.hi, p, ph, pl);
+      if (m.hi != 0 && checked(ph) == 0) return exact_.apply(v);  // underflow
+      const double q = m.lo * p;
+      if (m.lo != 0 && checked(q) == 0) return exact_.apply(v);
+      bound += checked(q) * kRounding + m.err * checked(p) * (1 + kRounding);
+      add(ph);
+      add(pl);
+      add(q);
+    }
+    // The exact value lies within `bound` of sh + sl = r + d (exactly); r is the nearest double
+    // when that whole range lies strictly within half an ulp of r on either side.
+    double r, d;
+    two_sum(sh, sl, r, d);
+    // (`bound` sums a dozen terms, each addition rounding by at most kRounding / 2 relative.)
+    const double slack = (std::fabs(d) + bound * (1 + 16 * kRounding)) * (1 + 4 * kRounding);
+    const double below = r - std::nextafter(r, -INFINITY), above = std::nextafter(r, INFINITY) - r;
+    const bool decided = std::isfinite(size) && size < kHuge && r != 0 && std::fabs(r) > kTiny &&
+                         slack < 0.5 * std::min(below, above);
+    const bool exactly_zero = r == 0 && d == 0 && bound == 0 && std::isfinite(size);
+    if (!decided && !exactly_zero) return exact_.apply(v);
+    out[i] = exactly_zero ? 0.0 : r;  // (+0, as the exact path gives)
+  }
+  return out;
+}
+
 void apply(const ExactAffine& t, TriangleMesh& mesh) {
-  for (Vec3& v : mesh.vertices) v = t.apply(v);
+  const RoundedImage image(t);
+  for (Vec3& v : mesh.vertices) v = image(v);
   if (t.determinant_sign() == kernel::Sign::Negative)
     for (Triangle& tri : mesh.triangles) std::swap(tri[1], tri[2]);
 }

@@ -24,6 +24,7 @@ class ExactAffine {
   Vec3 apply(const Vec3& v) const;
   // The sign of the determinant of the linear part.
   kernel::Sign determinant_sign() const;
+  const kernel::BigFloat& entry(int row, int column) const { return m_[row][column]; }
 
  private:
   std::array<std::array<kernel::BigFloat, 4>, 3> m_;
@@ -31,6 +32,23 @@ class ExactAffine {
 
 // The nearest double of an exact dyadic number (ties to even).
 double nearest_double(const kernel::BigFloat& x);
+
+// ExactAffine::apply for many points: each coordinate computed in double-double arithmetic with
+// a rigorous bound on its error, and taken when the bound proves which double is nearest; only
+// the points where it cannot (a coordinate within the bound of halfway between two doubles, or
+// of zero, as where the exact image is 0) are computed exactly. The same doubles as apply().
+class RoundedImage {
+ public:
+  explicit RoundedImage(const ExactAffine& t);
+  Vec3 operator()(const Vec3& v) const;
+
+ private:
+  struct Entry {
+    double hi, lo, err;  // the entry is hi + lo + e, |e| <= err
+  };
+  const ExactAffine& exact_;
+  std::array<std::array<Entry, 4>, 3> m_;
+};
 
 // Applies t to every vertex; a mirroring t reverses the triangles (as PolySet::transform).
 void apply(const ExactAffine& t, TriangleMesh& mesh);
