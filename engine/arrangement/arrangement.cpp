@@ -172,7 +172,6 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
         return double(together) <= kPreviewTogether * double(full_pairs.size());
       };
     const CullTree tree = build_cull_tree(soup, formula, cull, go_on);
-    const auto tree_done = std::chrono::steady_clock::now();
     arr.stats.cull_leaves = tree.stats.leaves;
     arr.stats.cull_dead_leaves = tree.stats.dead_leaves;
     arr.stats.cull_plane_leaves = tree.stats.plane_leaves;
@@ -195,8 +194,8 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
       return options.always_cull || double(culled_pairs) < cull.gain * double(full_pairs.size());
     };
     // Culled: the full pairs were found to decide on culling, and are not needed further.
-    arr.stats.seconds_cull = p.seconds_pairs + std::chrono::duration<double>(tree_done - cull_start).count();
-    t = tree_done;
+    arr.stats.seconds_cull = p.seconds_pairs + culling_seconds();
+    t = std::chrono::steady_clock::now();
     std::optional<Corefinement> co = corefine_culled(soup, tree, p.clean, worth_it, &cs);
     if (!co) return decline();
     p.seconds_pairs = 0;

@@ -369,7 +369,7 @@ class Builder {
   uint32_t stop_depth_ = UINT32_MAX;  // boxes this deep are left as frontier leaves
 };
 
-// Builds the frontier leaves below `b` (in parallel: their subtrees are independent).
+// Builds the subtrees of the frontier leaves under `root` (side by side: they are independent).
 void build_frontier(const Builder& builder, std::unique_ptr<Built>& root) {
   std::vector<std::unique_ptr<Built>*> frontier;
   std::vector<std::unique_ptr<Built>*> stack{&root};

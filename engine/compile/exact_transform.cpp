@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernel/expansion.hpp"
+
 namespace csgeval::compile {
 
 using kernel::BigFloat;
@@ -61,17 +63,8 @@ kernel::Sign ExactAffine::determinant_sign() const {
 
 namespace {
 
-// Error-free transformations: a + b = s + e and a * b = p + e exactly (no overflow or underflow).
-inline void two_sum(double a, double b, double& s, double& e) {
-  s = a + b;
-  const double bb = s - a;
-  e = (a - (s - bb)) + (b - bb);
-}
-
-inline void two_product(double a, double b, double& p, double& e) {
-  p = a * b;
-  e = std::fma(a, b, -p);
-}
+using kernel::two_product;  // error-free while nothing under- or overflows (checked below)
+using kernel::two_sum;
 
 constexpr double kTiny = 0x1p-900;  // below it a product or a sum's error may be inexact (underflow)
 constexpr double kHuge = 0x1p+900;  // above it a sum may overflow
