@@ -18,12 +18,16 @@ namespace csgeval::arrangement {
 class LazyPoint {
  public:
   LazyPoint(const PointKey& key, const Soup& soup) : key_(key), soup_(&soup) {
-    if (std::optional<Vec3> d = double_point(key, soup)) {
-      box_ = kernel::interval_point(*d);
+    Vec3 known;
+    const unsigned mask = double_coordinates(key, soup, known);
+    if (mask == 7) {
+      box_ = kernel::interval_point(known);
       doubles_ = true;
       return;
     }
     box_ = interval_of(key, soup);
+    for (int k = 0; k < 3; ++k)
+      if (mask & (1u << k)) box_.c[k] = kernel::Interval(known[k]);  // (a point interval: exact)
     if (!tight(box_)) box_ = kernel::interval_point(exact());  // near-degenerate
   }
   // A placeholder (an array's slot before it is assigned).
@@ -55,7 +59,8 @@ class LazyPoint {
   bool in_soup() const { return soup_ != nullptr; }
   const Soup* soup() const { return soup_; }
   // Whether the exact coordinates are known to be doubles (an input vertex, a free point, or a
-  // recipe that shows it: double_point); then the box is that point.
+  // recipe that shows it: double_coordinates); then the box is that point. A coordinate the
+  // recipe shows alone is a point interval in the box.
   bool has_doubles() const { return doubles_; }
   // Precondition: has_doubles().
   Vec3 doubles() const { return {box_.c[0].lo, box_.c[1].lo, box_.c[2].lo}; }

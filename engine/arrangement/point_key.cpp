@@ -72,15 +72,12 @@ Result construct(const PointKey& k, const Soup& s, Vertex vertex, EdgePlane edge
   return vertex(Vec3{});
 }
 
-// The one axis along which p and q differ, or -1.
-int parallel_axis(Vec3 p, Vec3 q) {
-  int axis = -1;
+// The coordinates along which p and q agree (bit k for coordinate k).
+unsigned shared_coordinates(Vec3 p, Vec3 q) {
+  unsigned mask = 0;
   for (int k = 0; k < 3; ++k)
-    if (p[k] != q[k]) {
-      if (axis >= 0) return -1;
-      axis = k;
-    }
-  return axis;
+    if (p[k] == q[k]) mask |= 1u << k;
+  return mask;
 }
 
 // The axis triangle t's plane is perpendicular to (its corners share that coordinate, which
@@ -95,45 +92,55 @@ int perpendicular_axis(const Soup& s, uint32_t t, double& value) {
   return -1;
 }
 
+// Takes coordinate k = value into the known ones.
+void know(unsigned& mask, Vec3& values, int k, double value) {
+  mask |= 1u << k;
+  values[k] = value;
+}
+
 }  // namespace
 
-std::optional<Vec3> double_point(const PointKey& k, const Soup& s) {
+unsigned double_coordinates(const PointKey& k, const Soup& s, Vec3& values) {
+  unsigned mask = 0;
   switch (k.kind) {
     case PointKind::Vertex:
-      return s.point(k.id[0]);
+      values = s.point(k.id[0]);
+      return 7;
     case PointKind::EdgePlane: {
-      // On the edge every coordinate but the axis's is the ends'; on the plane that one is the plane's.
-      Vec3 p = s.point(k.id[0]);
-      const int axis = parallel_axis(p, s.point(k.id[1]));
+      // On the edge, every coordinate its ends share; on the plane, the one its corners share.
+      const Vec3 p = s.point(k.id[0]);
+      const unsigned shared = shared_coordinates(p, s.point(k.id[1]));
+      for (int a = 0; a < 3; ++a)
+        if (shared & (1u << a)) know(mask, values, a, p[a]);
       double value;
-      if (axis < 0 || perpendicular_axis(s, k.id[2], value) != axis) return std::nullopt;
-      p[axis] = value;
-      return p;
+      if (const int axis = perpendicular_axis(s, k.id[2], value); axis >= 0) know(mask, values, axis, value);
+      return mask;
     }
     case PointKind::CoplanarEdges: {
-      // The crossing lies on both lines: one varies along a single axis, the other is constant on it.
+      // The crossing of two coplanar lines lies on both: every coordinate either edge's ends share.
       for (int first : {0, 2}) {
-        Vec3 p = s.point(k.id[first]), r = s.point(k.id[2 - first]), t = s.point(k.id[3 - first]);
-        const int axis = parallel_axis(p, s.point(k.id[first + 1]));
-        if (axis < 0 || axis == int(k.axis) || r[axis] != t[axis]) continue;
-        p[axis] = r[axis];
-        return p;
+        const Vec3 p = s.point(k.id[first]);
+        const unsigned shared = shared_coordinates(p, s.point(k.id[first + 1]));
+        for (int a = 0; a < 3; ++a)
+          if (shared & (1u << a)) know(mask, values, a, p[a]);
       }
-      return std::nullopt;
+      return mask;
     }
     case PointKind::ThreePlanes: {
-      Vec3 p;
-      int seen = 0;
+      // On each plane, the coordinate its corners share.
       for (int i = 0; i < 3; ++i) {
         double value;
-        const int axis = perpendicular_axis(s, k.id[i], value);
-        if (axis < 0 || (seen & (1 << axis))) return std::nullopt;
-        seen |= 1 << axis;
-        p[axis] = value;
+        if (const int axis = perpendicular_axis(s, k.id[i], value); axis >= 0) know(mask, values, axis, value);
       }
-      return p;
+      return mask;
     }
   }
+  return 0;
+}
+
+std::optional<Vec3> double_point(const PointKey& k, const Soup& s) {
+  Vec3 values;
+  if (double_coordinates(k, s, values) == 7) return values;
   return std::nullopt;
 }
 

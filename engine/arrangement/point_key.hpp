@@ -46,6 +46,11 @@ PointKey three_planes_key(uint32_t t0, uint32_t t1, uint32_t t2);
 // points, and predicates on them take the double paths instead of rational arithmetic.
 // nullopt leaves the question open (the point may still be at doubles).
 std::optional<Vec3> double_point(const PointKey& key, const Soup& soup);
+// The coordinates the recipe shows to be doubles, one at a time (bit k for coordinate k, its
+// value in values[k]): those an edge's ends share, the one a triangle's plane is perpendicular
+// to. Points constructed on a model's axis-aligned faces and edges share such coordinates with
+// many others, and comparing them then needs no exact coordinates (the assembly's sort).
+unsigned double_coordinates(const PointKey& key, const Soup& soup, Vec3& values);
 
 kernel::IntervalPoint3 interval_of(const PointKey& key, const Soup& soup);
 kernel::ExactPoint3 exact_of(const PointKey& key, const Soup& soup);

@@ -11,6 +11,7 @@
 #include <optional>
 #include <random>
 
+#include "engine/arrangement/lazy_point.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 #include "kernel/predicates.hpp"
 #include "tests/arrangement/test_meshes.hpp"
@@ -170,24 +171,23 @@ bool same_point(const kernel::ExactPoint3& a, const kernel::ExactPoint3& b) {
   return true;
 }
 
-TEST(DoublePoint, ClaimsAreTheExactPoint) {
-  // Axis-aligned boxes at coordinates that are not dyadic, one turned about z, an octahedron:
-  // axis-parallel edges through axis planes, diagonals through them (not at doubles), turned
-  // faces, coplanar crossings in the shared planes z = 0.1 and z = 0.7.
+// Axis-aligned boxes at coordinates that are not dyadic, one turned about z, an octahedron:
+// axis-parallel edges through axis planes, diagonals through them (not at doubles), turned
+// faces, coplanar crossings in the shared planes z = 0.1 and z = 0.7.
+Soup mixed_boxes() {
   std::vector<TriangleMesh> operands{testing::box({0.1, 0.2, 0.1}, {0.7, 0.9, 0.7}),
                                      testing::box({0.3, -0.3, 0.1}, {1.3, 0.6, 0.7}),
                                      testing::rotated_z(testing::box({-0.3, -0.3, 0.1}, {0.3, 0.3, 0.7}), 25, {0.5, 0.5, 0}),
                                      testing::octahedron({0.6, 0.5, 0.4}, 0.45)};
-  Soup soup = make_soup(operands);
-  size_t claimed[4] = {}, open[4] = {};
-  auto check = [&](const PointKey& k) {
-    std::optional<Vec3> d = double_point(k, soup);
-    (d ? claimed : open)[int(k.kind)]++;
-    if (d) {ASSERT_TRUE(same_point(exact_of(k, soup), kernel::exact_point(*d))) << "kind " << int(k.kind);}
-  };
+  return make_soup(operands);
+}
+
+// Every point co-refinement would construct in the soup, and three-plane points of some
+// triples of triangles whose planes meet in one point.
+template <class Visit>
+void for_each_constructed(const Soup& soup, Visit visit) {
   for (uint32_t t = 0; t < soup.triangles.size(); ++t)
-    for (const PointKey& k : keys_in_plane(soup, t)) check(k);
-  // Three planes: triples of triangles perpendicular to the three axes, and a few others.
+    for (const PointKey& k : keys_in_plane(soup, t)) visit(k);
   for (uint32_t t = 0; t < soup.triangles.size(); t += 2)
     for (uint32_t u = t + 1; u < soup.triangles.size(); u += 3)
       for (uint32_t w = u + 1; w < soup.triangles.size(); w += 5) {
@@ -197,13 +197,53 @@ TEST(DoublePoint, ClaimsAreTheExactPoint) {
           n[i] = cross(soup.corner(x, 1) - soup.corner(x, 0), soup.corner(x, 2) - soup.corner(x, 0));
         }
         if (std::fabs(dot(n[0], cross(n[1], n[2]))) < 1e-6) continue;  // (near) parallel planes: no point
-        check(three_planes_key(t, u, w));
+        visit(three_planes_key(t, u, w));
       }
+}
+
+TEST(DoublePoint, ClaimsAreTheExactPoint) {
+  Soup soup = mixed_boxes();
+  size_t claimed[4] = {}, open[4] = {};
+  for_each_constructed(soup, [&](const PointKey& k) {
+    std::optional<Vec3> d = double_point(k, soup);
+    (d ? claimed : open)[int(k.kind)]++;
+    if (d) {ASSERT_TRUE(same_point(exact_of(k, soup), kernel::exact_point(*d))) << "kind " << int(k.kind);}
+  });
   for (PointKind kind : {PointKind::Vertex, PointKind::EdgePlane, PointKind::CoplanarEdges, PointKind::ThreePlanes})
     EXPECT_GT(claimed[int(kind)], 0u) << "kind " << int(kind);
   // Diagonals and turned faces: points the recipe leaves open.
   EXPECT_GT(open[int(PointKind::EdgePlane)], 0u);
   EXPECT_EQ(open[int(PointKind::Vertex)], 0u);
+}
+
+TEST(DoubleCoordinates, EachClaimIsTheExactCoordinate) {
+  // A diagonal of a box's face crossing another box's wall is known in two coordinates (the
+  // face's and the wall's), a turned face's edge crossing an axis plane in one; each claimed
+  // coordinate must be the exact point's, and the claims must cover every coordinate exactly
+  // when double_point claims the whole point.
+  Soup soup = mixed_boxes();
+  size_t partial[4] = {}, claims = 0;
+  for_each_constructed(soup, [&](const PointKey& k) {
+    Vec3 values;
+    const unsigned mask = double_coordinates(k, soup, values);
+    ASSERT_LT(mask, 8u);
+    EXPECT_EQ(mask == 7, double_point(k, soup).has_value()) << "kind " << int(k.kind);
+    const kernel::ExactPoint3 exact = exact_of(k, soup);
+    for (int c = 0; c < 3; ++c) {
+      if (!(mask & (1u << c))) continue;
+      ++claims;
+      ASSERT_EQ(kernel::compare_coordinate(exact, kernel::exact_point(values), c), Sign::Zero)
+          << "kind " << int(k.kind) << " coordinate " << c;
+    }
+    if (mask != 0 && mask != 7) partial[int(k.kind)]++;
+    // The lazy point's box holds each claimed coordinate as that one double.
+    const LazyPoint lazy(k, soup);
+    for (int c = 0; c < 3; ++c)
+      if (mask & (1u << c)) EXPECT_TRUE(lazy.box().c[c].lo == values[c] && lazy.box().c[c].hi == values[c]);
+  });
+  EXPECT_GT(claims, 0u);
+  for (PointKind kind : {PointKind::EdgePlane, PointKind::CoplanarEdges, PointKind::ThreePlanes})
+    EXPECT_GT(partial[int(kind)], 0u) << "kind " << int(kind);
 }
 
 }  // namespace
