@@ -8,6 +8,7 @@
 #include <atomic>
 #include <numeric>
 
+#include "engine/mesh/fresh_pages.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval::arrangement::detail {
@@ -295,6 +296,7 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
   });
   std::vector<uint32_t> global_of_vertex(soup.vertices.size(), ~0u), global_of_constructed(points.size(), ~0u);
   result.vertices.reserve(points.size() + soup.vertices.size());
+  fault_in_pages(result.vertices.data(), result.vertices.capacity() * sizeof(LazyPoint));
   size_t j = 0;  // next constructed point, in `order`
   auto emit_constructed_before = [&](const LazyPoint* bound) {
     // Emits constructed points smaller than `bound` (all when null); returns with j at the
@@ -333,7 +335,7 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
   for (uint32_t t = 0; t < triangle_count; ++t) whole_count += kept_whole[t];
   start[0] = whole_count;
   for (size_t i = 0; i < outputs.size(); ++i) start[i + 1] = start[i] + outputs[i].triangles.size();
-  result.faces.resize(start.back());
+  resize_with_fresh_pages(result.faces, start.back());
   size_t f = 0;
   for (uint32_t t = 0; t < triangle_count; ++t) {
     if (!kept_whole[t]) continue;

@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "engine/mesh/fresh_pages.hpp"
 #include "engine/mesh/vertex_bucket_sort.hpp"
 
 namespace csgeval::arrangement {
@@ -18,8 +19,8 @@ EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces, uint32_t ver
   };
   constexpr uint32_t kForward = 1u << 31;
   if (faces.size() >= kForward / 3) throw ArrangementError("too many faces");
-  auto produce = [&](auto emit) {
-    for (uint32_t f = 0; f < faces.size(); ++f)
+  auto produce = [&](size_t first, size_t last, auto emit) {
+    for (uint32_t f = uint32_t(first); f < last; ++f)
       for (uint32_t k = 0; k < 3; ++k) {
         uint32_t u = faces[f].v[k], v = faces[f].v[(k + 1) % 3];
         emit(std::min(u, v), HalfEdge{std::max(u, v), (3 * f + k) | (u < v ? kForward : 0)});
@@ -29,7 +30,7 @@ EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces, uint32_t ver
   auto less = [](const HalfEdge& x, const HalfEdge& y) {
     return x.b != y.b ? x.b < y.b : (x.slot_forward & ~kForward) < (y.slot_forward & ~kForward);
   };
-  VertexBuckets<HalfEdge> buckets = bucket_by_vertex<HalfEdge>(vertex_count, produce, less);
+  VertexBuckets<HalfEdge> buckets = bucket_by_vertex_parallel<HalfEdge>(vertex_count, faces.size(), produce, less);
   const std::vector<HalfEdge>& half = buckets.items;
   // Blocks of vertices side by side: their fans counted, then placed where one pass in vertex
   // order puts them (entries follow the half-edges' order, so a block's start is known).
@@ -44,9 +45,9 @@ EdgeFans build_edge_fans(const std::vector<ArrangementFace>& faces, uint32_t ver
   });
   for (uint32_t b = 0; b < blocks; ++b) fan_start[b + 1] += fan_start[b];
   EdgeFans out;
-  out.entries.resize(half.size());
-  out.fans.resize(fan_start[blocks]);
-  out.face_fans.resize(half.size());
+  resize_with_fresh_pages(out.entries, half.size());
+  resize_with_fresh_pages(out.fans, fan_start[blocks]);
+  resize_with_fresh_pages(out.face_fans, half.size());
   tbb::parallel_for(uint32_t(0), blocks, [&](uint32_t block) {
     uint32_t fan = fan_start[block];
     for (uint32_t a = block * kBlock, last = std::min(vertex_count, (block + 1) * kBlock); a < last; ++a)

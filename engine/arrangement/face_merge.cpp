@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <iterator>
 
+#include "engine/mesh/fresh_pages.hpp"
 #include "engine/mesh/vertex_bucket_sort.hpp"
 
 namespace csgeval::arrangement {
@@ -32,8 +33,8 @@ std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces
   };
   constexpr uint32_t kEven = 1u << 31;
   if (faces.size() >= kEven) throw ArrangementError("too many faces");
-  auto produce = [&](auto emit) {
-    for (uint32_t i = 0; i < faces.size(); ++i) {
+  auto produce = [&](size_t first, size_t last, auto emit) {
+    for (uint32_t i = uint32_t(first); i < last; ++i) {
       bool even;
       std::array<uint32_t, 3> key = sorted_key(faces[i].v, even);
       emit(key[0], Item{key[1], key[2], i | (even ? kEven : 0)});
@@ -42,39 +43,43 @@ std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces
   auto less = [](const Item& a, const Item& b) {
     return a.v1 != b.v1 ? a.v1 < b.v1 : a.v2 != b.v2 ? a.v2 < b.v2 : (a.face_even & ~kEven) < (b.face_even & ~kEven);
   };
-  VertexBuckets<Item> buckets = bucket_by_vertex<Item>(vertex_count, produce, less);
+  VertexBuckets<Item> buckets = bucket_by_vertex_parallel<Item>(vertex_count, faces.size(), produce, less);
   const std::vector<Item>& items = buckets.items;
-  // Blocks of vertices merged side by side, then joined in vertex order (as one pass makes them).
+  // Blocks of vertices side by side: each counts its merged faces, then writes them where one
+  // pass in vertex order puts them (each block's faces in a list of its own, moved together
+  // afterwards, had cost a copy of every face and the fresh pages of both).
   constexpr uint32_t kBlock = 1u << 14;
   const uint32_t blocks = (vertex_count + kBlock - 1) / kBlock;
-  std::vector<std::vector<ArrangementFace>> parts(blocks);
-  tbb::parallel_for(uint32_t(0), blocks, [&](uint32_t block) {
-    std::vector<ArrangementFace>& part = parts[block];
+  // Calls f(merged face) for each group of equal faces in the block whose jumps do not cancel.
+  const auto merge_block = [&](uint32_t block, auto f) {
     const uint32_t last = std::min(vertex_count, (block + 1) * kBlock);
-    part.reserve(buckets.start[last] - buckets.start[block * kBlock]);
     for (uint32_t v = block * kBlock; v < last; ++v)
       for (uint32_t i = buckets.start[v], end = buckets.start[v + 1]; i < end;) {
         uint32_t j = i;
         const CorefinedFace& first = faces[items[i].face_even & ~kEven];
         ArrangementFace merged{first.v, first.parent, {}, 0, false, false};
         for (; j < end && items[j].v1 == items[i].v1 && items[j].v2 == items[i].v2; ++j) {
-          const CorefinedFace& f = faces[items[j].face_even & ~kEven];
+          const CorefinedFace& g = faces[items[j].face_even & ~kEven];
           int sign = (items[j].face_even & kEven) == (items[i].face_even & kEven) ? 1 : -1;
-          merged.jump.add(f.jump, sign);
-          merged.remeshed |= f.remeshed;
+          merged.jump.add(g.jump, sign);
+          merged.remeshed |= g.remeshed;
         }
-        if (!merged.jump.is_zero()) part.push_back(std::move(merged));
+        if (!merged.jump.is_zero()) f(std::move(merged));
         i = j;
       }
-  });
-  // Joined side by side too: each part moved to its offset (the copy and the fresh pages it
-  // touches were a serial pass over every face).
+  };
   std::vector<size_t> offset(blocks + 1, 0);
-  for (uint32_t b = 0; b < blocks; ++b) offset[b + 1] = offset[b] + parts[b].size();
-  std::vector<ArrangementFace> out(offset[blocks]);
   tbb::parallel_for(uint32_t(0), blocks, [&](uint32_t block) {
-    std::move(parts[block].begin(), parts[block].end(), out.begin() + long(offset[block]));
-    std::vector<ArrangementFace>().swap(parts[block]);
+    size_t n = 0;
+    merge_block(block, [&](ArrangementFace&&) { ++n; });
+    offset[block + 1] = n;
+  });
+  for (uint32_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
+  std::vector<ArrangementFace> out;
+  resize_with_fresh_pages(out, offset[blocks]);
+  tbb::parallel_for(uint32_t(0), blocks, [&](uint32_t block) {
+    size_t at = offset[block];
+    merge_block(block, [&](ArrangementFace&& merged) { out[at++] = std::move(merged); });
   });
   return out;
 }
