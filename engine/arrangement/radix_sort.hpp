@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "engine/mesh/fresh_pages.hpp"
+
 namespace csgeval::arrangement {
 
 inline void radix_sort_by_key(std::vector<std::pair<uint64_t, uint32_t>>& items) {
@@ -18,7 +20,8 @@ inline void radix_sort_by_key(std::vector<std::pair<uint64_t, uint32_t>>& items)
     all_and &= x.first;
   }
   uint64_t varying = all_or ^ all_and;
-  std::vector<std::pair<uint64_t, uint32_t>> buffer(items.size());
+  std::vector<std::pair<uint64_t, uint32_t>> buffer;
+  resize_with_fresh_pages(buffer, items.size());
   std::vector<uint32_t> count(kBuckets);
   for (int shift = 0; shift < 64; shift += kBits) {
     if (((varying >> shift) & (kBuckets - 1)) == 0) continue;
