@@ -29,32 +29,40 @@ bool on_line(const PointKey& k, Line l) {
   return false;
 }
 
-bool corner_of(const Soup& soup, uint32_t v, uint32_t triangle) {
-  const auto& c = soup.triangles[triangle].v;
-  return c[0] == v || c[1] == v || c[2] == v;
+// A plane through three input points (a soup triangle's corners, or an input edge's ends and
+// another input vertex), not collinear.
+struct Plane {
+  Vec3 a, b, c;
+};
+
+Plane plane_of(const Soup& soup, uint32_t t) { return {soup.corner(t, 0), soup.corner(t, 1), soup.corner(t, 2)}; }
+
+// Input point x lies in plane P: exact, on input doubles (no construction).
+bool point_on(const Plane& P, Vec3 x) {
+  return x == P.a || x == P.b || x == P.c || kernel::orient3d(P.a, P.b, P.c, x) == kernel::Sign::Zero;
 }
 
-// The point lies in the plane of soup triangle u by construction.
-bool on_plane(const Soup& soup, const PointKey& k, uint32_t u) {
+bool triangle_in(const Soup& soup, uint32_t t, const Plane& P) {
+  for (int k = 0; k < 3; ++k)
+    if (!point_on(P, soup.corner(t, k))) return false;
+  return true;
+}
+
+// The point lies in plane P by construction: an input vertex in it; on a triangle's plane that
+// is P (the other half of a box's face, say); on an input edge whose ends are in it.
+bool on_plane(const Soup& soup, const PointKey& k, const Plane& P) {
+  const auto edge_in = [&](uint32_t a, uint32_t b) { return point_on(P, soup.point(a)) && point_on(P, soup.point(b)); };
   switch (k.kind) {
     case PointKind::Vertex:
-      return corner_of(soup, k.id[0], u);
+      return point_on(P, soup.point(k.id[0]));
     case PointKind::EdgePlane:
-      return k.id[2] == u || (corner_of(soup, k.id[0], u) && corner_of(soup, k.id[1], u));
+      return triangle_in(soup, k.id[2], P) || edge_in(k.id[0], k.id[1]);
     case PointKind::CoplanarEdges:
-      return (corner_of(soup, k.id[0], u) && corner_of(soup, k.id[1], u)) ||
-             (corner_of(soup, k.id[2], u) && corner_of(soup, k.id[3], u));
+      return edge_in(k.id[0], k.id[1]) || edge_in(k.id[2], k.id[3]);
     case PointKind::ThreePlanes:
-      return k.id[0] == u || k.id[1] == u || k.id[2] == u;
+      return triangle_in(soup, k.id[0], P) || triangle_in(soup, k.id[1], P) || triangle_in(soup, k.id[2], P);
   }
   return false;
-}
-
-bool coplanar_triangles(const Soup& soup, uint32_t t, uint32_t u) {
-  Vec3 a = soup.corner(t, 0), b = soup.corner(t, 1), c = soup.corner(t, 2);
-  for (int k = 0; k < 3; ++k)
-    if (kernel::orient3d(a, b, c, soup.corner(u, k)) != kernel::Sign::Zero) return false;
-  return true;
 }
 
 template <class F>
@@ -84,14 +92,34 @@ bool recipes_prove_collinear(const Soup& soup, uint32_t plane, const PointKey& p
   for (const PointKey* k : keys)
     for_each_line(*k, [&](Line l) { proven = proven || (on_line(p, l) && on_line(q, l) && on_line(r, l)); });
   if (proven) return true;
-  // The line where another triangle's plane meets `plane`: every point of `plane` that is on
-  // that plane too, unless the two planes are one.
+  // The line where another plane meets `plane`: every point of `plane` that is on that plane
+  // too, unless the two planes are one. The other plane is a triangle's from a recipe, or one
+  // through a recipe's input edge and another recipe's input vertex (three points crossing
+  // `plane` on edges of one face of another operand, whose triangles no recipe names).
+  const auto line_with = [&](const Plane& P) {
+    return on_plane(soup, p, P) && on_plane(soup, q, P) && on_plane(soup, r, P) && !triangle_in(soup, plane, P);
+  };
   for (const PointKey* k : keys)
-    for_each_plane(*k, [&](uint32_t u) {
-      if (proven || u == plane) return;
-      if (on_plane(soup, p, u) && on_plane(soup, q, u) && on_plane(soup, r, u) && !coplanar_triangles(soup, plane, u))
-        proven = true;
+    for_each_plane(*k, [&](uint32_t u) { proven = proven || (u != plane && line_with(plane_of(soup, u))); });
+  if (proven) return true;
+  // (Only the first two recipes with an edge: when all three cross on edges of one face, its
+  // plane is among those; more candidates cost more than the construction they might spare.)
+  const PointKey *first = nullptr, *second = nullptr;
+  for (const PointKey* k : keys) {
+    if (k->kind != PointKind::EdgePlane && k->kind != PointKind::CoplanarEdges) continue;
+    if (!first)
+      first = k;
+    else if (!second)
+      second = k;
+  }
+  if (!second) return false;
+  for_each_line(*first, [&](Line l) {
+    const Vec3 a = soup.point(l.a), b = soup.point(l.b);
+    for_each_line(*second, [&](Line m) {
+      for (uint32_t c : {m.a, m.b})
+        if (!proven && !kernel::collinear(a, b, soup.point(c))) proven = line_with({a, b, soup.point(c)});
     });
+  });
   return proven;
 }
 

@@ -1,8 +1,11 @@
-// Collinearity that the points' recipes prove without arithmetic: a repeated point; points
-// constructed on one input edge, or on the planes of two triangles that are not coplanar. Most
-// of the orientation tests a triangle's re-triangulation cannot decide with intervals are
-// such exact zeros (a crossing point on the triangle's own edge, three points of one
-// intersection segment); knowing them spares the GMP evaluation. A `false` proves nothing.
+// Collinearity that the points' recipes prove without constructing them: a repeated point;
+// points constructed on one input edge, or on two planes that are not one -- the triangle's own
+// and a triangle's from a recipe, or one through a recipe's input edge and another's input
+// vertex (exact orientations of input doubles say which points lie in it). Most of the
+// orientation tests a triangle's re-triangulation cannot decide with intervals are such exact
+// zeros (a crossing point on the triangle's own edge, three points of one intersection segment,
+// crossings of edges of another operand's face split in two); knowing them spares the GMP
+// evaluation. A `false` proves nothing.
 #pragma once
 
 #include <cstdint>

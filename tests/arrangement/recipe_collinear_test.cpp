@@ -165,6 +165,48 @@ TEST(RecipeCollinear, TheZerosItExistsFor) {
   EXPECT_FALSE(recipes_prove_collinear(soup, 0, vertex_key(T.v[0]), vertex_key(T.v[1]), vertex_key(T.v[2])));
 }
 
+TEST(RecipeCollinear, CrossingsOfAFaceSplitInTwo) {
+  // A turned cube's faces are two triangles each. Where their edges cross another triangle's
+  // plane, the points lie on the line where that plane meets the face's, though no recipe names
+  // a triangle of the face: the rule through an edge's ends and another edge's vertex proves them
+  // (one edge from each half).
+  std::vector<TriangleMesh> operands{testing::cube(1), testing::rotated_z(testing::cube(1), 20, {0.3, 0.2, 0.4})};
+  Soup soup = make_soup(operands);
+  size_t zeros = 0;
+  for (uint32_t t = 0; t < soup.triangles.size(); ++t) {
+    const std::vector<PointKey> keys = keys_in_plane(soup, t);
+    for (uint32_t u1 = 0; u1 < soup.triangles.size(); ++u1)
+      for (uint32_t u2 = u1 + 1; u2 < soup.triangles.size(); ++u2) {
+        if (soup.triangles[u1].operand != soup.triangles[u2].operand || !coplanar_triangles(soup, u1, u2) ||
+            coplanar_triangles(soup, t, u1))
+          continue;
+        // Crossings of t's plane by u1's and u2's edges, each tagged with the halves it is an edge of.
+        auto edge_of = [&](const PointKey& k, uint32_t u) {
+          const auto& c = soup.triangles[u].v;
+          auto corner = [&](uint32_t v) { return v == c[0] || v == c[1] || v == c[2]; };
+          return corner(k.id[0]) && corner(k.id[1]);
+        };
+        // (A plane crosses a face at most twice on its outline, once more on the shared diagonal.)
+        std::vector<PointKey> only1, only2, both;
+        for (const PointKey& k : keys) {
+          if (k.kind != PointKind::EdgePlane || k.id[2] != t) continue;
+          const bool in1 = edge_of(k, u1), in2 = edge_of(k, u2);
+          if (in1 && in2) both.push_back(k);
+          else if (in1) only1.push_back(k);
+          else if (in2) only2.push_back(k);
+        }
+        for (const PointKey& a : only1)
+          for (const PointKey& b : only2)
+            for (const PointKey& c : both) {
+              ASSERT_TRUE(exactly_collinear(soup, a, b, c));
+              EXPECT_TRUE(recipes_prove_collinear(soup, t, a, b, c));
+              ++zeros;
+            }
+      }
+  }
+  EXPECT_GT(zeros, 10u);
+}
+
 bool same_point(const kernel::ExactPoint3& a, const kernel::ExactPoint3& b) {
   for (int k = 0; k < 3; ++k)
     if (kernel::compare_coordinate(a, b, k) != Sign::Zero) return false;
@@ -238,8 +280,11 @@ TEST(DoubleCoordinates, EachClaimIsTheExactCoordinate) {
     if (mask != 0 && mask != 7) partial[int(k.kind)]++;
     // The lazy point's box holds each claimed coordinate as that one double.
     const LazyPoint lazy(k, soup);
-    for (int c = 0; c < 3; ++c)
-      if (mask & (1u << c)) EXPECT_TRUE(lazy.box().c[c].lo == values[c] && lazy.box().c[c].hi == values[c]);
+    for (int c = 0; c < 3; ++c) {
+      if (mask & (1u << c)) {
+        EXPECT_TRUE(lazy.box().c[c].lo == values[c] && lazy.box().c[c].hi == values[c]);
+      }
+    }
   });
   EXPECT_GT(claims, 0u);
   for (PointKind kind : {PointKind::EdgePlane, PointKind::CoplanarEdges, PointKind::ThreePlanes})
