@@ -72,14 +72,6 @@ Result construct(const PointKey& k, const Soup& s, Vertex vertex, EdgePlane edge
   return vertex(Vec3{});
 }
 
-// The coordinates along which p and q agree (bit k for coordinate k).
-unsigned shared_coordinates(Vec3 p, Vec3 q) {
-  unsigned mask = 0;
-  for (int k = 0; k < 3; ++k)
-    if (p[k] == q[k]) mask |= 1u << k;
-  return mask;
-}
-
 // The axis triangle t's plane is perpendicular to (its corners share that coordinate, which
 // goes to `value`), or -1. A non-degenerate triangle shares at most one.
 int perpendicular_axis(const Soup& s, uint32_t t, double& value) {
@@ -98,6 +90,13 @@ void know(unsigned& mask, Vec3& values, int k, double value) {
   values[k] = value;
 }
 
+// Takes the coordinates along which the edge between input vertices a and b is constant.
+void know_edge(const Soup& s, uint32_t a, uint32_t b, unsigned& mask, Vec3& values) {
+  const Vec3 p = s.point(a), q = s.point(b);
+  for (int k = 0; k < 3; ++k)
+    if (p[k] == q[k]) know(mask, values, k, p[k]);
+}
+
 }  // namespace
 
 unsigned double_coordinates(const PointKey& k, const Soup& s, Vec3& values) {
@@ -108,22 +107,15 @@ unsigned double_coordinates(const PointKey& k, const Soup& s, Vec3& values) {
       return 7;
     case PointKind::EdgePlane: {
       // On the edge, every coordinate its ends share; on the plane, the one its corners share.
-      const Vec3 p = s.point(k.id[0]);
-      const unsigned shared = shared_coordinates(p, s.point(k.id[1]));
-      for (int a = 0; a < 3; ++a)
-        if (shared & (1u << a)) know(mask, values, a, p[a]);
+      know_edge(s, k.id[0], k.id[1], mask, values);
       double value;
       if (const int axis = perpendicular_axis(s, k.id[2], value); axis >= 0) know(mask, values, axis, value);
       return mask;
     }
     case PointKind::CoplanarEdges: {
       // The crossing of two coplanar lines lies on both: every coordinate either edge's ends share.
-      for (int first : {0, 2}) {
-        const Vec3 p = s.point(k.id[first]);
-        const unsigned shared = shared_coordinates(p, s.point(k.id[first + 1]));
-        for (int a = 0; a < 3; ++a)
-          if (shared & (1u << a)) know(mask, values, a, p[a]);
-      }
+      know_edge(s, k.id[0], k.id[1], mask, values);
+      know_edge(s, k.id[2], k.id[3], mask, values);
       return mask;
     }
     case PointKind::ThreePlanes: {
@@ -136,12 +128,6 @@ unsigned double_coordinates(const PointKey& k, const Soup& s, Vec3& values) {
     }
   }
   return 0;
-}
-
-std::optional<Vec3> double_point(const PointKey& k, const Soup& s) {
-  Vec3 values;
-  if (double_coordinates(k, s, values) == 7) return values;
-  return std::nullopt;
 }
 
 kernel::IntervalPoint3 interval_of(const PointKey& key, const Soup& soup) {

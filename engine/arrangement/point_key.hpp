@@ -39,17 +39,15 @@ PointKey edge_plane_key(uint32_t e0, uint32_t e1, uint32_t triangle);
 PointKey coplanar_edges_key(uint32_t a0, uint32_t a1, uint32_t b0, uint32_t b1, int axis);
 PointKey three_planes_key(uint32_t t0, uint32_t t1, uint32_t t2);
 
-// The point's exact coordinates when its recipe shows that they are doubles: an input vertex;
-// an axis-parallel edge crossing a plane perpendicular to that axis; two coplanar edges, one
-// parallel to an axis the other is constant along; three planes perpendicular to the three
-// axes. Axis-aligned models (boxes, grids, extrusions' tops and walls) construct mostly such
-// points, and predicates on them take the double paths instead of rational arithmetic.
-// nullopt leaves the question open (the point may still be at doubles).
-std::optional<Vec3> double_point(const PointKey& key, const Soup& soup);
 // The coordinates the recipe shows to be doubles, one at a time (bit k for coordinate k, its
 // value in values[k]): those an edge's ends share, the one a triangle's plane is perpendicular
-// to. Points constructed on a model's axis-aligned faces and edges share such coordinates with
-// many others, and comparing them then needs no exact coordinates (the assembly's sort).
+// to. All three (7) for an input vertex, an axis-parallel edge through a plane perpendicular to
+// that axis, two coplanar edges each constant along what the other varies in, three planes
+// perpendicular to the three axes: axis-aligned models (boxes, grids, extrusions' tops and
+// walls) construct mostly such points, and predicates on them take the double paths instead of
+// rational arithmetic. Points on a model's axis-aligned faces and edges share single such
+// coordinates with many others, and comparing them then needs no exact coordinates (the
+// assembly's sort). A coordinate left out may still be a double.
 unsigned double_coordinates(const PointKey& key, const Soup& soup, Vec3& values);
 
 kernel::IntervalPoint3 interval_of(const PointKey& key, const Soup& soup);

@@ -247,9 +247,10 @@ TEST(DoublePoint, ClaimsAreTheExactPoint) {
   Soup soup = mixed_boxes();
   size_t claimed[4] = {}, open[4] = {};
   for_each_constructed(soup, [&](const PointKey& k) {
-    std::optional<Vec3> d = double_point(k, soup);
-    (d ? claimed : open)[int(k.kind)]++;
-    if (d) {ASSERT_TRUE(same_point(exact_of(k, soup), kernel::exact_point(*d))) << "kind " << int(k.kind);}
+    Vec3 d;
+    const bool whole = double_coordinates(k, soup, d) == 7;
+    (whole ? claimed : open)[int(k.kind)]++;
+    if (whole) {ASSERT_TRUE(same_point(exact_of(k, soup), kernel::exact_point(d))) << "kind " << int(k.kind);}
   });
   for (PointKind kind : {PointKind::Vertex, PointKind::EdgePlane, PointKind::CoplanarEdges, PointKind::ThreePlanes})
     EXPECT_GT(claimed[int(kind)], 0u) << "kind " << int(kind);
@@ -261,15 +262,13 @@ TEST(DoublePoint, ClaimsAreTheExactPoint) {
 TEST(DoubleCoordinates, EachClaimIsTheExactCoordinate) {
   // A diagonal of a box's face crossing another box's wall is known in two coordinates (the
   // face's and the wall's), a turned face's edge crossing an axis plane in one; each claimed
-  // coordinate must be the exact point's, and the claims must cover every coordinate exactly
-  // when double_point claims the whole point.
+  // coordinate must be the exact point's.
   Soup soup = mixed_boxes();
   size_t partial[4] = {}, claims = 0;
   for_each_constructed(soup, [&](const PointKey& k) {
     Vec3 values;
     const unsigned mask = double_coordinates(k, soup, values);
     ASSERT_LT(mask, 8u);
-    EXPECT_EQ(mask == 7, double_point(k, soup).has_value()) << "kind " << int(k.kind);
     const kernel::ExactPoint3 exact = exact_of(k, soup);
     for (int c = 0; c < 3; ++c) {
       if (!(mask & (1u << c))) continue;

@@ -26,7 +26,7 @@ TEST(VertexBuckets, SideBySideIsTheSerialPass) {
   std::vector<Record> input(300000);
   // Skewed: a few vertices with thousands of records (an arrangement's hubs), most with a few.
   for (uint32_t i = 0; i < input.size(); ++i)
-    input[i] = {rng() % 4 == 0 ? rng() % 8 : rng() % vertex_count, i};
+    input[i] = {uint32_t(rng() % 4 == 0 ? rng() % 8 : rng() % vertex_count), i};
   const auto less = [](const Record& a, const Record& b) { return a.payload < b.payload; };  // total
   const auto serial = bucket_by_vertex<Record>(
       vertex_count,
@@ -51,7 +51,9 @@ TEST(VertexBuckets, SideBySideIsTheSerialPass) {
   for (uint32_t v = 0; v < vertex_count; ++v)
     for (uint32_t i = serial.start[v]; i < serial.start[v + 1]; ++i) {
       ASSERT_EQ(serial.items[i].vertex, v);
-      if (i > serial.start[v]) ASSERT_LT(serial.items[i - 1].payload, serial.items[i].payload);
+      if (i > serial.start[v]) {
+        ASSERT_LT(serial.items[i - 1].payload, serial.items[i].payload);
+      }
     }
 }
 
