@@ -23,6 +23,7 @@ TriangleMesh evaluate_boolean(std::span<const TriangleMesh> operands, const extr
   if (options.formula) arrangement_options.formula = &*options.formula;
   arrangement_options.cull = options.cull;
   arrangement_options.always_cull = options.always_cull;
+  arrangement_options.triangle_culling = options.triangle_culling;
   arrangement::Arrangement arr = arrangement::build_arrangement(operands, arrangement_options);
   stats.seconds_arrangement = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();

@@ -21,6 +21,7 @@ struct EvaluateOptions {
   // Culling's parameters, and culling even where it would not pay (tests).
   arrangement::CullOptions cull = arrangement::CullOptions::from_environment();
   bool always_cull = arrangement::always_cull_from_environment();
+  arrangement::TriangleCulling triangle_culling = arrangement::triangle_culling_from_environment();
 };
 
 struct EvaluateStats {

@@ -9,6 +9,7 @@ csgeval_stage(arrangement
     cull_tree.cpp
     cull_clip.cpp
     culled_corefine.cpp
+    triangle_cull.cpp
     patch_classification.cpp
     point_key.cpp
     lazy_point.cpp

@@ -8,6 +8,7 @@
 #include <functional>
 #include <cstdlib>
 #include <optional>
+#include <string>
 
 #include "engine/arrangement/cells.hpp"
 #include "engine/arrangement/corefine.hpp"
@@ -19,6 +20,7 @@
 #include "engine/arrangement/operand_checks.hpp"
 #include "engine/arrangement/patch_classification.hpp"
 #include "engine/arrangement/patches.hpp"
+#include "engine/arrangement/triangle_cull.hpp"
 
 namespace csgeval::arrangement {
 
@@ -53,6 +55,13 @@ constexpr size_t kMinStackedTriangles = 500;
 // (camel 1.00, dragonbas 0.99, fractal_sierpinski_spiral 0.98, Round_Ducting 0.87, 50x50 0.83),
 // and take 51.2 -> 47.2 s with the preview, outputs byte-identical.
 constexpr double kPreviewTogether = 0.8;
+// Culling by whole triangles (triangle_cull.hpp) is taken before the tree when it keeps fewer
+// candidate pairs than kTriangleCullFirst of the full arrangement's, and where the tree declines
+// when fewer than kTriangleCullGain; it is given up when tracing its groups' winding numbers
+// would visit more triangles than kTraceVisitsPerPair per candidate pair and triangle.
+constexpr double kTriangleCullGain = 0.5;
+constexpr double kTriangleCullFirst = 0.25;
+constexpr size_t kTraceVisitsPerPair = 16;
 
 // Seconds since `t`, which is then reset to now.
 double lap(std::chrono::steady_clock::time_point& t) {
@@ -117,6 +126,57 @@ Arrangement build_full(Prepared p, const PairList* pairs) {
   return arr;
 }
 
+// Culling by whole triangles, decided (triangle_cull.hpp): what it drops and the pairs it keeps.
+struct TrianglePlan {
+  TriangleCull cull;
+  PairList kept;
+  double share = 1;  // of the full arrangement's candidate pairs kept
+};
+
+std::optional<TrianglePlan> plan_triangle_culling(Prepared& p, const BooleanFormula& formula, const PairList& full_pairs) {
+  auto t = std::chrono::steady_clock::now();
+  const size_t budget = kTraceVisitsPerPair * (full_pairs.size() + p.soup->triangles.size());
+  std::optional<TriangleCull> cull = cull_triangles(*p.soup, formula, full_pairs, budget);
+  std::optional<TrianglePlan> plan;
+  if (cull) {
+    plan.emplace();
+    plan->kept = kept_pairs(full_pairs, *cull);
+    plan->share = double(plan->kept.size()) / double(std::max<size_t>(full_pairs.size(), 1));
+    plan->cull = std::move(*cull);
+  }
+  p.stats.seconds_cull += lap(t);
+  return plan;
+}
+
+// The arrangement culled by whole triangles, or nullopt when a patch cannot be classified;
+// `p.soup` is then as it was.
+std::optional<Arrangement> build_triangle_culled(Prepared& p, TrianglePlan plan, const BooleanFormula& formula) {
+  auto t = std::chrono::steady_clock::now();
+  Arrangement arr;
+  arr.stats = p.stats;
+  arr.stats.seconds_cull += p.seconds_pairs;
+  take_corefinement(arr, corefine(*p.soup, p.clean, &plan.kept, &plan.cull.dead), t);
+  PairList().swap(plan.kept);
+  EdgeFans fans = build_edge_fans(arr.faces, uint32_t(arr.vertices.size()));
+  arr.stats.seconds_fans = lap(t);
+  arr.soup = std::move(p.soup);
+  arr.patches = build_patches(arr.faces, fans, true);
+  arr.stats.seconds_patches = lap(t);
+  try {
+    classify_culled_patches(arr, plan.cull, formula);
+  } catch (const CullingFailed&) {
+    p.soup = std::move(arr.soup);
+    p.stats.seconds_cull += arr.stats.seconds_corefine + arr.stats.seconds_faces + arr.stats.seconds_fans +
+                            arr.stats.seconds_patches + lap(t);
+    return std::nullopt;
+  }
+  arr.stats.seconds_cells = lap(t);
+  arr.stats.culled = arr.stats.culled_by_triangles = true;
+  arr.stats.culled_triangles = plan.cull.dead_count;
+  p.seconds_pairs = 0;
+  return arr;
+}
+
 // The culled arrangement (cull_tree.hpp), or nullopt when culling would not pay (few pairs per
 // triangle, or it leaves most of them: `full_pairs` then holds them) or meets a configuration it
 // does not handle; `p.soup` is then as it was.
@@ -126,16 +186,30 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
   const size_t triangles = soup.triangles.size(), vertices = soup.vertices.size();
   auto t = std::chrono::steady_clock::now();
   CullOptions cull = options.cull;
+  // Culling by whole triangles is taken first when it keeps few pairs, and where the tree
+  // declines when it keeps fewer than kTriangleCullGain of them.
+  std::optional<TrianglePlan> plan;
+  const auto by_triangles = [&](double gain) -> std::optional<Arrangement> {
+    if (!plan || !(plan->share < gain || options.triangle_culling == TriangleCulling::kAlways)) return std::nullopt;
+    std::optional<Arrangement> culled = build_triangle_culled(p, std::move(*plan), formula);
+    plan.reset();
+    if (culled) PairList().swap(full_pairs);
+    return culled;
+  };
   if (!options.always_cull) {
     full_pairs = candidate_pairs(soup, p.clean);
     p.seconds_pairs = lap(t);
+    if (options.triangle_culling != TriangleCulling::kNever) plan = plan_triangle_culling(p, formula, full_pairs);
+    if (std::optional<Arrangement> culled = by_triangles(kTriangleCullFirst)) return culled;
+    t = std::chrono::steady_clock::now();
     const double per_triangle = double(full_pairs.size()) / double(std::max<size_t>(triangles, 1));
-    if (per_triangle < kPairsPerTriangle) return std::nullopt;
+    if (per_triangle < kPairsPerTriangle) return by_triangles(kTriangleCullGain);
     // Coplanar stacks: the tree decides boxes by their planes (cull_plane.hpp), which pays
     // where the full arrangement would overlay them all.
     const bool stacked =
         triangles >= kMinStackedTriangles && double(stacked_triangles(soup)) >= kStackedShare * double(triangles);
-    if (triangles < kMinCulledTriangles && !(stacked && per_triangle >= kSmallPairsPerTriangle)) return std::nullopt;
+    if (triangles < kMinCulledTriangles && !(stacked && per_triangle >= kSmallPairsPerTriangle))
+      return by_triangles(kTriangleCullGain);
     // The tree may then visit about as many (box, triangle) pairs as co-refining everything tests.
     if (stacked) cull.work_bonus = full_pairs.size();
   }
@@ -148,10 +222,10 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
   // Declined after the tree was built: the soup without the tree's wall triangles and vertices;
   // the time spent on the tree is still culling's.
   const auto decline = [&] {
-    p.stats.seconds_cull = culling_seconds();
+    p.stats.seconds_cull += culling_seconds();
     soup.triangles.resize(triangles);
     soup.vertices.resize(vertices);
-    return std::nullopt;
+    return by_triangles(kTriangleCullGain);
   };
   try {
     const auto count_together = [&](const auto& tree) {
@@ -194,7 +268,7 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
       return options.always_cull || double(culled_pairs) < cull.gain * double(full_pairs.size());
     };
     // Culled: the full pairs were found to decide on culling, and are not needed further.
-    arr.stats.seconds_cull = p.seconds_pairs + culling_seconds();
+    arr.stats.seconds_cull = p.stats.seconds_cull + p.seconds_pairs + culling_seconds();
     t = std::chrono::steady_clock::now();
     std::optional<Corefinement> co = corefine_culled(soup, tree, p.clean, worth_it, &cs);
     if (!co) return decline();
@@ -211,13 +285,14 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     classify_patches(arr, tree);
     arr.stats.seconds_cells = lap(t);
   } catch (const CullingFailed&) {
-    p.stats.seconds_cull = culling_seconds();
+    p.stats.seconds_cull += culling_seconds();
     if (!p.soup) p.soup = std::move(arr.soup);
     p.soup->triangles.resize(triangles);
     p.soup->vertices.resize(vertices);
     // `full_pairs` were found on the soup as it is again (or were given up once culling went
-    // ahead: then empty), so the full arrangement takes them as the declined paths do.
-    return std::nullopt;
+    // ahead: then empty), so the full arrangement takes them as the declined paths do; the
+    // triangles' plan was made on that soup too.
+    return by_triangles(kTriangleCullGain);
   }
   arr.stats.culled = true;
   return arr;
@@ -245,6 +320,13 @@ PairList soup_pairs(const Soup& soup, std::span<const TriangleMesh> operands, co
 }  // namespace
 
 bool always_cull_from_environment() { return std::getenv("CSGEVAL_CULL_ALWAYS") != nullptr; }
+
+TriangleCulling triangle_culling_from_environment() {
+  const char* v = std::getenv("CSGEVAL_TRIANGLE_CULL");
+  if (!v) return TriangleCulling::kAuto;
+  const std::string s(v);
+  return s == "always" ? TriangleCulling::kAlways : s == "never" ? TriangleCulling::kNever : TriangleCulling::kAuto;
+}
 
 Arrangement build_arrangement(std::span<const TriangleMesh> operands, const ArrangementOptions& options) {
   bool trusting = false;

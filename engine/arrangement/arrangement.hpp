@@ -73,6 +73,7 @@ struct ArrangementStats {
   // Culling (cull_tree.hpp): whether it applied, the tree's leaves (dead ones: the function is
   // constant there), (leaf, kept triangle) incidences, triangles kept nowhere, cuts at walls.
   bool culled = false;
+  bool culled_by_triangles = false;  // culled whole triangles (triangle_cull.hpp), no tree
   // A culled arrangement whose result did not close, built again in full (engine/evaluate.cpp);
   // never seen outside a bug, counted so that the benchmarks and the fuzzers show it.
   bool culling_undone = false;
@@ -100,6 +101,10 @@ struct Arrangement {
 
 // (Experiments, fuzzing the culling) CSGEVAL_CULL_ALWAYS set: culling even where it would not pay.
 bool always_cull_from_environment();
+// Culling by whole triangles (triangle_cull.hpp): where it pays (kAuto), wherever it can
+// classify (kAlways, tests), or never. CSGEVAL_TRIANGLE_CULL=always|never (experiments).
+enum class TriangleCulling { kAuto, kAlways, kNever };
+TriangleCulling triangle_culling_from_environment();
 
 struct ArrangementOptions {
   // Operands known to be free of self-intersections and T-junctions: pairs of their own
@@ -114,6 +119,7 @@ struct ArrangementOptions {
   // would not pay (tests).
   CullOptions cull = CullOptions::from_environment();
   bool always_cull = always_cull_from_environment();
+  TriangleCulling triangle_culling = triangle_culling_from_environment();
   // When set, only these pairs of triangles are intersected: the caller knows that every other
   // pair meets at most in corners or an edge they share by index (rounding's repair, which found
   // the crossing pairs exactly). A triangle is named by its index in the operands' triangles

@@ -66,6 +66,22 @@ BoxTree::BoxTree(std::span<const Box3> boxes, std::span<const uint32_t> ids) {
   build(1, 0, boxes_.size());
 }
 
+void BoxTree::ids_meeting(const Box3& box, std::vector<uint32_t>& out) const {
+  if (!empty()) ids_meeting(box, 1, 0, boxes_.size(), out);
+}
+
+void BoxTree::ids_meeting(const Box3& box, size_t n, size_t b, size_t e, std::vector<uint32_t>& out) const {
+  if (!boxes_intersect(nodes_[n], box)) return;
+  if (is_leaf(b, e)) {
+    for (size_t i = b; i < e; ++i)
+      if (boxes_intersect(boxes_[i], box)) out.push_back(order_[i]);
+    return;
+  }
+  const size_t m = b + (e - b) / 2;
+  ids_meeting(box, 2 * n, b, m, out);
+  ids_meeting(box, 2 * n + 1, m, e, out);
+}
+
 void BoxTree::build(size_t n, size_t b, size_t e) {
   if (is_leaf(b, e)) {
     Box3 box = boxes_[b];

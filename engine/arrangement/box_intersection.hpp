@@ -34,11 +34,14 @@ class BoxTree {
   void pairs_with(const BoxTree& other, PairList& out, bool ordered = false) const;
   // The same pairs, found side by side (this tree's top split into subtrees), in no set order.
   PairList parallel_pairs_with(const BoxTree& other, bool ordered = false) const;
+  // Appends the ids of this tree's boxes that meet `box`, in the tree's order.
+  void ids_meeting(const Box3& box, std::vector<uint32_t>& out) const;
 
  private:
   static constexpr size_t kLeaf = 8;  // slots per leaf: fewer nodes, brute force inside
   static bool is_leaf(size_t b, size_t e) { return e - b <= kLeaf; }
   void build(size_t n, size_t b, size_t e);
+  void ids_meeting(const Box3& box, size_t n, size_t b, size_t e, std::vector<uint32_t>& out) const;
   void traverse_self(size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2, PairList& out) const;
   void traverse_other(const BoxTree& o, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2,
                       PairList& out, bool ordered) const;

@@ -83,7 +83,8 @@ PairList candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operan
   return all;
 }
 
-Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands, const PairList* given) {
+Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands, const PairList* given,
+                      const std::vector<char>* dropped) {
   const PairList pairs = given ? *given : candidate_pairs(soup, clean_operands);
   const std::vector<TriangleIntersection> hits = detail::intersect_pairs(soup, pairs);
   const uint32_t n = uint32_t(soup.triangles.size());
@@ -106,7 +107,8 @@ Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands,
   }
   std::vector<RemeshOutput> outputs(plan.inputs().size());
   tbb::parallel_for(size_t(0), outputs.size(), [&](size_t i) { outputs[i] = remesh(soup, plan.inputs()[i]); });
-  Corefinement result = detail::assemble(soup, n, plan, outputs, [](uint32_t) { return true; });
+  Corefinement result =
+      detail::assemble(soup, n, plan, outputs, [&](uint32_t t) { return !dropped || !(*dropped)[t]; });
   result.stats.candidate_pairs = pairs.size();
   result.stats.intersecting_pairs = intersecting;
   for (const RemeshInput& in : plan.inputs()) {

@@ -38,8 +38,10 @@ struct Corefinement {
 std::vector<std::pair<uint32_t, uint32_t>> candidate_pairs(const Soup& soup, const std::vector<bool>& clean_operands);
 
 // Pairs of triangles of one operand flagged in `clean_operands` are not intersected. `pairs`:
-// the candidate pairs when already found.
+// the candidate pairs when already found. `dropped`: triangles culled (triangle_cull.hpp), which
+// make no faces (the pairs then name none of them).
 Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands = {},
-                      const std::vector<std::pair<uint32_t, uint32_t>>* pairs = nullptr);
+                      const std::vector<std::pair<uint32_t, uint32_t>>* pairs = nullptr,
+                      const std::vector<char>* dropped = nullptr);
 
 }  // namespace csgeval::arrangement

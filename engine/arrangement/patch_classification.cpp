@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 
+#include "engine/arrangement/face_points.hpp"
 #include "engine/arrangement/segment_trace.hpp"
 #include "kernel/predicates.hpp"
 
@@ -15,37 +16,6 @@ namespace csgeval::arrangement {
 using kernel::Sign;
 
 namespace {
-
-// Barycentric weights of the points tried in a face, no three of them on a line.
-constexpr std::array<std::array<unsigned, 3>, 10> kWeights{{{1, 1, 1},
-                                                            {1, 1, 2},
-                                                            {1, 2, 1},
-                                                            {2, 1, 1},
-                                                            {1, 2, 4},
-                                                            {4, 1, 2},
-                                                            {2, 4, 1},
-                                                            {1, 3, 6},
-                                                            {6, 1, 3},
-                                                            {3, 6, 1}}};
-
-// A face's plane side test, exact where its vertices' boxes cannot tell (their exact
-// coordinates are cached in the lazy points, which the threads classifying patches share).
-class FaceExact {
- public:
-  FaceExact(const Arrangement& arr, const ArrangementFace& f) : arr_(arr), f_(f) {}
-  const kernel::ExactPoint3& vertex(int k) const { return arr_.vertices[f_.v[k]].exact(); }
-  // The side of point p (exact coordinates made only when the boxes cannot tell).
-  Sign side(Vec3 p) {
-    const LazyPoint &a = arr_.vertices[f_.v[0]], &b = arr_.vertices[f_.v[1]], &c = arr_.vertices[f_.v[2]];
-    const Sign s = kernel::orient3d(a.box(), b.box(), c.box(), kernel::interval_point(p));
-    if (s != Sign::Zero) return s;
-    return kernel::orient3d(vertex(0), vertex(1), vertex(2), kernel::exact_point(p));
-  }
-
- private:
-  const Arrangement& arr_;
-  const ArrangementFace& f_;
-};
 
 // The winding numbers on both sides of face f at its point of weights `w` (in the operands the
 // leaf holding it depends on), or nullopt when that point's tracing is degenerate.
@@ -57,12 +27,7 @@ struct Sides {
 std::optional<Sides> trace_face_point(const Arrangement& arr, const CullTree& tree, const ArrangementFace& f,
                                       FaceExact& fx, const std::array<unsigned, 3>& w) {
   const LazyPoint &a = arr.vertices[f.v[0]], &b = arr.vertices[f.v[1]], &c = arr.vertices[f.v[2]];
-  kernel::IntervalPoint3 qbox;
-  const kernel::Interval total(double(w[0] + w[1] + w[2]));
-  for (int k = 0; k < 3; ++k)
-    qbox.c[k] = (kernel::Interval(double(w[0])) * a.box().c[k] + kernel::Interval(double(w[1])) * b.box().c[k] +
-                 kernel::Interval(double(w[2])) * c.box().c[k]) /
-                total;
+  const kernel::IntervalPoint3 qbox = face_point_box(a, b, c, w);
   std::optional<kernel::ExactPoint3> q;
   const std::function<const kernel::ExactPoint3&()> q_exact = [&]() -> const kernel::ExactPoint3& {
     if (!q) q = kernel::weighted_point(fx.vertex(0), fx.vertex(1), fx.vertex(2), w[0], w[1], w[2]);
@@ -122,7 +87,7 @@ void classify_patches(Arrangement& arr, const CullTree& tree) {
     for (size_t i = 0; i < patch.faces.size() && i < 8; ++i) {
       const ArrangementFace& f = arr.faces[patch.faces[i]];
       FaceExact fx(arr, f);
-      for (const auto& w : kWeights) {
+      for (const auto& w : kFacePointWeights) {
         const std::optional<Sides> s = trace_face_point(arr, tree, f, fx, w);
         if (!s) continue;
         const BooleanFormula& formula = tree.leaves[s->leaf].formula;

@@ -13,5 +13,5 @@ add_library(csgeval_test_nef STATIC nef_oracle.cpp)
 target_link_libraries(csgeval_test_nef PUBLIC csgeval_engine csgeval_options CGAL::CGAL)
 
 csgeval_add_gtest(oracle_tests
-  SOURCES oracle_test.cpp culling_test.cpp open_edges_test.cpp
+  SOURCES oracle_test.cpp culling_test.cpp triangle_cull_test.cpp open_edges_test.cpp
   LIBS csgeval_test_nef csgeval_test_arrangement)

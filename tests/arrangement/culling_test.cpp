@@ -18,6 +18,7 @@
 #include "exact_result.hpp"
 #include "nef_oracle.hpp"
 #include "random_configurations.hpp"
+#include "same_solid_checks.hpp"
 
 namespace csgeval::testing {
 namespace {
@@ -29,29 +30,6 @@ F formula_of(F::Op op, uint32_t n) {
   std::vector<F::Node> nodes;
   for (uint32_t i = 0; i < n; ++i) nodes.push_back({F::Op::kLeaf, 0, i});
   nodes.push_back({op, n, 0});
-  return F(std::move(nodes));
-}
-
-// A random read-once formula over operands 0..n-1 (each once), in postfix.
-void random_formula(std::mt19937_64& rng, std::vector<uint32_t> ops, std::vector<F::Node>& out) {
-  if (ops.size() == 1) {
-    out.push_back({F::Op::kLeaf, 0, ops[0]});
-    return;
-  }
-  const size_t parts = std::min<size_t>(ops.size(), 2 + rng() % 2);
-  std::vector<std::vector<uint32_t>> groups(parts);
-  for (size_t i = 0; i < ops.size(); ++i) groups[i < parts ? i : rng() % parts].push_back(ops[i]);
-  for (auto& g : groups) random_formula(rng, g, out);
-  const F::Op kinds[3] = {F::Op::kUnion, F::Op::kIntersection, F::Op::kDifference};
-  out.push_back({kinds[rng() % 3], uint32_t(parts), 0});
-}
-
-F random_formula(std::mt19937_64& rng, uint32_t n) {
-  std::vector<uint32_t> ops(n);
-  for (uint32_t i = 0; i < n; ++i) ops[i] = i;
-  std::shuffle(ops.begin(), ops.end(), rng);
-  std::vector<F::Node> nodes;
-  random_formula(rng, ops, nodes);
   return F(std::move(nodes));
 }
 
@@ -105,13 +83,7 @@ Both evaluate_both(const std::vector<TriangleMesh>& solids, const F& f, uint32_t
   return b;
 }
 
-void expect_same(const Both& b, const std::string& what) {
-  EXPECT_EQ(b.culled.volume, b.full.volume) << what << ": culled " << b.culled.describe() << " / full "
-                                            << b.full.describe();
-  EXPECT_TRUE(b.culled.valid()) << what << ": " << b.culled.describe();
-  EXPECT_EQ(b.culled.components, b.full.components) << what;
-  EXPECT_EQ(b.culled.euler, b.full.euler) << what;
-}
+void expect_same(const Both& b, const std::string& what) { expect_same_solid(b.culled, b.full, what); }
 
 TEST(Culling, RandomConfigurationsMatchTheFullArrangement) {
   size_t culled = 0;
@@ -157,13 +129,7 @@ TEST(Culling, NamedCases) {
   {
     const std::vector<TriangleMesh> s = {box({0, 0, 0}, {8, 8, 8}), box({1, 1, 1}, {7, 7, 9}),
                                          box({2, 2, 2}, {6, 6, 10}), box({3, 3, 3}, {5, 5, 11})};
-    const F f(std::vector<F::Node>{{F::Op::kLeaf, 0, 0},
-                                   {F::Op::kLeaf, 0, 1},
-                                   {F::Op::kLeaf, 0, 2},
-                                   {F::Op::kLeaf, 0, 3},
-                                   {F::Op::kDifference, 2, 0},
-                                   {F::Op::kDifference, 2, 0},
-                                   {F::Op::kDifference, 2, 0}});
+    const F f = nested_differences_formula();
     const Both b = evaluate_both(s, f);
     EXPECT_TRUE(b.was_culled);
     expect_same(b, "nested differences");
@@ -270,13 +236,6 @@ Outputs outputs_both(const std::vector<TriangleMesh>& solids, const F& f, uint32
   return o;
 }
 
-// Each triangle from its least vertex, in order.
-std::vector<Triangle> canonical(std::vector<Triangle> ts) {
-  for (Triangle& t : ts) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-  std::sort(ts.begin(), ts.end());
-  return ts;
-}
-
 void expect_identical(const Outputs& o, const std::string& what) {
   ASSERT_EQ(o.culled.vertices.size(), o.full.vertices.size()) << what;
   EXPECT_EQ(canonical(o.culled.triangles), canonical(o.full.triangles)) << what;
@@ -297,13 +256,7 @@ TEST(Culling, NamedCasesGiveTheUnculledOutputExactly) {
                                                box({3.5, 1, 1}, {5, 2, 2})};
   const std::vector<TriangleMesh> nested = {box({0, 0, 0}, {8, 8, 8}), box({1, 1, 1}, {7, 7, 9}),
                                             box({2, 2, 2}, {6, 6, 10}), box({3, 3, 3}, {5, 5, 11})};
-  const F nested_differences(std::vector<F::Node>{{F::Op::kLeaf, 0, 0},
-                                                  {F::Op::kLeaf, 0, 1},
-                                                  {F::Op::kLeaf, 0, 2},
-                                                  {F::Op::kLeaf, 0, 3},
-                                                  {F::Op::kDifference, 2, 0},
-                                                  {F::Op::kDifference, 2, 0},
-                                                  {F::Op::kDifference, 2, 0}});
+  const F nested_differences = nested_differences_formula();
   const std::vector<TriangleMesh> far = {sphere({0, 0, 0}, 1, 16, 8), sphere({0.5, 0, 0}, 1, 16, 8),
                                          box({10, 10, 10}, {11, 11, 11})};
   const std::vector<TriangleMesh> touching = {box({0, 0, 0}, {1, 1, 1}), box({1, 0, 0}, {2, 1, 1}),

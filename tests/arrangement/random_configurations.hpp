@@ -3,10 +3,12 @@
 // shared edges and vertices, identical copies, nested shells). Deterministic in the seed.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
 
+#include "engine/arrangement/boolean_formula.hpp"
 #include "engine/mesh/triangle_mesh.hpp"
 #include "test_meshes.hpp"
 
@@ -74,6 +76,47 @@ inline std::vector<TriangleMesh> random_configuration(uint64_t seed) {
     }
   }
   return solids;
+}
+
+using Formula = arrangement::BooleanFormula;
+
+// A random read-once formula over operands 0..n-1 (each once), in postfix; with `complements`,
+// a quarter of its operations are complemented.
+inline void random_formula(std::mt19937_64& rng, std::vector<uint32_t> ops, std::vector<Formula::Node>& out,
+                           bool complements = false) {
+  if (ops.size() == 1) {
+    out.push_back({Formula::Op::kLeaf, 0, ops[0]});
+    return;
+  }
+  const size_t parts = std::min<size_t>(ops.size(), 2 + rng() % 2);
+  std::vector<std::vector<uint32_t>> groups(parts);
+  for (size_t i = 0; i < ops.size(); ++i) groups[i < parts ? i : rng() % parts].push_back(ops[i]);
+  for (auto& g : groups) random_formula(rng, g, out, complements);
+  const Formula::Op kinds[3] = {Formula::Op::kUnion, Formula::Op::kIntersection, Formula::Op::kDifference};
+  const uint64_t k = rng() % (complements ? 4 : 3);
+  out.push_back({kinds[k % 3], uint32_t(parts), 0});
+  if (k == 3) out.push_back({Formula::Op::kComplement, 1, 0});
+}
+
+inline Formula random_formula(std::mt19937_64& rng, uint32_t n, bool complements = false) {
+  std::vector<uint32_t> ops(n);
+  for (uint32_t i = 0; i < n; ++i) ops[i] = i;
+  std::shuffle(ops.begin(), ops.end(), rng);
+  std::vector<Formula::Node> nodes;
+  random_formula(rng, ops, nodes, complements);
+  return Formula(std::move(nodes));
+}
+
+// (A - (B - (C - D))) over operands 0..3.
+inline Formula nested_differences_formula() {
+  using Op = Formula::Op;
+  return Formula(std::vector<Formula::Node>{{Op::kLeaf, 0, 0},
+                                            {Op::kLeaf, 0, 1},
+                                            {Op::kLeaf, 0, 2},
+                                            {Op::kLeaf, 0, 3},
+                                            {Op::kDifference, 2, 0},
+                                            {Op::kDifference, 2, 0},
+                                            {Op::kDifference, 2, 0}});
 }
 
 }  // namespace csgeval::testing

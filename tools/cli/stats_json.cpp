@@ -36,6 +36,7 @@ std::string stats_json(const std::string& input, const compile::Model& model, co
   arr.integer("input_triangles", int64_t(a.input_triangles))
       .integer("clean_operands", int64_t(a.clean_operands))
       .boolean("culled", a.culled)
+      .boolean("culled_by_triangles", a.culled_by_triangles)
       .boolean("culling_undone", a.culling_undone)
       .integer("cull_leaves", int64_t(a.cull_leaves))
       .integer("cull_dead_leaves", int64_t(a.cull_dead_leaves))
