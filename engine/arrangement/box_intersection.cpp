@@ -16,15 +16,6 @@ namespace csgeval::arrangement {
 
 namespace {
 
-Box3 merge(const Box3& a, const Box3& b) {
-  Box3 r;
-  for (int k = 0; k < 3; ++k) {
-    r.lo[k] = std::min(a.lo[k], b.lo[k]);
-    r.hi[k] = std::max(a.hi[k], b.hi[k]);
-  }
-  return r;
-}
-
 void report(uint32_t i, uint32_t j, PairList& out) { out.push_back({std::min(i, j), std::max(i, j)}); }
 
 }  // namespace
@@ -85,14 +76,14 @@ void BoxTree::ids_meeting(const Box3& box, size_t n, size_t b, size_t e, std::ve
 void BoxTree::build(size_t n, size_t b, size_t e) {
   if (is_leaf(b, e)) {
     Box3 box = boxes_[b];
-    for (size_t i = b + 1; i < e; ++i) box = merge(box, boxes_[i]);
+    for (size_t i = b + 1; i < e; ++i) box = box_union(box, boxes_[i]);
     nodes_[n] = box;
     return;
   }
   size_t m = b + (e - b) / 2;
   build(2 * n, b, m);
   build(2 * n + 1, m, e);
-  nodes_[n] = merge(nodes_[2 * n], nodes_[2 * n + 1]);
+  nodes_[n] = box_union(nodes_[2 * n], nodes_[2 * n + 1]);
 }
 
 // Lévy's traversal: visit each unordered pair of slots once (a range entirely before the

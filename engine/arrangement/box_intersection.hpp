@@ -2,6 +2,7 @@
 // implicit balanced bounding-box trees over a spatial ordering (Lévy 2.1.1).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -17,6 +18,23 @@ inline bool boxes_intersect(const Box3& a, const Box3& b) {
   for (int k = 0; k < 3; ++k)
     if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
   return true;
+}
+
+// Whether box `inner` lies within box `outer` (closed).
+inline bool box_contains(const Box3& outer, const Box3& inner) {
+  for (int k = 0; k < 3; ++k)
+    if (inner.lo[k] < outer.lo[k] || inner.hi[k] > outer.hi[k]) return false;
+  return true;
+}
+
+// The smallest box holding both.
+inline Box3 box_union(const Box3& a, const Box3& b) {
+  Box3 r;
+  for (int k = 0; k < 3; ++k) {
+    r.lo[k] = std::min(a.lo[k], b.lo[k]);
+    r.hi[k] = std::max(a.hi[k], b.hi[k]);
+  }
+  return r;
 }
 
 using PairList = std::vector<std::pair<uint32_t, uint32_t>>;

@@ -49,12 +49,6 @@ struct VertexCoordinates {
   }
 };
 
-bool contains(const Box3& outer, const Box3& inner) {
-  for (int k = 0; k < 3; ++k)
-    if (inner.lo[k] < outer.lo[k] || inner.hi[k] > outer.hi[k]) return false;
-  return true;
-}
-
 bool contains(const Box3& b, Vec3 p) {
   for (int k = 0; k < 3; ++k)
     if (p[k] < b.lo[k] || p[k] > b.hi[k]) return false;
@@ -78,7 +72,7 @@ ApproximatePlane approximate_plane(const Soup& soup, uint32_t t) {
 // an axis, or by its plane with a margin far beyond any rounding (1e-10 relative).
 bool overlaps(const ApproximatePlane& plane, const Box3& tb, const Box3& box) {
   if (!boxes_intersect(tb, box)) return false;
-  if (contains(box, tb)) return true;
+  if (box_contains(box, tb)) return true;
   double d = 0, r = 0, reach = 0;
   for (int k = 0; k < 3; ++k) {
     const double centre = 0.5 * (box.lo[k] + box.hi[k]) - plane.a[k], half = 0.5 * (box.hi[k] - box.lo[k]);

@@ -33,20 +33,6 @@ Box3 box_of(const kernel::IntervalPoint3& p) {
   return b;
 }
 
-// Whether box o lies within box b (closed).
-bool contains(const Box3& b, const Box3& o) {
-  for (int k = 0; k < 3; ++k)
-    if (o.lo[k] < b.lo[k] || o.hi[k] > b.hi[k]) return false;
-  return true;
-}
-
-void grow(Box3& b, const Box3& o) {
-  for (int k = 0; k < 3; ++k) {
-    b.lo[k] = std::min(b.lo[k], o.lo[k]);
-    b.hi[k] = std::max(b.hi[k], o.hi[k]);
-  }
-}
-
 // The start of a trace to point p (approximately) from outside box b: along +x, so that the
 // segment's box is thin and meets few triangles; tilted a little more each attempt, so that a
 // segment through an edge or a vertex is not met again.
@@ -327,8 +313,8 @@ std::optional<int32_t> winding_at_triangle(const Soup& soup, const TriangleCull&
   for (int attempt = 0; attempt < 16; ++attempt) {
     WindingVector change;
     const Vec3 from = ray_start(cull.operand_box[B], aim, attempt);
-    Box3 reach{{from.x, from.y, from.z}, {from.x, from.y, from.z}};
-    grow(reach, y.box ? box_of(*y.box) : Box3{{aim.x, aim.y, aim.z}, {aim.x, aim.y, aim.z}});
+    const Box3 reach = box_union(Box3{{from.x, from.y, from.z}, {from.x, from.y, from.z}},
+                                 y.box ? box_of(*y.box) : Box3{{aim.x, aim.y, aim.z}, {aim.x, aim.y, aim.z}});
     candidates.clear();
     cull.tree(soup, B).ids_meeting(reach, candidates);
     visits += candidates.size();
@@ -372,7 +358,7 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
   tbb::parallel_for(size_t(0), live_ops.size(), [&](size_t i) {
     const uint32_t b = live_ops[i];
     Box3 box = triangle_box(soup, cull.operand_first[b]);
-    for (uint32_t t = cull.operand_first[b] + 1; t < cull.operand_first[b + 1]; ++t) grow(box, triangle_box(soup, t));
+    for (uint32_t t = cull.operand_first[b] + 1; t < cull.operand_first[b + 1]; ++t) box = box_union(box, triangle_box(soup, t));
     operand_box[b] = box;
   });
   cull.trees.resize(ops);
@@ -392,7 +378,7 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
   // B's box need B's winding number found.
   std::erase_if(region, [&](const std::pair<uint32_t, uint32_t>& r) {
     const uint32_t t = list[r.second];
-    return soup.triangles[t].operand == r.first || meets(t, r.first) || !contains(operand_box[r.first], boxes[r.second]);
+    return soup.triangles[t].operand == r.first || meets(t, r.first) || !box_contains(operand_box[r.first], boxes[r.second]);
   });
   // By operand (counted and placed; the order within an operand does not matter).
   std::vector<size_t> region_start(ops + 1, 0);
@@ -414,7 +400,7 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
     const uint32_t first = ranges.first[slot], end = ranges.end[slot];
     neighbour[slot] = end - first == 1 ? kNone : end - first == 2 ? edges[first].place + edges[first + 1].place - uint32_t(slot / 3) : kSeveral;
   });
-  std::atomic<size_t> visits{0}, traces{0};
+  std::atomic<size_t> visits{0};
   std::atomic<bool> failed{false};
   tbb::enumerable_thread_specific<std::vector<Winding>> found;
   tbb::enumerable_thread_specific<std::vector<char>> vertex_marks([&] { return std::vector<char>(soup.vertices.size(), 0); });
@@ -437,7 +423,7 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
       const uint32_t js = index[other];
       if (js != ~0u) groups.unite(uint32_t(j), js);
       else if (soup.triangles[list[other]].operand != B && !meets(list[other], B) &&
-               !contains(operand_box[B], boxes[other]))
+               !box_contains(operand_box[B], boxes[other]))
         outside[j] = 1;  // the neighbour is outside B
     };
     for (size_t j = 0; j < m; ++j) {
@@ -472,7 +458,6 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
             winding_at_triangle(soup, cull, B, list[region_places[r0 + j]], marks, local_candidates.local(), visits);
         if (w) group_winding[g] = *w;
         const bool counted = w.has_value();
-        ++traces;
         if (!counted || visits.load(std::memory_order_relaxed) > trace_budget) {
           failed = true;
           break;
@@ -485,7 +470,6 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
       for (uint32_t v : soup.triangles[t].v) marks[v] = 0;
   });
   if (failed) return std::nullopt;
-  cull.traces = traces;
 
   std::vector<Winding> windings;
   for (const std::vector<Winding>& f : found) windings.insert(windings.end(), f.begin(), f.end());
@@ -513,16 +497,8 @@ PairList kept_pairs(const PairList& pairs, const TriangleCull& cull) {
 
 namespace {
 
-
 // The box of the segment from x to the point in box q.
-Box3 segment_box(Vec3 x, const kernel::IntervalPoint3& q) {
-  Box3 b;
-  for (int k = 0; k < 3; ++k) {
-    b.lo[k] = std::min(x[k], q.c[k].lo);
-    b.hi[k] = std::max(x[k], q.c[k].hi);
-  }
-  return b;
-}
+Box3 segment_box(Vec3 x, const kernel::IntervalPoint3& q) { return box_union(Box3{{x.x, x.y, x.z}, {x.x, x.y, x.z}}, box_of(q)); }
 
 // A point off every operand's box to trace face f from, and the side of f it is on (Positive:
 // the front): along the axis of the largest component of f's parent's normal (input doubles,
@@ -579,12 +555,10 @@ bool strictly_inside(const Soup& soup, uint32_t t, const kernel::IntervalPoint3&
 
 void classify_culled_patches(Arrangement& arr, const TriangleCull& cull, const BooleanFormula& formula) {
   const Soup& soup = *arr.soup;
+  // Every operand's box: traces start outside it.
   Box3 all{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
-  for (const Vec3& v : soup.vertices)
-    for (int k = 0; k < 3; ++k) {
-      all.lo[k] = std::min(all.lo[k], v[k]);
-      all.hi[k] = std::max(all.hi[k], v[k]);
-    }
+  for (uint32_t op = 0; op < soup.operand_count; ++op)
+    if (cull.operand_first[op] < cull.operand_first[op + 1]) all = box_union(all, cull.operand_box[op]);
   const SparseFormula sparse(formula);
   struct Scratch {
     std::vector<uint32_t> order, candidates;
@@ -605,9 +579,9 @@ void classify_culled_patches(Arrangement& arr, const TriangleCull& cull, const B
       for (const auto& w : kFacePointWeights) {
         const std::optional<std::pair<Vec3, Sign>> start = trace_start(arr, f, fx, all, attempt++);
         if (!start) continue;
-        const Vec3* x = &start->first;
-        // The traced side's winding numbers; the other side's differ by the face's jump,
-        // w(back) - w(front).
+        const Vec3 x = start->first;
+        // The other side's winding numbers are the traced side's plus `other` times the face's
+        // jump, w(back) - w(front).
         const int32_t other = start->second == Sign::Positive ? 1 : -1;
         const kernel::IntervalPoint3 qbox = face_point_box(a, b, c, w);
         std::optional<kernel::ExactPoint3> q;
@@ -621,9 +595,9 @@ void classify_culled_patches(Arrangement& arr, const TriangleCull& cull, const B
         // The traced side's winding numbers: inside the face's parent triangle, traced for its
         // operand and those it meets and known for the others; elsewhere (the parent of a
         // coplanar group's faces is one of the group's triangles), or where the parent's are not
-        // known (it has no pairs), traced for every operand around. The
-        // operands whose boundaries the face carries go first; tracing stops once the function
-        // is decided on both sides whatever the operands not yet traced are.
+        // known (it has no pairs), traced for every operand around. The operands whose
+        // boundaries the face carries go first; tracing stops once the function is decided on
+        // both sides whatever the operands not yet traced are.
         const bool in_parent = cull.known[t] && strictly_inside(soup, t, qbox, q_exact);
         std::span<const WindingVector::Entry> known;
         s.order.clear();
@@ -647,11 +621,11 @@ void classify_culled_patches(Arrangement& arr, const TriangleCull& cull, const B
         WindingVector at;  // the traced side's
         bool counted = true;
         std::optional<std::pair<bool, bool>> decided;  // (front, back)
-        const Box3 reach = segment_box(*x, qbox);
+        const Box3 reach = segment_box(x, qbox);
         for (size_t k = 0; k < s.order.size() && counted; ++k) {
           s.candidates.clear();
           cull.tree(soup, s.order[k]).ids_meeting(reach, s.candidates);
-          counted = trace_segment(soup, s.candidates, TracePoint{*x}, end, at, options) == Trace::Counted;
+          counted = trace_segment(soup, s.candidates, TracePoint{x}, end, at, options) == Trace::Counted;
           // Decided already? (checked after 1, 2, 4, ... traces)
           if (counted && k + 1 < s.order.size() && ((k + 1) & k) == 0) {
             const auto side = [&](int32_t jump_scale) {

@@ -54,7 +54,6 @@ struct TriangleCull {
   };
   std::vector<std::unique_ptr<LazyTree>> trees;
   size_t dead_count = 0;
-  size_t traces = 0;  // groups whose winding number was traced
 
   std::span<const uint32_t> met_by(uint32_t t) const {
     return {meets.data() + meets_start[t], meets_start[t + 1] - meets_start[t]};

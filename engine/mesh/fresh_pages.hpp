@@ -1,9 +1,9 @@
 // Large buffers' fresh pages, faulted in side by side. A vector of hundreds of megabytes (an
 // arrangement's faces, its edge fans) is first written by one serial pass -- resize's
 // construction -- and where faults are dear (a virtual machine's, as the benchmarks run in)
-// most of that pass is the kernel handing out and zeroing one page per fault. Asking the kernel for the pages in big chunks from every thread first
-// (madvise MADV_POPULATE_WRITE, Linux 5.14) takes a fraction of that; where the kernel cannot,
-// nothing changes but the time.
+// most of that pass is the kernel handing out and zeroing one page per fault. Asking the
+// kernel for the pages in big chunks from every thread first (madvise MADV_POPULATE_WRITE,
+// Linux 5.14) takes a fraction of that; where the kernel cannot, nothing changes but the time.
 #pragma once
 
 #include <cstddef>
