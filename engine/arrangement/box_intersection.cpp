@@ -2,6 +2,8 @@
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_group.h>
 
@@ -23,37 +25,49 @@ void report(uint32_t i, uint32_t j, PairList& out) { out.push_back({std::min(i, 
 // Slots in Morton (Z-curve) order of the box centres (a radix sort of 64-bit keys), then an
 // implicit balanced tree over that order whose leaves hold up to kLeaf consecutive slots
 // (Lévy 2.1.1 uses a median split; the curve is as coherent and much cheaper to compute).
+// Every pass runs side by side; none depends on how the work was split.
 BoxTree::BoxTree(std::span<const Box3> boxes, std::span<const uint32_t> ids) {
   if (boxes.empty()) return;
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (const Box3& b : boxes)
-    for (int k = 0; k < 3; ++k) {
-      double c = 0.5 * (b.lo[k] + b.hi[k]);
-      lo[k] = std::min(lo[k], c);
-      hi[k] = std::max(hi[k], c);
-    }
+  const auto centre = [&](size_t i, int k) { return 0.5 * (boxes[i].lo[k] + boxes[i].hi[k]); };
+  const Box3 centres = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, boxes.size(), kSplitSlots), Box3{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}},
+      [&](const tbb::blocked_range<size_t>& r, Box3 acc) {
+        for (size_t i = r.begin(); i < r.end(); ++i)
+          for (int k = 0; k < 3; ++k) {
+            acc.lo[k] = std::min(acc.lo[k], centre(i, k));
+            acc.hi[k] = std::max(acc.hi[k], centre(i, k));
+          }
+        return acc;
+      },
+      [](const Box3& a, const Box3& b) { return box_union(a, b); });
   // A grid of about 2^8 cells per box is as fine as the ordering needs, and fewer bits are
   // fewer radix passes (the sort's cost is its scattered writes).
   int bits = 4;
   while (bits < 21 && (size_t(1) << (3 * bits)) < (boxes.size() << 8)) ++bits;
-  std::vector<std::pair<uint64_t, uint32_t>> keyed(boxes.size());
-  for (uint32_t i = 0; i < boxes.size(); ++i) {
-    uint64_t code = 0;
-    for (int k = 0; k < 3; ++k)
-      code |= spread_bits(quantize21(0.5 * (boxes[i].lo[k] + boxes[i].hi[k]), lo[k], hi[k]) >> (21 - bits)) << k;
-    keyed[i] = {code, i};
-  }
+  // (Millions of boxes: hundreds of megabytes of fresh pages, faulted in side by side first.)
+  std::vector<std::pair<uint64_t, uint32_t>> keyed;
+  resize_with_fresh_pages(keyed, boxes.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, boxes.size(), kSplitSlots), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      uint64_t code = 0;
+      for (int k = 0; k < 3; ++k)
+        code |= spread_bits(quantize21(centre(i, k), centres.lo[k], centres.hi[k]) >> (21 - bits)) << k;
+      keyed[i] = {code, uint32_t(i)};
+    }
+  });
   radix_sort_by_key(keyed);  // ties stay in index order
-  boxes_.resize(boxes.size());
-  order_.resize(boxes.size());
-  for (size_t i = 0; i < keyed.size(); ++i) {
-    boxes_[i] = boxes[keyed[i].second];
-    order_[i] = ids[keyed[i].second];
-  }
+  resize_with_fresh_pages(boxes_, boxes.size());
+  resize_with_fresh_pages(order_, boxes.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, keyed.size(), kSplitSlots), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      boxes_[i] = boxes[keyed[i].second];
+      order_[i] = ids[keyed[i].second];
+    }
+  });
   // Halving d times leaves ranges of at most kLeaf slots: node indices stay below 2^(d+1).
   size_t depth = 0;
   for (size_t m = boxes_.size(); m > kLeaf; m = (m + 1) / 2) ++depth;
-  nodes_.resize(size_t(2) << depth);
+  resize_with_fresh_pages(nodes_, size_t(2) << depth);
   build(1, 0, boxes_.size());
 }
 
@@ -73,6 +87,17 @@ void BoxTree::ids_meeting(const Box3& box, size_t n, size_t b, size_t e, std::ve
   ids_meeting(box, 2 * n + 1, m, e, out);
 }
 
+bool BoxTree::meets_any(const Box3& box, size_t n, size_t b, size_t e) const {
+  if (!boxes_intersect(nodes_[n], box)) return false;
+  if (is_leaf(b, e)) {
+    for (size_t i = b; i < e; ++i)
+      if (boxes_intersect(boxes_[i], box)) return true;
+    return false;
+  }
+  const size_t m = b + (e - b) / 2;
+  return meets_any(box, 2 * n, b, m) || meets_any(box, 2 * n + 1, m, e);
+}
+
 void BoxTree::build(size_t n, size_t b, size_t e) {
   if (is_leaf(b, e)) {
     Box3 box = boxes_[b];
@@ -81,8 +106,12 @@ void BoxTree::build(size_t n, size_t b, size_t e) {
     return;
   }
   size_t m = b + (e - b) / 2;
-  build(2 * n, b, m);
-  build(2 * n + 1, m, e);
+  if (e - b > kSplitSlots)
+    tbb::parallel_invoke([&] { build(2 * n, b, m); }, [&] { build(2 * n + 1, m, e); });
+  else {
+    build(2 * n, b, m);
+    build(2 * n + 1, m, e);
+  }
   nodes_[n] = box_union(nodes_[2 * n], nodes_[2 * n + 1]);
 }
 
@@ -146,6 +175,42 @@ void BoxTree::pairs_with(const BoxTree& other, PairList& out, bool ordered) cons
   if (!empty() && !other.empty()) traverse_other(other, 1, 0, order_.size(), 1, 0, other.order_.size(), out, ordered);
 }
 
+PairList BoxTree::parallel_self_pairs() const {
+  if (order_.size() < 2) return {};
+  // The self traversal's own splits, taken until both ranges hold about a 64th of the slots:
+  // every pair lies in exactly one of the node pairs left.
+  struct Task {
+    size_t n1, b1, e1, n2, b2, e2;
+  };
+  const size_t all = order_.size(), small = std::max<size_t>(all / 64, kLeaf);
+  std::vector<Task> tasks, next{{1, 0, all, 1, 0, all}};
+  while (!next.empty()) {
+    const Task s = next.back();
+    next.pop_back();
+    if (s.e2 <= s.b1 || !boxes_intersect(nodes_[s.n1], nodes_[s.n2])) continue;
+    const bool leaf1 = is_leaf(s.b1, s.e1), leaf2 = is_leaf(s.b2, s.e2);
+    if ((leaf1 && leaf2) || std::max(s.e1 - s.b1, s.e2 - s.b2) <= small) {
+      tasks.push_back(s);
+    } else if (leaf1 || (!leaf2 && s.e2 - s.b2 > s.e1 - s.b1)) {
+      const size_t m2 = s.b2 + (s.e2 - s.b2) / 2;
+      next.push_back({s.n1, s.b1, s.e1, 2 * s.n2, s.b2, m2});
+      next.push_back({s.n1, s.b1, s.e1, 2 * s.n2 + 1, m2, s.e2});
+    } else {
+      const size_t m1 = s.b1 + (s.e1 - s.b1) / 2;
+      next.push_back({2 * s.n1, s.b1, m1, s.n2, s.b2, s.e2});
+      next.push_back({2 * s.n1 + 1, m1, s.e1, s.n2, s.b2, s.e2});
+    }
+  }
+  std::vector<PairList> found(tasks.size());
+  tbb::parallel_for(size_t(0), tasks.size(), [&](size_t i) {
+    const Task& s = tasks[i];
+    traverse_self(s.n1, s.b1, s.e1, s.n2, s.b2, s.e2, found[i]);
+  });
+  PairList out;
+  for (const PairList& f : found) out.insert(out.end(), f.begin(), f.end());
+  return out;
+}
+
 PairList BoxTree::parallel_pairs_with(const BoxTree& other, bool ordered) const {
   if (empty() || other.empty()) return {};
   // Subtrees of about a 64th of the slots each: every pair lies in exactly one of them.
@@ -178,9 +243,7 @@ PairList intersecting_pairs(std::span<const Box3> boxes) {
   if (boxes.size() < 2) return {};
   std::vector<uint32_t> ids(boxes.size());
   std::iota(ids.begin(), ids.end(), 0u);
-  BoxTree tree(boxes, ids);
-  PairList all;
-  tree.self_pairs(all);
+  PairList all = BoxTree(boxes, ids).parallel_self_pairs();
   tbb::parallel_sort(all.begin(), all.end());
   return all;
 }

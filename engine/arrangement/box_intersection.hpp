@@ -47,19 +47,26 @@ class BoxTree {
   const Box3& bounds() const { return nodes_[1]; }
   // Every intersecting pair of this tree's boxes, as (smaller id, larger id).
   void self_pairs(PairList& out) const;
+  // The same pairs, found side by side (the traversal's top split into node pairs), in no set
+  // order.
+  PairList parallel_self_pairs() const;
   // Every intersecting pair (box of this tree, box of `other`), as (smaller id, larger id),
   // or with `ordered` as (id in this tree, id in `other`).
   void pairs_with(const BoxTree& other, PairList& out, bool ordered = false) const;
   // The same pairs, found side by side (this tree's top split into subtrees), in no set order.
   PairList parallel_pairs_with(const BoxTree& other, bool ordered = false) const;
+  // Whether any of this tree's boxes meets `box`.
+  bool meets_any(const Box3& box) const { return !empty() && meets_any(box, 1, 0, boxes_.size()); }
   // Appends the ids of this tree's boxes that meet `box`, in the tree's order.
   void ids_meeting(const Box3& box, std::vector<uint32_t>& out) const;
 
  private:
   static constexpr size_t kLeaf = 8;  // slots per leaf: fewer nodes, brute force inside
+  static constexpr size_t kSplitSlots = size_t(1) << 14;  // building: work split in ranges of this many
   static bool is_leaf(size_t b, size_t e) { return e - b <= kLeaf; }
   void build(size_t n, size_t b, size_t e);
   void ids_meeting(const Box3& box, size_t n, size_t b, size_t e, std::vector<uint32_t>& out) const;
+  bool meets_any(const Box3& box, size_t n, size_t b, size_t e) const;
   void traverse_self(size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2, PairList& out) const;
   void traverse_other(const BoxTree& o, size_t n1, size_t b1, size_t e1, size_t n2, size_t b2, size_t e2,
                       PairList& out, bool ordered) const;

@@ -1,6 +1,9 @@
 #include "engine/arrangement/cells.hpp"
 
 #include <gmpxx.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -166,12 +169,20 @@ LocatedPoint probe_point(const Arrangement& arr, const std::vector<uint32_t>& fa
 void build_cells(Arrangement& arr, const EdgeFans& fans) {
   const uint32_t patch_count = uint32_t(arr.patches.size());
   UnionFind sides(2 * patch_count), components(patch_count);
-  size_t nonmanifold = 0;
-  PlaneNormals normals(*arr.soup);
-  for (const EdgeFan& fan : fans.fans) {
-    if (fan.end - fan.begin <= 2) continue;
-    ++nonmanifold;
-    std::vector<FanEntry> sorted = radial_sort(normals, arr.vertices, arr.faces, fans, fan);
+  std::vector<uint32_t> nonmanifold;  // fans of more than two faces
+  for (uint32_t i = 0; i < fans.fans.size(); ++i)
+    if (fans.fans[i].end - fans.fans[i].begin > 2) nonmanifold.push_back(i);
+  // Sorted side by side (each thread with its own cache of plane normals: the order does not
+  // depend on it), the wedges then joined in fan order.
+  std::vector<std::vector<FanEntry>> sorted_fans(nonmanifold.size());
+  tbb::enumerable_thread_specific<std::optional<PlaneNormals>> normals;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nonmanifold.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+    std::optional<PlaneNormals>& mine = normals.local();
+    if (!mine) mine.emplace(*arr.soup);
+    for (size_t i = r.begin(); i < r.end(); ++i)
+      sorted_fans[i] = radial_sort(*mine, arr.vertices, arr.faces, fans, fans.fans[nonmanifold[i]]);
+  });
+  for (const std::vector<FanEntry>& sorted : sorted_fans) {
     for (size_t i = 0; i < sorted.size(); ++i) {
       const FanEntry &cur = sorted[i], &next = sorted[(i + 1) % sorted.size()];
       // The wedge from cur (counter-clockwise) to next: cur's +n side, next's -n side.
@@ -179,7 +190,8 @@ void build_cells(Arrangement& arr, const EdgeFans& fans) {
       components.unite(arr.faces[cur.face].patch, arr.faces[next.face].patch);
     }
   }
-  arr.stats.nonmanifold_edges = nonmanifold;
+  arr.stats.nonmanifold_edges = nonmanifold.size();
+  std::vector<std::vector<FanEntry>>().swap(sorted_fans);
 
   // Number components and cells in order of first appearance (deterministic).
   std::vector<uint32_t> component_id(patch_count, ~0u), cell_id(2 * patch_count, ~0u);
@@ -258,7 +270,8 @@ void build_cells(Arrangement& arr, const EdgeFans& fans) {
         }
       }
   std::vector<WindingVector> offset(next_component);
-  for (uint32_t c = 0; c < next_component; ++c) {
+  // (Each component's probe traced side by side: thousands of components in a lattice.)
+  tbb::parallel_for(uint32_t(0), next_component, [&](uint32_t c) {
     std::optional<LocatedPoint> probe;
     for (uint32_t d = 0; d < next_component; ++d) {
       if (d == c) continue;
@@ -272,7 +285,7 @@ void build_cells(Arrangement& arr, const EdgeFans& fans) {
       if (!inside_box) continue;
       offset[c].add(winding_at(arr, *probe, faces_of[d]));
     }
-  }
+  });
   for (Cell& cell : arr.cells) cell.winding.add(offset[cell.component]);
 }
 

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <numeric>
 
+#include "engine/mesh/block_scan.hpp"
 #include "engine/mesh/fresh_pages.hpp"
 #include "kernel/predicates.hpp"
 
@@ -230,10 +231,11 @@ bool RemeshPlan::on_open_edge(uint32_t self, uint8_t simplex) const {
   return !open.empty() && std::binary_search(open.begin(), open.end(), std::pair{std::min(a, b), std::max(a, b)});
 }
 
-bool RemeshPlan::add_pair(uint32_t t, uint32_t u, const TriangleIntersection& r, const std::vector<PointKey>& keys) {
+void RemeshPlan::contribution(uint32_t t, uint32_t u, const TriangleIntersection& r, const std::vector<PointKey>& keys,
+                              Contribution& out) const {
   auto first = [](const IntersectionPoint& ip) { return ip.in_first; };
   auto second = [](const IntersectionPoint& ip) { return ip.in_second; };
-  for (RemeshInput* s : {&scratch_t_, &scratch_u_}) {
+  for (RemeshInput* s : {&out.t, &out.u}) {
     s->points.clear();
     s->segments.clear();
   }
@@ -243,12 +245,15 @@ bool RemeshPlan::add_pair(uint32_t t, uint32_t u, const TriangleIntersection& r,
   const bool t_along = along_group_edge(t, u, r), u_along = along_group_edge(u, t, r);
   const auto open_t = [&](uint8_t e) { return on_open_edge(t, e); };
   const auto open_u = [&](uint8_t e) { return on_open_edge(u, e); };
-  if (!t_along) add_to(soup_, t, u, r, keys, first, second, open_t, scratch_t_);
-  else add_open_edge_points(t, r, keys, first, scratch_t_);
-  if (!u_along) add_to(soup_, u, t, r, keys, second, first, open_u, scratch_u_);
-  else add_open_edge_points(u, r, keys, second, scratch_u_);
+  if (!t_along) add_to(soup_, t, u, r, keys, first, second, open_t, out.t);
+  else add_open_edge_points(t, r, keys, first, out.t);
+  if (!u_along) add_to(soup_, u, t, r, keys, second, first, open_u, out.u);
+  else add_open_edge_points(u, r, keys, second, out.u);
+}
+
+bool RemeshPlan::add(uint32_t t, uint32_t u, const Contribution& c) {
   bool any = false;
-  for (auto [s, self] : {std::pair{&scratch_t_, t}, std::pair{&scratch_u_, u}}) {
+  for (auto [s, self] : {std::pair{&c.t, t}, std::pair{&c.u, u}}) {
     if (s->points.empty() && s->segments.empty()) continue;
     any = true;
     RemeshInput& in = input_for(self);
@@ -256,6 +261,11 @@ bool RemeshPlan::add_pair(uint32_t t, uint32_t u, const TriangleIntersection& r,
     in.segments.insert(in.segments.end(), s->segments.begin(), s->segments.end());
   }
   return any;
+}
+
+bool RemeshPlan::add_pair(uint32_t t, uint32_t u, const TriangleIntersection& r, const std::vector<PointKey>& keys) {
+  contribution(t, u, r, keys, scratch_);
+  return add(t, u, scratch_);
 }
 
 Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPlan& plan,
@@ -268,7 +278,9 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
   std::vector<char> used(soup.vertices.size(), 0);
   std::vector<PointKey> constructed;
   std::vector<char> kept_whole(triangle_count, 0);
-  for (uint32_t t = 0; t < triangle_count; ++t) kept_whole[t] = slot[t] < 0 && whole(t);
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, triangle_count, 4096), [&](const tbb::blocked_range<uint32_t>& r) {
+    for (uint32_t t = r.begin(); t < r.end(); ++t) kept_whole[t] = slot[t] < 0 && whole(t);
+  });
   for (uint32_t t = 0; t < triangle_count; ++t)
     if (kept_whole[t])
       for (uint32_t v : soup.triangles[t].v) used[v] = 1;
@@ -331,20 +343,19 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
 
   // The faces: the triangles kept whole, then each re-triangulation's, filled side by side.
   std::vector<size_t> start(outputs.size() + 1);
-  size_t whole_count = 0;
-  for (uint32_t t = 0; t < triangle_count; ++t) whole_count += kept_whole[t];
-  start[0] = whole_count;
+  start[0] = count_flags(kept_whole);
   for (size_t i = 0; i < outputs.size(); ++i) start[i + 1] = start[i] + outputs[i].triangles.size();
   resize_with_fresh_pages(result.faces, start.back());
-  size_t f = 0;
-  for (uint32_t t = 0; t < triangle_count; ++t) {
-    if (!kept_whole[t]) continue;
-    const SoupTriangle& st = soup.triangles[t];
-    result.faces[f++] = {{global_of_vertex[st.v[0]], global_of_vertex[st.v[1]], global_of_vertex[st.v[2]]},
-                         t,
-                         WindingVector::unit(st.operand, 1),
-                         false};
-  }
+  scan_flags(kept_whole, [&](size_t begin, size_t end, size_t f) {
+    for (size_t t = begin; t < end; ++t) {
+      if (!kept_whole[t]) continue;
+      const SoupTriangle& st = soup.triangles[t];
+      result.faces[f++] = {{global_of_vertex[st.v[0]], global_of_vertex[st.v[1]], global_of_vertex[st.v[2]]},
+                           uint32_t(t),
+                           WindingVector::unit(st.operand, 1),
+                           false};
+    }
+  });
   // Each re-triangulation's vertices looked up once (a vertex is a corner of several of its
   // triangles).
   tbb::enumerable_thread_specific<std::vector<uint32_t>> scratch;

@@ -45,8 +45,16 @@ class RemeshPlan {
   // the group's plane and is an edge of the group: the group's triangulation has that whole
   // edge as a constraint already, with every crossing on it.
   bool along_group_edge(uint32_t self, uint32_t other, const TriangleIntersection& r) const;
-  // Adds what the intersection `r` of (t, u), with point keys `keys`, puts into each of t and
-  // u (unless along a group edge); false when it adds nothing.
+  // What the intersection `r` of (t, u), with point keys `keys`, puts into each of t and u
+  // (unless along a group edge), found without changing the plan (side by side for many pairs),
+  // then added to their inputs; add returns false when it adds nothing.
+  struct Contribution {
+    RemeshInput t, u;  // (points and segments only)
+  };
+  void contribution(uint32_t t, uint32_t u, const TriangleIntersection& r, const std::vector<PointKey>& keys,
+                    Contribution& out) const;
+  bool add(uint32_t t, uint32_t u, const Contribution& c);
+  // Both at once.
   bool add_pair(uint32_t t, uint32_t u, const TriangleIntersection& r, const std::vector<PointKey>& keys);
   std::vector<RemeshInput>& inputs() { return inputs_; }
   const std::vector<RemeshInput>& inputs() const { return inputs_; }
@@ -67,7 +75,7 @@ class RemeshPlan {
   std::vector<RemeshInput> inputs_;
   size_t group_count_ = 0;                                   // the first inputs are the groups'
   std::vector<std::set<std::pair<uint32_t, uint32_t>>> group_edges_;  // by slot, for groups
-  RemeshInput scratch_t_, scratch_u_;
+  Contribution scratch_;
 };
 
 // The corefinement from re-triangulated inputs: one global table of distinct points in

@@ -1,6 +1,11 @@
 #include "engine/arrangement/pair_filter.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <optional>
+
+#include "engine/mesh/block_scan.hpp"
 
 #include "kernel/plane_side.hpp"
 #include "kernel/predicates.hpp"
@@ -66,6 +71,23 @@ bool certainly_apart(const Soup& soup, uint32_t t, uint32_t u) {
   const Vec3 a[3] = {soup.point(is[0]), soup.point(is[1]), soup.point(is[2])};
   const Vec3 b[3] = {soup.point(ir[0]), soup.point(ir[1]), soup.point(ir[2])};
   return certainly_apart(a, is, b, ir);
+}
+
+std::vector<std::pair<uint32_t, uint32_t>> sieve_pairs(const Soup& soup, std::vector<std::pair<uint32_t, uint32_t>> pairs) {
+  if (pairs.size() < kScanBlock) {
+    std::erase_if(pairs, [&](const std::pair<uint32_t, uint32_t>& p) { return certainly_apart(soup, p.first, p.second); });
+    return pairs;
+  }
+  std::vector<char> kept(pairs.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pairs.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) kept[i] = !certainly_apart(soup, pairs[i].first, pairs[i].second);
+  });
+  std::vector<std::pair<uint32_t, uint32_t>> out(count_flags(kept));
+  scan_flags(kept, [&](size_t begin, size_t end, size_t rank) {
+    for (size_t i = begin; i < end; ++i)
+      if (kept[i]) out[rank++] = pairs[i];
+  });
+  return out;
 }
 
 }  // namespace csgeval::arrangement

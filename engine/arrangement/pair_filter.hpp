@@ -10,6 +10,8 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "engine/arrangement/soup.hpp"
 
@@ -21,5 +23,8 @@ bool certainly_apart(const Vec3 (&a)[3], const uint32_t (&ia)[3], const Vec3 (&b
 
 // The same for triangles t and u of the soup.
 bool certainly_apart(const Soup& soup, uint32_t t, uint32_t u);
+
+// `pairs` without those certainly apart, in their order (long lists sieved side by side).
+std::vector<std::pair<uint32_t, uint32_t>> sieve_pairs(const Soup& soup, std::vector<std::pair<uint32_t, uint32_t>> pairs);
 
 }  // namespace csgeval::arrangement

@@ -1,6 +1,14 @@
 #include "engine/arrangement/patches.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <functional>
 #include <numeric>
+
+#include "engine/mesh/block_scan.hpp"
+#include "engine/mesh/vertex_bucket_sort.hpp"
 
 namespace csgeval::arrangement {
 
@@ -31,6 +39,16 @@ class OrientedSets {
     }
     parity = p;
     return r;
+  }
+  // The same without compressing (read side by side once every join is made).
+  uint32_t root(uint32_t x, uint8_t& parity) const {
+    uint8_t p = 0;
+    while (parent_[x] != x) {
+      p ^= parity_[x];
+      x = parent_[x];
+    }
+    parity = p;
+    return x;
   }
   // Joins a and b with b's orientation = a's xor `relative`; false when they are joined
   // already with the other orientation (a non-orientable patch).
@@ -68,29 +86,45 @@ std::vector<Patch> build_patches(std::vector<ArrangementFace>& faces, const Edge
     if (!sets.join(x.face, y.face, x.forward == y.forward ? 1 : 0)) throw ArrangementError("non-orientable patch");
   }
   // Patches numbered by their smallest face, which keeps its orientation (as a flood fill
-  // from it would); faces listed in index order.
-  constexpr uint32_t kUnset = ~0u;
-  std::vector<uint32_t> patch_of_root(n, kUnset), count;
-  for (uint32_t f = 0; f < n; ++f) {
-    uint8_t parity;
-    uint32_t root = sets.find(f, parity);
-    if (patch_of_root[root] == kUnset) {
-      patch_of_root[root] = uint32_t(count.size());
-      count.push_back(0);
+  // from it would) and is its set's root: roots numbered in index order. Faces listed in index
+  // order. (Side by side: millions of faces.)
+  std::vector<uint32_t> root(n);
+  std::vector<char> is_root(n);
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, n, 4096), [&](const tbb::blocked_range<uint32_t>& r) {
+    for (uint32_t f = r.begin(); f < r.end(); ++f) {
+      uint8_t parity;
+      root[f] = sets.root(f, parity);
+      faces[f].flipped = parity != 0;
+      is_root[f] = root[f] == f;
     }
-    faces[f].patch = patch_of_root[root];
-    faces[f].flipped = parity != 0;
-    ++count[faces[f].patch];
-  }
-  std::vector<Patch> patches(count.size());
-  for (size_t p = 0; p < patches.size(); ++p) patches[p].faces.reserve(count[p]);
-  for (uint32_t f = 0; f < n; ++f) {
-    Patch& patch = patches[faces[f].patch];
-    if (patch.faces.empty()) patch.jump = faces[f].jump;  // the root: not flipped
-    patch.faces.push_back(f);
-    // The jump, negated when flipped, equals the patch's.
-    if (!faces[f].jump.cancels(patch.jump, faces[f].flipped)) throw ArrangementError("winding jump varies within a patch");
-  }
+  });
+  std::vector<uint32_t> patch_of_root(n);
+  const size_t patch_count = scan_flags(is_root, [&](size_t begin, size_t end, size_t rank) {
+    for (size_t f = begin; f < end; ++f)
+      if (is_root[f]) patch_of_root[f] = uint32_t(rank++);
+  });
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, n, 4096), [&](const tbb::blocked_range<uint32_t>& r) {
+    for (uint32_t f = r.begin(); f < r.end(); ++f) faces[f].patch = patch_of_root[root[f]];
+  });
+  const VertexBuckets<uint32_t> members = bucket_by_vertex_parallel<uint32_t>(
+      uint32_t(patch_count), n,
+      [&](size_t first, size_t last, auto emit) {
+        for (size_t f = first; f < last; ++f) emit(faces[f].patch, uint32_t(f));
+      },
+      std::less<uint32_t>());
+  std::vector<Patch> patches(patch_count);
+  std::atomic<bool> varies{false};
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, patch_count, 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t p = r.begin(); p < r.end(); ++p) {
+      Patch& patch = patches[p];
+      patch.faces.assign(members.items.begin() + members.start[p], members.items.begin() + members.start[p + 1]);
+      patch.jump = faces[patch.faces.front()].jump;  // the root: not flipped
+      // The jump, negated when flipped, equals the patch's.
+      for (uint32_t f : patch.faces)
+        if (!faces[f].jump.cancels(patch.jump, faces[f].flipped)) varies = true;
+    }
+  });
+  if (varies) throw ArrangementError("winding jump varies within a patch");
   return patches;
 }
 

@@ -2,6 +2,9 @@
 // culling tree's) sort and intersect.
 #pragma once
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -23,7 +26,9 @@ inline Box3 triangle_box(const Soup& soup, uint32_t t) {
 
 inline std::vector<Box3> triangle_boxes(const Soup& soup) {
   std::vector<Box3> boxes(soup.triangles.size());
-  for (uint32_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(soup, t);
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(boxes.size()), 4096), [&](const tbb::blocked_range<uint32_t>& r) {
+    for (uint32_t t = r.begin(); t < r.end(); ++t) boxes[t] = triangle_box(soup, t);
+  });
   return boxes;
 }
 

@@ -15,7 +15,9 @@
 #include "engine/arrangement/face_points.hpp"
 #include "engine/arrangement/segment_trace.hpp"
 #include "engine/arrangement/triangle_box.hpp"
+#include "engine/mesh/block_scan.hpp"
 #include "engine/mesh/union_find.hpp"
+#include "engine/mesh/vertex_bucket_sort.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval::arrangement {
@@ -228,35 +230,32 @@ const BoxTree& TriangleCull::tree(const Soup& soup, uint32_t b) const {
 
 namespace {
 
-// The other operands each triangle's candidate pairs reach (counted, placed, then each
-// triangle's few sorted and made unique).
+// The other operands each triangle's candidate pairs reach (bucketed by triangle side by side,
+// vertex_bucket_sort.hpp, then each triangle's few sorted and made unique).
 void record_met_operands(const Soup& soup, const PairList& pairs, TriangleCull& cull) {
   const uint32_t n = uint32_t(soup.triangles.size());
-  std::vector<uint32_t> count(n + 1, 0);
-  for (auto [t, u] : pairs)
-    if (soup.triangles[t].operand != soup.triangles[u].operand) {
-      ++count[t + 1];
-      ++count[u + 1];
-    }
-  for (uint32_t t = 0; t < n; ++t) count[t + 1] += count[t];
-  std::vector<uint32_t> all_reach(count[n]), fill(count.begin(), count.end() - 1);
-  for (auto [t, u] : pairs) {
-    const uint32_t a = soup.triangles[t].operand, b = soup.triangles[u].operand;
-    if (a == b) continue;
-    all_reach[fill[t]++] = b;
-    all_reach[fill[u]++] = a;
-  }
+  VertexBuckets<uint32_t> reach = bucket_by_vertex_parallel<uint32_t>(
+      n, pairs.size(),
+      [&](size_t first, size_t last, auto emit) {
+        for (size_t i = first; i < last; ++i) {
+          const auto [t, u] = pairs[i];
+          const uint32_t a = soup.triangles[t].operand, b = soup.triangles[u].operand;
+          if (a == b) continue;
+          emit(t, b);
+          emit(u, a);
+        }
+      },
+      std::less<uint32_t>());
   std::vector<uint32_t> kept(n, 0);
   tbb::parallel_for(uint32_t(0), n, [&](uint32_t t) {
-    const auto first = all_reach.begin() + count[t], last = all_reach.begin() + count[t + 1];
-    std::sort(first, last);
+    const auto first = reach.items.begin() + reach.start[t], last = reach.items.begin() + reach.start[t + 1];
     kept[t] = uint32_t(std::unique(first, last) - first);
   });
   cull.meets_start.assign(n + 1, 0);
   for (uint32_t t = 0; t < n; ++t) cull.meets_start[t + 1] = cull.meets_start[t] + kept[t];
   cull.meets.resize(cull.meets_start[n]);
   tbb::parallel_for(uint32_t(0), n, [&](uint32_t t) {
-    std::copy_n(all_reach.begin() + count[t], kept[t], cull.meets.begin() + cull.meets_start[t]);
+    std::copy_n(reach.items.begin() + reach.start[t], kept[t], cull.meets.begin() + cull.meets_start[t]);
   });
 }
 
@@ -343,10 +342,15 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
 
   // Only triangles with candidate pairs are culled: dropping one without pairs spares no pair.
   std::vector<char> involved(n, 0);
-  for (auto [t, u] : pairs) involved[t] = involved[u] = 1;
-  std::vector<uint32_t> list;  // the involved triangles, ascending
-  for (uint32_t t = 0; t < n; ++t)
-    if (involved[t]) list.push_back(t);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pairs.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i)
+      for (uint32_t t : {pairs[i].first, pairs[i].second}) std::atomic_ref<char>(involved[t]).store(1, std::memory_order_relaxed);
+  });
+  std::vector<uint32_t> list(count_flags(involved));  // the involved triangles, ascending
+  scan_flags(involved, [&](size_t begin, size_t end, size_t rank) {
+    for (size_t t = begin; t < end; ++t)
+      if (involved[t]) list[rank++] = uint32_t(t);
+  });
   cull.known.swap(involved);
   std::vector<Box3> boxes(list.size());
   tbb::parallel_for(size_t(0), list.size(), [&](size_t i) { boxes[i] = triangle_box(soup, list[i]); });
@@ -376,10 +380,22 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
   }
   // A triangle that does not meet B and reaches out of B's box is outside B: only those within
   // B's box need B's winding number found.
-  std::erase_if(region, [&](const std::pair<uint32_t, uint32_t>& r) {
-    const uint32_t t = list[r.second];
-    return soup.triangles[t].operand == r.first || meets(t, r.first) || !box_contains(operand_box[r.first], boxes[r.second]);
-  });
+  {
+    std::vector<char> within(region.size());
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, region.size(), 4096), [&](const tbb::blocked_range<size_t>& rs) {
+      for (size_t i = rs.begin(); i < rs.end(); ++i) {
+        const auto [b, place] = region[i];
+        const uint32_t t = list[place];
+        within[i] = soup.triangles[t].operand != b && !meets(t, b) && box_contains(operand_box[b], boxes[place]);
+      }
+    });
+    PairList kept(count_flags(within));
+    scan_flags(within, [&](size_t begin, size_t end, size_t rank) {
+      for (size_t i = begin; i < end; ++i)
+        if (within[i]) kept[rank++] = region[i];
+    });
+    region.swap(kept);
+  }
   // By operand (counted and placed; the order within an operand does not matter).
   std::vector<size_t> region_start(ops + 1, 0);
   for (auto [b, t] : region) ++region_start[b + 1];
@@ -476,11 +492,17 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
   tbb::parallel_sort(windings.begin(), windings.end(), [](const Winding& a, const Winding& b) {
     return a.t != b.t ? a.t < b.t : a.operand < b.operand;
   });
-  cull.windings_start.assign(n + 1, 0);
-  for (const Winding& w : windings) ++cull.windings_start[w.t + 1];
-  for (uint32_t t = 0; t < n; ++t) cull.windings_start[t + 1] += cull.windings_start[t];
+  // Where each triangle's windings start: entry i starts every triangle after the previous
+  // entry's up to its own (each written once, side by side).
+  cull.windings_start.assign(n + 1, uint32_t(windings.size()));
   cull.windings.resize(windings.size());
-  for (size_t i = 0; i < windings.size(); ++i) cull.windings[i] = {windings[i].operand, windings[i].w};
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, windings.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      const uint32_t previous = i == 0 ? 0 : windings[i - 1].t + 1;
+      for (uint32_t t = previous; t <= windings[i].t; ++t) cull.windings_start[t] = uint32_t(i);
+      cull.windings[i] = {windings[i].operand, windings[i].w};
+    }
+  });
 
   mark_dead(soup, formula, cull);
   cull.dead_count = size_t(std::count(cull.dead.begin(), cull.dead.end(), 1));

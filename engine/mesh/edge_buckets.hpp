@@ -28,17 +28,17 @@ struct EdgeBuckets {
   static bool dense(size_t vertex_count, size_t triangles) { return vertex_count <= 8 * triangles + 1024; }
 
   EdgeBuckets(std::span<const Triangle> triangles, uint32_t vertex_count) {
-    auto produce = [&](auto emit) {
-      for (uint32_t i = 0; i < triangles.size(); ++i)
+    auto produce = [&](size_t first, size_t last, auto emit) {
+      for (size_t i = first; i < last; ++i)
         for (int k = 0; k < 3; ++k) {
           const uint32_t a = triangles[i][k], b = triangles[i][(k + 1) % 3];
-          emit(std::min(a, b), Entry{std::max(a, b), i, a < b});
+          emit(std::min(a, b), Entry{std::max(a, b), uint32_t(i), a < b});
         }
     };
-    auto less = [](const Entry& x, const Entry& y) {
-      return x.other != y.other ? x.other < y.other : x.triangle < y.triangle;
+    auto less = [](const Entry& x, const Entry& y) {  // (a total order: filled side by side)
+      return x.other != y.other ? x.other < y.other : x.triangle != y.triangle ? x.triangle < y.triangle : x.forward < y.forward;
     };
-    VertexBuckets<Entry> b = bucket_by_vertex<Entry>(vertex_count, produce, less);
+    VertexBuckets<Entry> b = bucket_by_vertex_parallel<Entry>(vertex_count, triangles.size(), produce, less);
     start = std::move(b.start);
     entries = std::move(b.items);
   }
@@ -46,7 +46,12 @@ struct EdgeBuckets {
   // f(first, last) for each edge: the entries [first, last) of one (smaller, larger) pair.
   template <class F>
   void for_each_edge(F f) const {
-    for (size_t v = 0; v + 1 < start.size(); ++v)
+    edges_at(0, start.size() - 1, f);
+  }
+  // The same for the edges whose smaller vertex is in [first, last).
+  template <class F>
+  void edges_at(size_t first, size_t last, F f) const {
+    for (size_t v = first; v < last; ++v)
       for (uint32_t i = start[v], end = start[v + 1]; i < end;) {
         uint32_t j = i + 1;
         while (j < end && entries[j].other == entries[i].other) ++j;

@@ -38,13 +38,17 @@ bool edges_cancel(std::span<const Triangle> triangles) {
   const uint32_t vertices = vertex_bound(triangles);
   if (EdgeBuckets::dense(vertices, triangles.size())) {
     const EdgeBuckets buckets(triangles, vertices);
-    bool cancel = true;
-    buckets.for_each_edge([&](uint32_t first, uint32_t last) {
-      long sum = 0;
-      for (uint32_t i = first; i < last; ++i) sum += buckets.entries[i].forward ? 1 : -1;
-      cancel &= sum == 0;
-    });
-    return cancel;
+    return tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, vertices, 4096), true,
+        [&](const tbb::blocked_range<size_t>& r, bool cancel) {
+          buckets.edges_at(r.begin(), r.end(), [&](uint32_t first, uint32_t last) {
+            long sum = 0;
+            for (uint32_t i = first; i < last; ++i) sum += buckets.entries[i].forward ? 1 : -1;
+            cancel &= sum == 0;
+          });
+          return cancel;
+        },
+        [](bool a, bool b) { return a && b; });
   }
   // (smaller index, larger index) with +1 / -1 by direction, sorted: each edge must sum to zero.
   std::vector<std::pair<uint64_t, int>> edges;

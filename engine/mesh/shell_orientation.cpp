@@ -5,8 +5,13 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -103,13 +108,29 @@ std::vector<size_t> triangle_shells(const TriangleMesh& m) {
   buckets.for_each_edge([&](uint32_t first, uint32_t last) {
     for (uint32_t i = first + 1; i < last; ++i) join(buckets.entries[first].triangle, buckets.entries[i].triangle);
   });
-  for (size_t t = 0; t < parent.size(); ++t) parent[t] = find(parent, t);
-  return parent;
+  // Roots read side by side once every join is made (no compression: nothing written but `shell`).
+  std::vector<size_t> shell(parent.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, parent.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t t = r.begin(); t < r.end(); ++t) {
+      size_t x = t;
+      while (parent[x] != x) x = parent[x];
+      shell[t] = x;
+    }
+  });
+  return shell;
 }
 
 size_t misoriented_shells(const TriangleMesh& mesh) {
   if (mesh.empty()) return 0;
   const std::vector<size_t> shell = triangle_shells(mesh);
+  const size_t shells = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, shell.size(), 4096), size_t(0),
+      [&](const tbb::blocked_range<size_t>& r, size_t n) {
+        for (size_t t = r.begin(); t < r.end(); ++t) n += shell[t] == t;
+        return n;
+      },
+      std::plus<>());
+  if (shells == 1) return 0;  // one closed shell without self-intersections bounds a solid
   // Each shell's largest triangle is where it is probed.
   std::map<size_t, std::pair<double, uint32_t>> largest;
   for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {

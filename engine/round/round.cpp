@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "engine/extract/extract.hpp"
+#include "engine/mesh/block_scan.hpp"
 #include "engine/mesh/mesh_checks.hpp"
 #include "engine/round/self_intersections.hpp"
 #include "kernel/predicates.hpp"
@@ -42,14 +43,23 @@ void merge_equal_vertices(TriangleMesh& m, std::vector<char>& moved, RoundStats&
   tbb::parallel_sort(order.begin(), order.end(), less);  // (a total order: the same result)
   // The unmoved vertices at a moved one's coordinates join its run.
   if (!order.empty()) {
-    size_t moved_count = order.size();
-    for (uint32_t v = 0; v < m.vertices.size(); ++v) {
-      if (moved[v]) continue;
-      auto it = std::lower_bound(order.begin(), order.begin() + moved_count, v, [&](uint32_t a, uint32_t b) {
-        return m.vertices[a] < m.vertices[b];
-      });
-      if (it != order.begin() + moved_count && m.vertices[*it] == m.vertices[v]) order.push_back(v);
-    }
+    // (Searched side by side: millions of unmoved vertices, each a binary search.)
+    const size_t moved_count = order.size();
+    std::vector<char> joins(m.vertices.size(), 0);
+    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(m.vertices.size()), 4096), [&](const tbb::blocked_range<uint32_t>& r) {
+      for (uint32_t v = r.begin(); v < r.end(); ++v) {
+        if (moved[v]) continue;
+        auto it = std::lower_bound(order.begin(), order.begin() + moved_count, v, [&](uint32_t a, uint32_t b) {
+          return m.vertices[a] < m.vertices[b];
+        });
+        joins[v] = it != order.begin() + moved_count && m.vertices[*it] == m.vertices[v];
+      }
+    });
+    order.resize(moved_count + count_flags(joins));
+    scan_flags(joins, [&](size_t begin, size_t end, size_t rank) {
+      for (size_t v = begin; v < end; ++v)
+        if (joins[v]) order[moved_count + rank++] = uint32_t(v);
+    });
     tbb::parallel_sort(order.begin(), order.end(), less);  // (a total order: the same result)
   }
   // Each run of equal coordinates becomes its first vertex (in index order: stable output).
@@ -172,8 +182,13 @@ TriangleMesh rounded(const arrangement::Arrangement& arr, const std::vector<std:
       moved[i] = !p.has_doubles();  // at its exact position otherwise
     }
   });
-  m.triangles.reserve(triangles.size());
-  for (const auto& t : triangles) m.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
+  m.triangles.resize(triangles.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, triangles.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      const auto& t = triangles[i];
+      m.triangles[i] = {index[t[0]], index[t[1]], index[t[2]]};
+    }
+  });
   clean(m, moved, stats);
   return m;
 }

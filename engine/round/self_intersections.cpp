@@ -12,6 +12,7 @@
 #include "engine/arrangement/pair_filter.hpp"
 #include "engine/arrangement/soup.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
+#include "engine/mesh/block_scan.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval::round {
@@ -74,45 +75,71 @@ bool separated_in_projection(const TriangleMesh& mesh, const Triangle& t, const 
 // separate: all of them, or those where a triangle has a moved vertex (a tree of the few
 // moved ones traversed against a tree of the triangles within their bounds).
 PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* moved) {
-  std::vector<Box3> boxes(mesh.triangles.size());
-  for (uint32_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(mesh, mesh.triangles[t]);
+  const uint32_t n = uint32_t(mesh.triangles.size());
+  const auto for_triangles = [&](auto f) {
+    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, n, 4096), [&](const tbb::blocked_range<uint32_t>& r) {
+      for (uint32_t t = r.begin(); t < r.end(); ++t) f(t);
+    });
+  };
+  std::vector<Box3> boxes(n);
+  for_triangles([&](uint32_t t) { boxes[t] = triangle_box(mesh, mesh.triangles[t]); });
   PairList pairs;
-  auto keep = [&](uint32_t t, uint32_t u, PairList& into) {
+  const auto candidate = [&](uint32_t t, uint32_t u) {
     const Triangle &a = mesh.triangles[t], &b = mesh.triangles[u];
     // The plane sieve first (cheaper; the mesh's vertices are distinct, so ids tell shared
     // corners), then the projection, which also settles neighbours in one plane.
     const uint32_t ia[3] = {a[0], a[1], a[2]}, ib[3] = {b[0], b[1], b[2]};
     const Vec3 pa[3] = {mesh.vertices[a[0]], mesh.vertices[a[1]], mesh.vertices[a[2]]};
     const Vec3 pb[3] = {mesh.vertices[b[0]], mesh.vertices[b[1]], mesh.vertices[b[2]]};
-    if (certainly_apart(pa, ia, pb, ib)) return;  // (never for the same three corners: none is left)
-    if (!separated_in_projection(mesh, a, b)) into.push_back({std::min(t, u), std::max(t, u)});
+    // (certainly_apart: never for the same three corners, none is left)
+    return !certainly_apart(pa, ia, pb, ib) && !separated_in_projection(mesh, a, b);
   };
-  if (!moved) {
-    for (auto [t, u] : intersecting_pairs(boxes)) keep(t, u, pairs);
+  const auto keep = [&](uint32_t t, uint32_t u, PairList& into) {
+    if (candidate(t, u)) into.push_back({std::min(t, u), std::max(t, u)});
+  };
+  if (!moved) {  // every pair whose boxes meet, sieved side by side in their sorted order
+    const PairList all = intersecting_pairs(boxes);
+    std::vector<char> kept(all.size());
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, all.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t i = r.begin(); i < r.end(); ++i) kept[i] = candidate(all[i].first, all[i].second);
+    });
+    pairs.resize(count_flags(kept));
+    scan_flags(kept, [&](size_t begin, size_t end, size_t rank) {
+      for (size_t i = begin; i < end; ++i)
+        if (kept[i]) pairs[rank++] = all[i];
+    });
     return pairs;
   }
-  std::vector<char> touched(boxes.size(), 0);
+  // The flagged triangles, packed in index order with their boxes.
+  const auto pack = [&](const std::vector<char>& flags, std::vector<uint32_t>& ids, std::vector<Box3>& packed) {
+    ids.resize(count_flags(flags));
+    packed.resize(ids.size());
+    scan_flags(flags, [&](size_t begin, size_t end, size_t rank) {
+      for (size_t t = begin; t < end; ++t)
+        if (flags[t]) {
+          ids[rank] = uint32_t(t);
+          packed[rank++] = boxes[t];
+        }
+    });
+  };
+  std::vector<char> touched(n);
+  for_triangles([&](uint32_t t) {
+    const Triangle& tri = mesh.triangles[t];
+    touched[t] = (*moved)[tri[0]] || (*moved)[tri[1]] || (*moved)[tri[2]];
+  });
   std::vector<uint32_t> ids;
   std::vector<Box3> touched_boxes;
-  for (uint32_t t = 0; t < boxes.size(); ++t) {
-    const Triangle& tri = mesh.triangles[t];
-    if ((*moved)[tri[0]] || (*moved)[tri[1]] || (*moved)[tri[2]]) {
-      touched[t] = 1;
-      ids.push_back(t);
-      touched_boxes.push_back(boxes[t]);
-    }
-  }
+  pack(touched, ids, touched_boxes);
   if (ids.empty()) return pairs;
-  BoxTree moved_tree(touched_boxes, ids);
-  // All triangles near the moved ones.
+  const BoxTree moved_tree(touched_boxes, ids);
+  // The triangles whose boxes meet a moved one's (moved ones spread over a whole model: a test
+  // against their bounds alone kept nearly every triangle).
+  std::vector<char> near(n);
+  for_triangles([&](uint32_t t) { near[t] = touched[t] || moved_tree.meets_any(boxes[t]); });
   std::vector<uint32_t> near_ids;
   std::vector<Box3> near_boxes;
-  for (uint32_t t = 0; t < boxes.size(); ++t)
-    if (boxes_intersect(boxes[t], moved_tree.bounds())) {
-      near_ids.push_back(t);
-      near_boxes.push_back(boxes[t]);
-    }
-  BoxTree near_tree(near_boxes, near_ids);
+  pack(near, near_ids, near_boxes);
+  const BoxTree near_tree(near_boxes, near_ids);
   const PairList hits = moved_tree.parallel_pairs_with(near_tree, /*ordered=*/true);
   // (moved t, u): once for each pair, u either unmoved or after t; sieved side by side.
   tbb::enumerable_thread_specific<PairList> kept;
