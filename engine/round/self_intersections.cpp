@@ -73,7 +73,7 @@ bool separated_in_projection(const TriangleMesh& mesh, const Triangle& t, const 
 
 // Candidate pairs of mesh triangles (i < j) whose boxes meet and that a projection does not
 // separate: all of them, or those where a triangle has a moved vertex (a tree of the few
-// moved ones traversed against a tree of the triangles within their bounds).
+// moved ones traversed against a tree of the triangles whose boxes meet theirs).
 PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* moved) {
   const uint32_t n = uint32_t(mesh.triangles.size());
   const auto for_triangles = [&](auto f) {
