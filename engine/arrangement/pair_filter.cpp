@@ -82,12 +82,7 @@ std::vector<std::pair<uint32_t, uint32_t>> sieve_pairs(const Soup& soup, std::ve
   tbb::parallel_for(tbb::blocked_range<size_t>(0, pairs.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i < r.end(); ++i) kept[i] = !certainly_apart(soup, pairs[i].first, pairs[i].second);
   });
-  std::vector<std::pair<uint32_t, uint32_t>> out(count_flags(kept));
-  scan_flags(kept, [&](size_t begin, size_t end, size_t rank) {
-    for (size_t i = begin; i < end; ++i)
-      if (kept[i]) out[rank++] = pairs[i];
-  });
-  return out;
+  return pack_flagged(kept, [&](size_t i) { return pairs[i]; });
 }
 
 }  // namespace csgeval::arrangement

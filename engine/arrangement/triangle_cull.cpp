@@ -346,11 +346,7 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
     for (size_t i = r.begin(); i < r.end(); ++i)
       for (uint32_t t : {pairs[i].first, pairs[i].second}) std::atomic_ref<char>(involved[t]).store(1, std::memory_order_relaxed);
   });
-  std::vector<uint32_t> list(count_flags(involved));  // the involved triangles, ascending
-  scan_flags(involved, [&](size_t begin, size_t end, size_t rank) {
-    for (size_t t = begin; t < end; ++t)
-      if (involved[t]) list[rank++] = uint32_t(t);
-  });
+  std::vector<uint32_t> list = pack_flagged(involved, [](size_t t) { return uint32_t(t); });  // ascending
   cull.known.swap(involved);
   std::vector<Box3> boxes(list.size());
   tbb::parallel_for(size_t(0), list.size(), [&](size_t i) { boxes[i] = triangle_box(soup, list[i]); });
@@ -389,12 +385,7 @@ std::optional<TriangleCull> cull_triangles(const Soup& soup, const BooleanFormul
         within[i] = soup.triangles[t].operand != b && !meets(t, b) && box_contains(operand_box[b], boxes[place]);
       }
     });
-    PairList kept(count_flags(within));
-    scan_flags(within, [&](size_t begin, size_t end, size_t rank) {
-      for (size_t i = begin; i < end; ++i)
-        if (within[i]) kept[rank++] = region[i];
-    });
-    region.swap(kept);
+    region = pack_flagged(within, [&](size_t i) { return region[i]; });
   }
   // By operand (counted and placed; the order within an operand does not matter).
   std::vector<size_t> region_start(ops + 1, 0);

@@ -45,4 +45,15 @@ size_t scan_flags(std::span<const char> flags, Visit visit) {
   return rank[blocks];
 }
 
+// make(i) for each set flag i, in index order (counted, then placed side by side).
+template <class Make>
+auto pack_flagged(std::span<const char> flags, Make make) {
+  std::vector<decltype(make(size_t(0)))> out(count_flags(flags));
+  scan_flags(flags, [&](size_t begin, size_t end, size_t rank) {
+    for (size_t i = begin; i < end; ++i)
+      if (flags[i]) out[rank++] = make(i);
+  });
+  return out;
+}
+
 }  // namespace csgeval

@@ -55,11 +55,8 @@ void merge_equal_vertices(TriangleMesh& m, std::vector<char>& moved, RoundStats&
         joins[v] = it != order.begin() + moved_count && m.vertices[*it] == m.vertices[v];
       }
     });
-    order.resize(moved_count + count_flags(joins));
-    scan_flags(joins, [&](size_t begin, size_t end, size_t rank) {
-      for (size_t v = begin; v < end; ++v)
-        if (joins[v]) order[moved_count + rank++] = uint32_t(v);
-    });
+    const std::vector<uint32_t> joined = pack_flagged(joins, [](size_t v) { return uint32_t(v); });
+    order.insert(order.end(), joined.begin(), joined.end());
     tbb::parallel_sort(order.begin(), order.end(), less);  // (a total order: the same result)
   }
   // Each run of equal coordinates becomes its first vertex (in index order: stable output).

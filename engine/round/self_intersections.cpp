@@ -103,24 +103,12 @@ PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* move
     tbb::parallel_for(tbb::blocked_range<size_t>(0, all.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
       for (size_t i = r.begin(); i < r.end(); ++i) kept[i] = candidate(all[i].first, all[i].second);
     });
-    pairs.resize(count_flags(kept));
-    scan_flags(kept, [&](size_t begin, size_t end, size_t rank) {
-      for (size_t i = begin; i < end; ++i)
-        if (kept[i]) pairs[rank++] = all[i];
-    });
-    return pairs;
+    return pack_flagged(kept, [&](size_t i) { return all[i]; });
   }
   // The flagged triangles, packed in index order with their boxes.
   const auto pack = [&](const std::vector<char>& flags, std::vector<uint32_t>& ids, std::vector<Box3>& packed) {
-    ids.resize(count_flags(flags));
-    packed.resize(ids.size());
-    scan_flags(flags, [&](size_t begin, size_t end, size_t rank) {
-      for (size_t t = begin; t < end; ++t)
-        if (flags[t]) {
-          ids[rank] = uint32_t(t);
-          packed[rank++] = boxes[t];
-        }
-    });
+    ids = pack_flagged(flags, [](size_t t) { return uint32_t(t); });
+    packed = pack_flagged(flags, [&](size_t t) { return boxes[t]; });
   };
   std::vector<char> touched(n);
   for_triangles([&](uint32_t t) {
