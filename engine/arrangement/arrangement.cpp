@@ -37,6 +37,16 @@ constexpr double kTouchedShare = 0.1;
 // 6 against 24: YAF_body4grommet (9.4 per triangle) 19.0 -> 6.7 s, Wheels_2 (7.4) 3.0 -> 1.3 s,
 // vase_v2 (12.4) 1.7 -> 1.0 s; Round_Ducting (6.6, declined after its tree) 5.0 -> 5.7 s.
 constexpr double kPairsPerTriangle = 6;
+// Unless culling by whole triangles, declined there, still found part of the triangles' pairs
+// decided (it keeps under this share of them): the tree, which parts boxes finer than
+// triangles, may then find much more, and its preview declines it where not. Measured one
+// thread, whole models, each run beside the rule without this: Wheels_7 (3.7 pairs per triangle,
+// whole triangles keep 0.73 of the pairs; the tree 0.26) 2.77 -> 1.99 s, Lego_Head_V3 (2.7,
+// 0.52) 1.37 -> 1.14, Lego_Head_V4 (3.8, 0.53) 0.82 -> 0.59; declined by the preview at a cost of
+// 0.05-0.1 s each: fibo_sphere_20 (0.53), ball_joint (0.60), vase_v1 (0.63), coin (0.66),
+// hollow_ball_bunny (0.73). Above it (15 models: getriebe_07 1.00, motorcycle 0.91,
+// flying_saucer_v3 0.83) no tree paid, and previews would cost 1.3 s in all.
+constexpr double kTreeAfterTrianglesShare = 0.75;
 // Nor for arrangements of fewer triangles than this: the tree's fixed costs outweigh what it can
 // save (OpenSCAD/tree.csg's 64 nested unions of ~1200 triangles: 1.4 s of trees, all declined).
 constexpr size_t kMinCulledTriangles = 2000;
@@ -203,7 +213,10 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     if (std::optional<Arrangement> culled = by_triangles(kTriangleCullFirst)) return culled;
     t = std::chrono::steady_clock::now();
     const double per_triangle = double(full_pairs.size()) / double(std::max<size_t>(triangles, 1));
-    if (per_triangle < kPairsPerTriangle) return by_triangles(kTriangleCullGain);
+    if (per_triangle < kPairsPerTriangle) {
+      if (std::optional<Arrangement> culled = by_triangles(kTriangleCullGain)) return culled;
+      if (!plan || !(plan->share < kTreeAfterTrianglesShare)) return std::nullopt;
+    }
     // Coplanar stacks: the tree decides boxes by their planes (cull_plane.hpp), which pays
     // where the full arrangement would overlay them all.
     const bool stacked =
