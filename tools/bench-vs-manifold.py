@@ -68,10 +68,18 @@ def main():
     ap.add_argument("--only", default="")
     ap.add_argument("--timeout", type=float, default=120)
     args = ap.parse_args()
+    # (The models run from their own folders: binaries named relative to here are made absolute.)
+    args.csgeval = os.path.abspath(args.csgeval)
+    args.baseline = os.path.abspath(args.baseline) if args.baseline else ""
     peer = os.path.join(args.corpus, "..", "peers", "manifold", "csg_manifold.py")
     manifest_path = os.path.join(args.corpus, "manifest.json")
     if not os.path.exists(manifest_path) or not os.path.exists(peer):
         print("skipped: corpus or Manifold peer absent")
+        return 77
+    # Without its library the peer fails every model, and every ratio would be missing.
+    if subprocess.run([sys.executable, "-c", "import manifold3d"], capture_output=True).returncode != 0:
+        print(f"skipped: the Manifold peer needs manifold3d for {sys.executable} "
+              f"({sys.executable} -m pip install manifold3d==3.5.4 numpy trimesh pyclipper scipy)")
         return 77
     models = json.load(open(manifest_path))["models"]
     chosen = []

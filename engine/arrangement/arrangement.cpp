@@ -38,15 +38,18 @@ constexpr double kTouchedShare = 0.1;
 // vase_v2 (12.4) 1.7 -> 1.0 s; Round_Ducting (6.6, declined after its tree) 5.0 -> 5.7 s.
 constexpr double kPairsPerTriangle = 6;
 // Unless culling by whole triangles, declined there, still found part of the triangles' pairs
-// decided (it keeps under this share of them): the tree, which parts boxes finer than
-// triangles, may then find much more, and its preview declines it where not. Measured one
-// thread, whole models, each run beside the rule without this: Wheels_7 (3.7 pairs per triangle,
-// whole triangles keep 0.73 of the pairs; the tree 0.26) 2.77 -> 1.99 s, Lego_Head_V3 (2.7,
-// 0.52) 1.37 -> 1.14, Lego_Head_V4 (3.8, 0.53) 0.82 -> 0.59; declined by the preview at a cost of
-// 0.05-0.1 s each: fibo_sphere_20 (0.53), ball_joint (0.60), vase_v1 (0.63), coin (0.66),
-// hollow_ball_bunny (0.73). Above it (15 models: getriebe_07 1.00, motorcycle 0.91,
-// flying_saucer_v3 0.83) no tree paid, and previews would cost 1.3 s in all.
+// decided (it keeps under kTreeAfterTrianglesShare of them) and the operands cross more than at
+// their surfaces (over kTreePairsPerTriangle): the tree, which parts boxes finer than triangles,
+// may then find much more, and its preview declines it where not. Measured one thread, whole
+// models, each run beside the rule without this: Wheels_7 (3.7 pairs per triangle, whole
+// triangles keep 0.73 of the pairs; the tree 0.26) 2.85 -> 2.20 s, Lego_Head_V3 (2.7, 0.52)
+// 1.53 -> 1.34, Lego_Head_V4 (3.8, 0.53) 0.91 -> 0.68 (Manifold 0.41 s in the same run); declined
+// by the preview at 0.03-0.1 s each: vase_v1 (5.6, 0.63), coin (3.6, 0.66), and without the
+// second bound fibo_sphere_20 (1.3, 0.53), ball_joint (0.7, 0.60), fibo_bunny_difference_lowres
+// (1.6, 0.63), hollow_ball_bunny (1.4, 0.73). Over the share (15 models: getriebe_07 1.00,
+// motorcycle 0.91, flying_saucer_v3 0.83) no tree paid, and previews would cost 1.3 s in all.
 constexpr double kTreeAfterTrianglesShare = 0.75;
+constexpr double kTreePairsPerTriangle = 2.5;
 // Nor for arrangements of fewer triangles than this: the tree's fixed costs outweigh what it can
 // save (OpenSCAD/tree.csg's 64 nested unions of ~1200 triangles: 1.4 s of trees, all declined).
 constexpr size_t kMinCulledTriangles = 2000;
@@ -215,7 +218,8 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     const double per_triangle = double(full_pairs.size()) / double(std::max<size_t>(triangles, 1));
     if (per_triangle < kPairsPerTriangle) {
       if (std::optional<Arrangement> culled = by_triangles(kTriangleCullGain)) return culled;
-      if (!plan || !(plan->share < kTreeAfterTrianglesShare)) return std::nullopt;
+      if (!plan || !(plan->share < kTreeAfterTrianglesShare) || per_triangle < kTreePairsPerTriangle)
+        return std::nullopt;
     }
     // Coplanar stacks: the tree decides boxes by their planes (cull_plane.hpp), which pays
     // where the full arrangement would overlay them all.
