@@ -343,10 +343,11 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
 
   // The faces: the triangles kept whole, then each re-triangulation's, filled side by side.
   std::vector<size_t> start(outputs.size() + 1);
-  start[0] = count_flags(kept_whole);
+  const FlagRanks whole_ranks(kept_whole);
+  start[0] = whole_ranks.total();
   for (size_t i = 0; i < outputs.size(); ++i) start[i + 1] = start[i] + outputs[i].triangles.size();
   resize_with_fresh_pages(result.faces, start.back());
-  scan_flags(kept_whole, [&](size_t begin, size_t end, size_t f) {
+  whole_ranks.visit([&](size_t begin, size_t end, size_t f) {
     for (size_t t = begin; t < end; ++t) {
       if (!kept_whole[t]) continue;
       const SoupTriangle& st = soup.triangles[t];

@@ -410,8 +410,7 @@ bool kept_whole(const Soup& soup, const CullTree& tree, uint32_t t) {
 std::optional<Corefinement> corefine_culled(Soup& soup, const CullTree& tree, const std::vector<bool>& clean_operands,
                                             const std::function<bool(size_t)>& worth_it, CulledCorefineStats* stats) {
   const uint32_t n = uint32_t(soup.triangles.size());
-  std::vector<Box3> boxes(n);
-  for (uint32_t t = 0; t < n; ++t) boxes[t] = triangle_box(soup, t);
+  const std::vector<Box3> boxes = triangle_boxes(soup);
   const LeafPairs lp = leaf_pairs(soup, tree, boxes, clean_operands);
   if (!worth_it(lp.pairs.size())) return std::nullopt;
   const WallPlanes walls = make_walls(soup, tree);

@@ -90,9 +90,9 @@ Soup make_soup(std::span<const TriangleMesh> operands) {
     for (size_t i = r.begin(); i < r.end(); ++i) first[i] = i == 0 || all[order[i]] != all[order[i - 1]];
   });
   std::vector<uint32_t> global(n);
-  const size_t distinct = count_flags(first);
-  resize_with_fresh_pages(soup.vertices, distinct);
-  scan_flags(first, [&](size_t begin, size_t end, size_t rank) {
+  const FlagRanks distinct(first);
+  resize_with_fresh_pages(soup.vertices, distinct.total());
+  distinct.visit([&](size_t begin, size_t end, size_t rank) {
     for (size_t i = begin; i < end; ++i) {
       if (first[i]) soup.vertices[rank++] = all[order[i]];
       global[order[i]] = uint32_t(rank - 1);
@@ -110,8 +110,9 @@ Soup make_soup(std::span<const TriangleMesh> operands) {
     kept[i] = v[0] != v[1] && v[1] != v[2] && v[2] != v[0] &&
               !kernel::collinear(soup.vertices[v[0]], soup.vertices[v[1]], soup.vertices[v[2]]);
   });
-  resize_with_fresh_pages(soup.triangles, count_flags(kept));
-  scan_flags(kept, [&](size_t begin, size_t end, size_t rank) {
+  const FlagRanks kept_ranks(kept);
+  resize_with_fresh_pages(soup.triangles, kept_ranks.total());
+  kept_ranks.visit([&](size_t begin, size_t end, size_t rank) {
     uint32_t op = operand_at(triangle_base, begin);
     for (size_t i = begin; i < end; ++i) {
       while (i >= triangle_base[op + 1]) ++op;

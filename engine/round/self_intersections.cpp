@@ -105,10 +105,18 @@ PairList candidate_pairs(const TriangleMesh& mesh, const std::vector<char>* move
     });
     return pack_flagged(kept, [&](size_t i) { return all[i]; });
   }
-  // The flagged triangles, packed in index order with their boxes.
+  // The flagged triangles, packed in index order with their boxes (the flags ranked once).
   const auto pack = [&](const std::vector<char>& flags, std::vector<uint32_t>& ids, std::vector<Box3>& packed) {
-    ids = pack_flagged(flags, [](size_t t) { return uint32_t(t); });
-    packed = pack_flagged(flags, [&](size_t t) { return boxes[t]; });
+    const FlagRanks ranks(flags);
+    ids.resize(ranks.total());
+    packed.resize(ranks.total());
+    ranks.visit([&](size_t begin, size_t end, size_t rank) {
+      for (size_t t = begin; t < end; ++t)
+        if (flags[t]) {
+          ids[rank] = uint32_t(t);
+          packed[rank++] = boxes[t];
+        }
+    });
   };
   std::vector<char> touched(n);
   for_triangles([&](uint32_t t) {

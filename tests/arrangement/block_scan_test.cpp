@@ -26,7 +26,7 @@ TEST(BlockScan, RanksAreTheFlagsSetBefore) {
     }
     for (size_t threads : {1, 2}) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-      EXPECT_EQ(count_flags(flags), count);
+      EXPECT_EQ(FlagRanks(flags).total(), count);
       std::vector<size_t> rank(n, ~size_t(0));
       const size_t total = scan_flags(flags, [&](size_t begin, size_t end, size_t r) {
         for (size_t i = begin; i < end; ++i) {
