@@ -44,7 +44,6 @@ struct ArrangementFace {
   WindingVector jump;         // w(back) - w(front): the operands' boundaries it carries
   uint32_t patch = 0;
   bool flipped = false;       // orientation opposite to its patch's
-  bool remeshed = false;      // made by a re-triangulation (not an input triangle kept whole)
 };
 
 struct Patch {

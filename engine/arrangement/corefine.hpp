@@ -17,7 +17,6 @@ struct CorefinedFace {
   std::array<uint32_t, 3> v;  // global vertices, oriented like the parent
   uint32_t parent;            // a soup triangle whose plane it lies in
   WindingVector jump;         // w(back) - w(front): the operands whose boundary it is part of
-  bool remeshed = false;      // made by a re-triangulation (not an input triangle kept whole)
 };
 
 struct CorefineStats {

@@ -353,8 +353,7 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
       const SoupTriangle& st = soup.triangles[t];
       result.faces[f++] = {{global_of_vertex[st.v[0]], global_of_vertex[st.v[1]], global_of_vertex[st.v[2]]},
                            uint32_t(t),
-                           WindingVector::unit(st.operand, 1),
-                           false};
+                           WindingVector::unit(st.operand, 1)};
     }
   });
   // Each re-triangulation's vertices looked up once (a vertex is a corner of several of its
@@ -367,7 +366,7 @@ Corefinement assemble(const Soup& soup, uint32_t triangle_count, const RemeshPla
     for (size_t v = 0; v < o.vertices.size(); ++v) global[v] = global_of(o.vertices[v]);
     for (size_t k = 0; k < o.triangles.size(); ++k) {
       const auto& tri = o.triangles[k];
-      result.faces[start[i] + k] = {{global[tri[0]], global[tri[1]], global[tri[2]]}, o.parent, o.jumps[k], true};
+      result.faces[start[i] + k] = {{global[tri[0]], global[tri[1]], global[tri[2]]}, o.parent, o.jumps[k]};
     }
   });
   return result;

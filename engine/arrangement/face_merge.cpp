@@ -57,12 +57,11 @@ std::vector<ArrangementFace> merge_faces(const std::vector<CorefinedFace>& faces
       for (uint32_t i = buckets.start[v], end = buckets.start[v + 1]; i < end;) {
         uint32_t j = i;
         const CorefinedFace& first = faces[items[i].face_even & ~kEven];
-        ArrangementFace merged{first.v, first.parent, {}, 0, false, false};
+        ArrangementFace merged{first.v, first.parent, {}, 0, false};
         for (; j < end && items[j].v1 == items[i].v1 && items[j].v2 == items[i].v2; ++j) {
           const CorefinedFace& g = faces[items[j].face_even & ~kEven];
           int sign = (items[j].face_even & kEven) == (items[i].face_even & kEven) ? 1 : -1;
           merged.jump.add(g.jump, sign);
-          merged.remeshed |= g.remeshed;
         }
         if (!merged.jump.is_zero()) f(std::move(merged));
         i = j;

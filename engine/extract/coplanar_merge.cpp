@@ -12,6 +12,7 @@
 #include "engine/arrangement/planar_oracle.hpp"
 #include "engine/arrangement/recipe_collinear.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
+#include "engine/mesh/edge_buckets.hpp"
 #include "kernel/predicates.hpp"
 
 namespace csgeval::extract {
@@ -285,34 +286,52 @@ std::vector<char> straight_vertices(const arrangement::Arrangement& arr, const s
   return straight;
 }
 
-}  // namespace
+constexpr uint32_t kNoManifoldNeighbour = ~0u;
 
-std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangement& arr, const std::vector<Tri>& triangles,
-                                                    const std::vector<uint32_t>& faces) {
-  auto parent = [&](uint32_t t) { return arr.faces[faces[t]].parent; };
-  // Only re-triangulated faces carry scars; input triangles kept whole stay as they are.
-  auto remeshed = [&](uint32_t t) { return arr.faces[faces[t]].remeshed; };
-  // The neighbour across each edge of the output triangles where exactly two triangles, in
-  // opposite directions, share it (a manifold edge): half-edges sorted by their undirected edge.
-  // Only edges between vertices of re-triangulated faces are ever crossed.
-  std::vector<char> near_remeshed(arr.vertices.size(), 0);
-  for (uint32_t t = 0; t < triangles.size(); ++t)
-    if (remeshed(t))
-      for (uint32_t v : triangles[t]) near_remeshed[v] = 1;
+// The neighbour across each edge of the triangles (3 * triangle + edge) where exactly two
+// triangles share it, in opposite directions (a manifold edge); kNoManifoldNeighbour elsewhere.
+// Vertex indices below `vertex_count`.
+std::vector<uint32_t> manifold_neighbours(const std::vector<Tri>& triangles, uint32_t vertex_count) {
+  std::vector<uint32_t> neighbour(3 * triangles.size(), kNoManifoldNeighbour);
+  const auto slot = [&](uint32_t t, uint32_t a, uint32_t b) {
+    const Tri& tri = triangles[t];
+    int k = 0;
+    while (!((tri[k] == a && tri[(k + 1) % 3] == b) || (tri[k] == b && tri[(k + 1) % 3] == a))) ++k;
+    return 3 * t + uint32_t(k);
+  };
+  if (EdgeBuckets::dense(vertex_count, triangles.size())) {
+    // Each manifold edge's two slots written by the block of its smaller vertex.
+    const EdgeBuckets buckets(triangles, vertex_count);
+    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, vertex_count, 4096), [&](const tbb::blocked_range<uint32_t>& range) {
+      for (uint32_t v = range.begin(); v < range.end(); ++v)
+        for (uint32_t i = buckets.start[v], end = buckets.start[v + 1]; i < end;) {
+          const EdgeBuckets::Entry& e = buckets.entries[i];
+          uint32_t j = i + 1;
+          while (j < end && buckets.entries[j].other == e.other) ++j;
+          if (j - i == 2 && e.forward != buckets.entries[i + 1].forward) {
+            const uint32_t t = e.triangle, u = buckets.entries[i + 1].triangle;
+            neighbour[slot(t, v, e.other)] = u;
+            neighbour[slot(u, v, e.other)] = t;
+          }
+          i = j;
+        }
+    });
+    return neighbour;
+  }
+  // Sparse indices: half-edges sorted by their undirected edge.
   struct HalfEdge {
     uint64_t edge;  // (min, max) of its ends
     uint32_t slot;  // 3 * triangle + edge
     bool operator<(const HalfEdge& o) const { return edge < o.edge || (edge == o.edge && slot < o.slot); }
   };
   std::vector<HalfEdge> half;
+  half.reserve(3 * triangles.size());
   for (uint32_t t = 0; t < triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-      if (near_remeshed[a] && near_remeshed[b]) half.push_back({edge_key(std::min(a, b), std::max(a, b)), 3 * t + k});
+      half.push_back({edge_key(std::min(a, b), std::max(a, b)), 3 * t + k});
     }
   tbb::parallel_sort(half.begin(), half.end());
-  constexpr uint32_t kNoNeighbour = ~0u;
-  std::vector<uint32_t> neighbour(3 * triangles.size(), kNoNeighbour);
   for (size_t i = 0; i < half.size();) {
     size_t j = i;
     while (j < half.size() && half[j].edge == half[i].edge) ++j;
@@ -325,11 +344,24 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
     }
     i = j;
   }
+  return neighbour;
+}
+
+}  // namespace
+
+std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangement& arr, const std::vector<Tri>& triangles,
+                                                    const std::vector<uint32_t>& faces) {
+  auto parent = [&](uint32_t t) { return arr.faces[faces[t]].parent; };
+  const std::vector<uint32_t> neighbour = manifold_neighbours(triangles, uint32_t(arr.vertices.size()));
   std::vector<uint32_t> uses(arr.vertices.size(), 0);
   for (const Tri& t : triangles)
     for (uint32_t v : t) ++uses[v];
   // The regions of two or more triangles, and the output order: each region at its first
-  // triangle, every other triangle (not re-triangulated, or alone in its plane) where it is.
+  // triangle, every other triangle (alone in its plane) where it is. Input triangles kept whole
+  // take part like re-triangulated ones: which triangles were cut depends on the partners the
+  // co-refinement saw, which culling reduces, and the result must not (a rule that left whole
+  // triangles out kept 2326 straight vertices in YAF_body4grommet's culled result that the
+  // unculled one dropped); OpenSCAD's Nef result has no straight vertex on an input edge either.
   constexpr uint32_t kAlone = 1u << 31;  // (in `order`: a triangle index, not a region)
   std::vector<uint32_t> members, starts, order;  // region r: members[starts[r] .. starts[r + 1])
   std::vector<char> seen(triangles.size(), 0);
@@ -339,18 +371,16 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
     seen[seed] = 1;
     const size_t first = members.size();
     members.push_back(seed);
-    if (remeshed(seed)) {
-      stack.assign(1, seed);
-      while (!stack.empty()) {
-        uint32_t t = stack.back();
-        stack.pop_back();
-        for (int k = 0; k < 3; ++k) {
-          const uint32_t n = neighbour[3 * t + k];  // only across manifold edges of the output
-          if (n == kNoNeighbour || seen[n] || !remeshed(n) || !same_plane(*arr.soup, parent(seed), parent(n))) continue;
-          seen[n] = 1;
-          members.push_back(n);
-          stack.push_back(n);
-        }
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      uint32_t t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t n = neighbour[3 * t + k];  // only across manifold edges of the output
+        if (n == kNoManifoldNeighbour || seen[n] || !same_plane(*arr.soup, parent(seed), parent(n))) continue;
+        seen[n] = 1;
+        members.push_back(n);
+        stack.push_back(n);
       }
     }
     if (members.size() - first == 1) {

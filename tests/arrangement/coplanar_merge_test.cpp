@@ -1,7 +1,8 @@
 // The coplanar merge removes the vertices that co-refinement left inside flat faces and on
 // straight edges between them: a box with a bar across one side (the bar's corners fall inside
 // the box's top and bottom faces, diagonals cross its concave edges) and a "#" of crossing bars
-// come out with their corners only, while the unmerged results keep the rest.
+// come out with their corners only, while the unmerged results keep the rest; so does an input
+// vertex on a straight edge that nothing cut.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,6 +56,26 @@ TEST(CoplanarMerge, CrossingBarsLeaveOnlyTheOutlinesCorners) {
   EvaluateOptions unmerged;
   unmerged.merge_coplanar = false;
   EXPECT_GT(evaluate_boolean(operands, extract::union_of(), unmerged).vertices.size(), 64u);
+}
+
+TEST(CoplanarMerge, InputVerticesOnStraightEdgesGoToo) {
+  // A box whose top front edge has an input vertex at its middle, unioned with a box far away:
+  // nothing cuts the first box's triangles, and its vertex on a straight edge still goes (as
+  // OpenSCAD's Nef result has none; whether a triangle was cut must not matter: culling leaves
+  // triangles whole that the full arrangement cuts).
+  TriangleMesh notched;
+  notched.vertices = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}, {0, 0, 4}, {4, 0, 4}, {4, 4, 4}, {0, 4, 4}, {2, 0, 4}};
+  notched.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 8, 7}, {8, 6, 7}, {8, 5, 6}, {0, 1, 8}, {1, 5, 8},
+                       {0, 8, 4}, {3, 7, 6}, {3, 6, 2}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
+  std::vector<TriangleMesh> operands{notched, testing::box({10, 0, 0}, {11, 1, 1})};
+  TriangleMesh m = evaluate_boolean(operands, extract::union_of(), EvaluateOptions{});
+  EXPECT_EQ(m.vertices.size(), 16u);
+  EXPECT_EQ(m.triangles.size(), 24u);
+  EXPECT_DOUBLE_EQ(signed_volume(m), 64.0 + 1.0);
+  for (Vec3 p : m.vertices) EXPECT_FALSE(p.x == 2 && p.y == 0 && p.z == 4) << "the straight input vertex survived";
+  EvaluateOptions unmerged;
+  unmerged.merge_coplanar = false;
+  EXPECT_EQ(evaluate_boolean(operands, extract::union_of(), unmerged).vertices.size(), 17u);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "engine/arrangement/arrangement.hpp"
 #include "engine/evaluate.hpp"
 #include "engine/extract/extract.hpp"
+#include "engine/mesh/mesh_checks.hpp"
 #include "exact_result.hpp"
 #include "nef_oracle.hpp"
 #include "random_configurations.hpp"
@@ -59,6 +60,16 @@ TriangleMesh prism(std::array<double, 2> a, std::array<double, 2> b, std::array<
 std::vector<TriangleMesh> edge_through_a_box_edge() {
   return {prism({-2, 0}, {2, 0}, {1, 3}, -1, 2), tetrahedron({-1, -1, -2}, {3, 2, -2}, {0, -1, 1}, {2, 0, -2}),
           box({2, 2, -2}, {4, 4, 0}), prism({-2, 0}, {1, -1}, {-1, 3}, -1, 1), box({-1, -1, -1}, {0, 1, 2})};
+}
+
+// A box [0, 4]^3 whose top front edge has an input vertex at its middle, (2, 0, 4) (its faces
+// there triangulated around it): a straight vertex that OpenSCAD's Nef result does not have.
+TriangleMesh box_with_a_vertex_on_an_edge() {
+  TriangleMesh m;
+  m.vertices = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}, {0, 0, 4}, {4, 0, 4}, {4, 4, 4}, {0, 4, 4}, {2, 0, 4}};
+  m.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 8, 7}, {8, 6, 7}, {8, 5, 6}, {0, 1, 8}, {1, 5, 8},
+                 {0, 8, 4}, {3, 7, 6}, {3, 6, 2}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
+  return m;
 }
 
 struct Both {
@@ -263,6 +274,10 @@ TEST(Culling, NamedCasesGiveTheUnculledOutputExactly) {
                                               box({1, 1, 0}, {2, 2, 1}), box({2, 2, 1}, {3, 3, 2}),
                                               box({0.25, 0.25, 1}, {0.75, 0.75, 1.5})};
   const std::vector<TriangleMesh> edge_through = edge_through_a_box_edge();
+  // A box inside the first one with faces on the two faces at its straight vertex: the full
+  // arrangement cuts every triangle there (coplanar groups), culling finds the inner box
+  // irrelevant and keeps them whole; both results drop the vertex.
+  const std::vector<TriangleMesh> on_faces = {box_with_a_vertex_on_an_edge(), box({0.5, 0, 3}, {3.5, 1, 4})};
   const std::vector<TriangleMesh> spheres = {sphere({0, 0, 0}, 1, 24, 12), sphere({0.6, 0.1, 0}, 1, 24, 12),
                                              sphere({0.2, 0.5, 0.3}, 0.4, 12, 6)};
   const struct {
@@ -278,13 +293,18 @@ TEST(Culling, NamedCasesGiveTheUnculledOutputExactly) {
                {"touching intersection", touching, formula_of(F::Op::kIntersection, 2)},
                {"spheres union", spheres, formula_of(F::Op::kUnion, 3)},
                {"spheres difference", spheres, formula_of(F::Op::kDifference, 3)},
-               {"edge through a box edge", edge_through, formula_of(F::Op::kUnion, 5)}};
+               {"edge through a box edge", edge_through, formula_of(F::Op::kUnion, 5)},
+               {"box on the faces at a straight vertex", on_faces, formula_of(F::Op::kUnion, 2)}};
   for (const auto& c : cases)
     for (uint32_t leaf : {2u, 8u}) {
       const Outputs o = outputs_both(c.solids, c.f, leaf);
       EXPECT_TRUE(o.was_culled) << c.what;
       expect_identical(o, std::string(c.what) + ", leaves of " + std::to_string(leaf));
     }
+  const Outputs o = outputs_both(on_faces, formula_of(F::Op::kUnion, 2), 2);
+  EXPECT_EQ(o.full.vertices.size(), 8u);
+  EXPECT_EQ(o.full.triangles.size(), 12u);
+  EXPECT_DOUBLE_EQ(signed_volume(o.full), 64.0);
 }
 
 TriangleMesh culled_mesh(const std::vector<TriangleMesh>& ops, const F& f, int threads) {

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <iterator>
+#include <tuple>
 
 #include "engine/compile/provenance.hpp"
 #include "engine/mesh/mesh_checks.hpp"
@@ -290,6 +294,38 @@ TEST(EvaluateModel, ADeepNestedBooleanOnTwoThreads) {
   EXPECT_FALSE(meshes[1].empty());
   EXPECT_EQ(meshes[0].vertices, meshes[1].vertices);
   EXPECT_EQ(meshes[0].triangles, meshes[1].triangles);
+}
+
+// Culling must not change the output, vertex for vertex. brio_13 (hulls of a minkowski with
+// faces on one another) culled by force kept 15 vertices on straight edges that the unculled
+// output dropped, while the coplanar merge left input triangles kept whole out of its regions
+// (the full arrangement cut them where copies' faces lie on them; culling found those copies
+// irrelevant).
+TEST(EvaluateModel, ForcedCullingGivesACorpusModelsUnculledOutput) {
+  const fs::path file = fs::path(CSGEVAL_CORPUS_DIR) / "MiscThingiverse" / "WithMinkowski" / "brio_13.csg";
+  if (!fs::exists(file)) GTEST_SKIP() << "no corpus at " << CSGEVAL_CORPUS_DIR;
+  const std::string csg = slurp(file);
+  compile::ModelOptions forced;
+  forced.engine.always_cull = true;
+  const Evaluated culled = evaluate_text(csg, forced, file.parent_path());
+  EXPECT_TRUE(culled.stats.top.arrangement.culled);
+  const char* before = std::getenv("CSGEVAL_NO_CULL");
+  setenv("CSGEVAL_NO_CULL", "1", 1);
+  const Evaluated full = evaluate_text(csg, {}, file.parent_path());
+  if (!before) unsetenv("CSGEVAL_NO_CULL");
+  EXPECT_FALSE(full.stats.top.arrangement.culled);
+  const auto less = [](Vec3 a, Vec3 b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
+  const auto sorted = [&](std::vector<Vec3> v) {
+    std::sort(v.begin(), v.end(), less);
+    return v;
+  };
+  ASSERT_FALSE(full.model.mesh.empty());
+  EXPECT_EQ(culled.model.mesh.triangles.size(), full.model.mesh.triangles.size());
+  const std::vector<Vec3> a = sorted(culled.model.mesh.vertices), b = sorted(full.model.mesh.vertices);
+  std::vector<Vec3> only_one;
+  std::set_symmetric_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(only_one), less);
+  EXPECT_EQ(only_one.size(), 0u) << "vertices in one output only (culled " << a.size() << ", unculled " << b.size() << ")";
+  expect_valid(culled.model.mesh);
 }
 
 TEST(EvaluateModel, ATwoDimensionalModel) {
