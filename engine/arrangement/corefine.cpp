@@ -141,8 +141,7 @@ Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands,
       intersecting += plan.add(t, u, found[i - chunk]);
     }
   }
-  std::vector<RemeshOutput> outputs(plan.inputs().size());
-  tbb::parallel_for(size_t(0), outputs.size(), [&](size_t i) { outputs[i] = remesh(soup, plan.inputs()[i]); });
+  const std::vector<RemeshOutput> outputs = remesh_all(soup, plan.inputs());
   Corefinement result =
       detail::assemble(soup, n, plan, outputs, [&](uint32_t t) { return !dropped || !(*dropped)[t]; });
   result.stats.candidate_pairs = pairs.size();

@@ -473,8 +473,7 @@ std::optional<Corefinement> corefine_culled(Soup& soup, const CullTree& tree, co
     in.culling = &tree;
     in.group_edges_given = in.triangles.size() > 1;
   }
-  std::vector<RemeshOutput> outputs(plan.inputs().size());
-  tbb::parallel_for(size_t(0), outputs.size(), [&](size_t i) { outputs[i] = remesh(soup, plan.inputs()[i]); });
+  const std::vector<RemeshOutput> outputs = remesh_all(soup, plan.inputs());
   Corefinement result = detail::assemble(soup, n, plan, outputs, [&](uint32_t t) { return kept_whole(soup, tree, t); });
   result.stats.candidate_pairs = lp.pairs.size();
   result.stats.intersecting_pairs = intersecting;

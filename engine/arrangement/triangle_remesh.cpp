@@ -1,5 +1,9 @@
 #include "engine/arrangement/triangle_remesh.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -397,6 +401,21 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
       if (keep[i]) keep[i] = kept_by_culling(*input.culling, geometry, tris[i], covered_by[i]);
   collect(geometry, tris, keep, std::move(jumps), out);
   return out;
+}
+
+std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs) {
+  std::vector<RemeshOutput> outputs(inputs.size());
+  // One input per task: the few large inputs (a coplanar group of hundreds of triangles takes
+  // a tenth of a second, a triangle crossed once microseconds) sit side by side in the list,
+  // and TBB's default chunks left one thread with several of them (YAF_body4grommet, two
+  // threads: 0.84-0.92 s against 0.59-0.64 s; one thread alike).
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, inputs.size(), 1),
+      [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i < r.end(); ++i) outputs[i] = remesh(soup, inputs[i]);
+      },
+      tbb::simple_partitioner());
+  return outputs;
 }
 
 }  // namespace csgeval::arrangement

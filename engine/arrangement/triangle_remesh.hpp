@@ -54,4 +54,7 @@ struct RemeshOutput {
 
 RemeshOutput remesh(const Soup& soup, const RemeshInput& input);
 
+// Every input re-triangulated, side by side, each output in its input's slot.
+std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs);
+
 }  // namespace csgeval::arrangement

@@ -288,9 +288,9 @@ std::vector<char> straight_vertices(const arrangement::Arrangement& arr, const s
 
 constexpr uint32_t kNoManifoldNeighbour = ~0u;
 
-// The neighbour across each edge of the triangles (3 * triangle + edge) where exactly two
-// triangles share it, in opposite directions (a manifold edge); kNoManifoldNeighbour elsewhere.
-// Vertex indices below `vertex_count`.
+// For each edge slot of the triangles (3 * triangle + edge) where exactly two triangles share the
+// edge, in opposite directions (a manifold edge), the other triangle's slot of it;
+// kNoManifoldNeighbour elsewhere. Vertex indices below `vertex_count`.
 std::vector<uint32_t> manifold_neighbours(const std::vector<Tri>& triangles, uint32_t vertex_count) {
   std::vector<uint32_t> neighbour(3 * triangles.size(), kNoManifoldNeighbour);
   const auto slot = [&](uint32_t t, uint32_t a, uint32_t b) {
@@ -310,8 +310,9 @@ std::vector<uint32_t> manifold_neighbours(const std::vector<Tri>& triangles, uin
           while (j < end && buckets.entries[j].other == e.other) ++j;
           if (j - i == 2 && e.forward != buckets.entries[i + 1].forward) {
             const uint32_t t = e.triangle, u = buckets.entries[i + 1].triangle;
-            neighbour[slot(t, v, e.other)] = u;
-            neighbour[slot(u, v, e.other)] = t;
+            const uint32_t a = slot(t, v, e.other), b = slot(u, v, e.other);
+            neighbour[a] = b;
+            neighbour[b] = a;
           }
           i = j;
         }
@@ -338,8 +339,8 @@ std::vector<uint32_t> manifold_neighbours(const std::vector<Tri>& triangles, uin
     if (j - i == 2) {
       const uint32_t s = half[i].slot, r = half[i + 1].slot;
       if (triangles[s / 3][s % 3] != triangles[r / 3][r % 3]) {  // opposite directions
-        neighbour[s] = r / 3;
-        neighbour[r] = s / 3;
+        neighbour[s] = r;
+        neighbour[r] = s;
       }
     }
     i = j;
@@ -353,6 +354,26 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
                                                     const std::vector<uint32_t>& faces) {
   auto parent = [&](uint32_t t) { return arr.faces[faces[t]].parent; };
   const std::vector<uint32_t> neighbour = manifold_neighbours(triangles, uint32_t(arr.vertices.size()));
+  // Whether each manifold edge joins two triangles in one plane, found side by side, once per
+  // edge (by its smaller slot); the flood fill below only reads the flags. (Serial, its plane
+  // tests were most of the merge on outputs of millions of triangles.)
+  std::vector<char> joins(neighbour.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, neighbour.size(), 3 * 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t a = r.begin(); a < r.end(); ++a) {
+      const uint32_t b = neighbour[a];
+      if (b == kNoManifoldNeighbour || b < a) continue;
+      // The other triangle's corner off the shared edge in this one's plane: in double
+      // arithmetic where all four are input vertices (most output triangles are input
+      // triangles kept whole), else through the parents' input corners.
+      const Tri &x = triangles[a / 3], &y = triangles[b / 3];
+      const LazyPoint &p0 = arr.vertices[x[0]], &p1 = arr.vertices[x[1]], &p2 = arr.vertices[x[2]],
+                      &q = arr.vertices[y[(b % 3 + 2) % 3]];
+      if (p0.has_doubles() && p1.has_doubles() && p2.has_doubles() && q.has_doubles())
+        joins[a] = joins[b] = kernel::orient3d(p0.doubles(), p1.doubles(), p2.doubles(), q.doubles()) == Sign::Zero;
+      else
+        joins[a] = joins[b] = same_plane(*arr.soup, parent(uint32_t(a / 3)), parent(b / 3));
+    }
+  });
   std::vector<uint32_t> uses(arr.vertices.size(), 0);
   for (const Tri& t : triangles)
     for (uint32_t v : t) ++uses[v];
@@ -375,9 +396,10 @@ std::vector<std::array<uint32_t, 3>> merge_coplanar(const arrangement::Arrangeme
     while (!stack.empty()) {
       uint32_t t = stack.back();
       stack.pop_back();
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t n = neighbour[3 * t + k];  // only across manifold edges of the output
-        if (n == kNoManifoldNeighbour || seen[n] || !same_plane(*arr.soup, parent(seed), parent(n))) continue;
+      for (uint32_t a = 3 * t; a < 3 * t + 3; ++a) {
+        if (!joins[a]) continue;  // (only across manifold edges of the output)
+        const uint32_t n = neighbour[a] / 3;
+        if (seen[n]) continue;
         seen[n] = 1;
         members.push_back(n);
         stack.push_back(n);
