@@ -63,11 +63,7 @@ TEST(CoplanarMerge, InputVerticesOnStraightEdgesGoToo) {
   // nothing cuts the first box's triangles, and its vertex on a straight edge still goes (as
   // OpenSCAD's Nef result has none; whether a triangle was cut must not matter: culling leaves
   // triangles whole that the full arrangement cuts).
-  TriangleMesh notched;
-  notched.vertices = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}, {0, 0, 4}, {4, 0, 4}, {4, 4, 4}, {0, 4, 4}, {2, 0, 4}};
-  notched.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 8, 7}, {8, 6, 7}, {8, 5, 6}, {0, 1, 8}, {1, 5, 8},
-                       {0, 8, 4}, {3, 7, 6}, {3, 6, 2}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
-  std::vector<TriangleMesh> operands{notched, testing::box({10, 0, 0}, {11, 1, 1})};
+  std::vector<TriangleMesh> operands{testing::box_with_a_vertex_on_an_edge(), testing::box({10, 0, 0}, {11, 1, 1})};
   TriangleMesh m = evaluate_boolean(operands, extract::union_of(), EvaluateOptions{});
   EXPECT_EQ(m.vertices.size(), 16u);
   EXPECT_EQ(m.triangles.size(), 24u);

@@ -62,16 +62,6 @@ std::vector<TriangleMesh> edge_through_a_box_edge() {
           box({2, 2, -2}, {4, 4, 0}), prism({-2, 0}, {1, -1}, {-1, 3}, -1, 1), box({-1, -1, -1}, {0, 1, 2})};
 }
 
-// A box [0, 4]^3 whose top front edge has an input vertex at its middle, (2, 0, 4) (its faces
-// there triangulated around it): a straight vertex that OpenSCAD's Nef result does not have.
-TriangleMesh box_with_a_vertex_on_an_edge() {
-  TriangleMesh m;
-  m.vertices = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}, {0, 0, 4}, {4, 0, 4}, {4, 4, 4}, {0, 4, 4}, {2, 0, 4}};
-  m.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 8, 7}, {8, 6, 7}, {8, 5, 6}, {0, 1, 8}, {1, 5, 8},
-                 {0, 8, 4}, {3, 7, 6}, {3, 6, 2}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
-  return m;
-}
-
 struct Both {
   ExactResult full, culled;
   bool was_culled = false;
