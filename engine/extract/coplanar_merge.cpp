@@ -304,18 +304,14 @@ std::vector<uint32_t> manifold_neighbours(const std::vector<Tri>& triangles, uin
     const EdgeBuckets buckets(triangles, vertex_count);
     tbb::parallel_for(tbb::blocked_range<uint32_t>(0, vertex_count, 4096), [&](const tbb::blocked_range<uint32_t>& range) {
       for (uint32_t v = range.begin(); v < range.end(); ++v)
-        for (uint32_t i = buckets.start[v], end = buckets.start[v + 1]; i < end;) {
-          const EdgeBuckets::Entry& e = buckets.entries[i];
-          uint32_t j = i + 1;
-          while (j < end && buckets.entries[j].other == e.other) ++j;
-          if (j - i == 2 && e.forward != buckets.entries[i + 1].forward) {
-            const uint32_t t = e.triangle, u = buckets.entries[i + 1].triangle;
-            const uint32_t a = slot(t, v, e.other), b = slot(u, v, e.other);
-            neighbour[a] = b;
-            neighbour[b] = a;
-          }
-          i = j;
-        }
+        buckets.edges_at(v, v + 1, [&](uint32_t i, uint32_t j) {
+          if (j - i != 2) return;
+          const EdgeBuckets::Entry &e = buckets.entries[i], &f = buckets.entries[i + 1];
+          if (e.forward == f.forward) return;
+          const uint32_t a = slot(e.triangle, v, e.other), b = slot(f.triangle, v, e.other);
+          neighbour[a] = b;
+          neighbour[b] = a;
+        });
     });
     return neighbour;
   }

@@ -265,8 +265,7 @@ TEST(Culling, NamedCasesGiveTheUnculledOutputExactly) {
                                               box({0.25, 0.25, 1}, {0.75, 0.75, 1.5})};
   const std::vector<TriangleMesh> edge_through = edge_through_a_box_edge();
   // A box inside the first one with faces on the two faces at its straight vertex: the full
-  // arrangement cuts every triangle there (coplanar groups), culling finds the inner box
-  // irrelevant and keeps them whole; both results drop the vertex.
+  // arrangement cuts every triangle there (coplanar groups); both results drop the vertex.
   const std::vector<TriangleMesh> on_faces = {box_with_a_vertex_on_an_edge(), box({0.5, 0, 3}, {3.5, 1, 4})};
   const std::vector<TriangleMesh> spheres = {sphere({0, 0, 0}, 1, 24, 12), sphere({0.6, 0.1, 0}, 1, 24, 12),
                                              sphere({0.2, 0.5, 0.3}, 0.4, 12, 6)};

@@ -299,8 +299,7 @@ TEST(EvaluateModel, ADeepNestedBooleanOnTwoThreads) {
 // Culling must not change the output, vertex for vertex. brio_13 (hulls of a minkowski with
 // faces on one another) culled by force kept 15 vertices on straight edges that the unculled
 // output dropped, while the coplanar merge left input triangles kept whole out of its regions
-// (the full arrangement cut them where copies' faces lie on them; culling found those copies
-// irrelevant).
+// (the full arrangement cut triangles there that the culled one kept whole).
 TEST(EvaluateModel, ForcedCullingGivesACorpusModelsUnculledOutput) {
   const fs::path file = fs::path(CSGEVAL_CORPUS_DIR) / "MiscThingiverse" / "WithMinkowski" / "brio_13.csg";
   if (!fs::exists(file)) GTEST_SKIP() << "no corpus at " << CSGEVAL_CORPUS_DIR;
