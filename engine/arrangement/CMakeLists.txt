@@ -18,6 +18,7 @@ csgeval_stage(arrangement
     triangle_intersection.cpp
     pair_filter.cpp
     planar_oracle.cpp
+    plane_classes.cpp
     triangle_remesh.cpp
     corefine_parts.cpp
     corefine.cpp

@@ -26,9 +26,10 @@ namespace {
 // the point where two constraints cross.
 class TriangleGeometry : public PlanarOracle {
  public:
-  TriangleGeometry(const Soup& soup, uint32_t triangle)
+  TriangleGeometry(const Soup& soup, uint32_t triangle, const PlaneClasses& classes)
       : PlanarOracle(axis_of(soup, triangle), mirror_of(soup, triangle), soup, triangle),
         soup_(soup),
+        classes_(classes),
         triangle_(triangle) {}
 
   int add_point(const PointKey& key) { return add(LazyPoint(key, soup_)); }
@@ -52,7 +53,7 @@ class TriangleGeometry : public PlanarOracle {
       key = edge_plane_key(t.a, t.b, s.a);
     else
       key = coplanar_edges_key(s.a, s.b, t.a, t.b, axis());
-    return add_point(key);
+    return add_point(classes_.canonical(key));
   }
 
  private:
@@ -65,6 +66,7 @@ class TriangleGeometry : public PlanarOracle {
                : Sign::Negative;
   }
   const Soup& soup_;
+  const PlaneClasses& classes_;
   uint32_t triangle_;
   std::vector<Support> supports_;
 };
@@ -257,6 +259,39 @@ std::vector<PointKey> spatially_sorted(const Soup& soup, std::vector<PointKey> k
   return out;
 }
 
+// Per point of `fresh` (the oracle's points, in insertion order): the vertex it is when an
+// earlier one of `known` (already vertices) or of `fresh` is the same point, else -1 (to be
+// inserted). Only points whose boxes meet are compared exactly.
+std::vector<int> first_names(const PlanarOracle& geometry, const std::vector<int>& known, const std::vector<int>& fresh) {
+  const size_t k = known.size(), n = k + fresh.size();
+  const auto point = [&](size_t i) -> const LazyPoint& { return geometry.point(i < k ? known[i] : fresh[i - k]); };
+  std::vector<Box3> boxes(n);
+  for (size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      boxes[i].lo[c] = point(i).box().c[c].lo;
+      boxes[i].hi[c] = point(i).box().c[c].hi;
+    }
+  PairList pairs;
+  if (n <= 48) {
+    for (uint32_t i = 0; i < n; ++i)
+      for (uint32_t j = std::max<uint32_t>(i + 1, uint32_t(k)); j < n; ++j)
+        if (boxes_intersect(boxes[i], boxes[j])) pairs.push_back({i, j});
+  } else {
+    pairs = intersecting_pairs(boxes);  // sorted
+  }
+  // Each fresh point takes the smallest index equal to it: the boxes of equal points all hold
+  // that point, so they meet pairwise, and pairs come sorted by their first index, so the
+  // first equal one found is the smallest. (Known points are distinct vertices.)
+  std::vector<uint32_t> first(n);
+  for (uint32_t i = 0; i < n; ++i) first[i] = i;
+  for (auto [i, j] : pairs)
+    if (j >= k && first[j] == j && lexicographic_compare(point(i), point(j)) == Sign::Zero) first[j] = i;
+  std::vector<int> out(fresh.size(), -1);
+  for (size_t i = k; i < n; ++i)
+    if (first[i] != i) out[i - k] = first[i] < k ? known[first[i]] : fresh[first[i] - k];
+  return out;
+}
+
 // Whether a leaf keeping one of the covering input triangles holds the triangle (its centroid;
 // the kept regions' boundaries are constraints, so a triangle lies on one side of them).
 template <class Tri>
@@ -278,10 +313,10 @@ bool kept_by_culling(const CullTree& tree, const TriangleGeometry& geometry, con
 
 }  // namespace
 
-RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
+RemeshOutput remesh(const Soup& soup, const RemeshInput& input, const PlaneClasses& classes) {
   const uint32_t plane = input.triangles.front();
   const bool group = input.triangles.size() > 1;
-  TriangleGeometry geometry(soup, plane);
+  TriangleGeometry geometry(soup, plane, classes);
   VertexIndex vertex_of;
   std::optional<Cdt> cdt;
   if (!group) {
@@ -304,17 +339,40 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
     cdt.emplace(geometry, s0, s1, s2, Cdt::kNone, Cdt::kNone, Cdt::kNone);
   }
 
+  std::vector<int> known_points;  // the oracle's points that are vertices before the input's points
   auto vertex_for = [&](const PointKey& key) {
     if (int* known = vertex_of.find(key)) return *known;
     int v = cdt->insert_point(geometry.add_point(key));
     vertex_of.insert(key, v);
+    known_points.push_back(v);
     return v;
   };
+  if (!group)
+    for (int k = 0; k < 3; ++k) known_points.push_back(k);
   const bool member_edges = group && !input.group_edges_given;
   if (member_edges)
     for (uint32_t t : input.triangles)
       for (uint32_t v : soup.triangles[t].v) vertex_for(vertex_key(v));
-  for (const PointKey& p : spatially_sorted(soup, input.points, geometry.axis())) vertex_for(p);
+  // The input's points in Morton order, each point located once, at its first name: a point
+  // named twice (an edge crossing two triangles that share an edge, or coplanar ones; a
+  // crossing at an input vertex) located again walked to its vertex through exact zero
+  // orientations, mostly ones no recipe proves (fractal_sierpinski_spiral: 37 % of 531 k).
+  {
+    std::vector<PointKey> fresh_keys;
+    std::vector<int> fresh;
+    std::vector<PointKey> named(input.points.size());
+    for (size_t i = 0; i < named.size(); ++i) named[i] = classes.canonical(input.points[i]);
+    for (const PointKey& p : spatially_sorted(soup, std::move(named), geometry.axis()))
+      if (!vertex_of.find(p)) {
+        fresh_keys.push_back(p);
+        fresh.push_back(geometry.add_point(p));
+      }
+    const std::vector<int> first = first_names(geometry, known_points, fresh);
+    for (size_t i = 0; i < fresh.size(); ++i) {
+      const int v = first[i] < 0 ? cdt->insert_point(fresh[i]) : first[i];
+      vertex_of.insert(fresh_keys[i], v);
+    }
+  }
   if (member_edges)
     for (uint32_t t : input.triangles) {
       const SoupTriangle& tri = soup.triangles[t];
@@ -328,7 +386,7 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
       }
     }
   for (const ConstraintSegment& s : input.segments) {
-    int a = vertex_for(s.from), b = vertex_for(s.to);
+    int a = vertex_for(classes.canonical(s.from)), b = vertex_for(classes.canonical(s.to));
     if (a == b) continue;
     cdt->insert_constraint(a, b, geometry.add_constraint(s.support));
   }
@@ -403,7 +461,8 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input) {
   return out;
 }
 
-std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs) {
+std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs,
+                                     const PlaneClasses& classes) {
   std::vector<RemeshOutput> outputs(inputs.size());
   // One input per task: the few large inputs (a coplanar group of hundreds of triangles takes
   // a tenth of a second, a triangle crossed once microseconds) sit side by side in the list,
@@ -412,7 +471,7 @@ std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshI
   tbb::parallel_for(
       tbb::blocked_range<size_t>(0, inputs.size(), 1),
       [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t i = r.begin(); i < r.end(); ++i) outputs[i] = remesh(soup, inputs[i]);
+        for (size_t i = r.begin(); i < r.end(); ++i) outputs[i] = remesh(soup, inputs[i], classes);
       },
       tbb::simple_partitioner());
   return outputs;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/arrangement/cull_tree.hpp"
+#include "engine/arrangement/plane_classes.hpp"
 #include "engine/arrangement/point_key.hpp"
 #include "engine/arrangement/soup.hpp"
 #include "engine/arrangement/winding_vector.hpp"
@@ -52,9 +53,11 @@ struct RemeshOutput {
   uint32_t parent = 0;                              // the input triangle whose plane they lie in
 };
 
-RemeshOutput remesh(const Soup& soup, const RemeshInput& input);
+// The points' and crossings' keys are renamed after `classes` (the same points).
+RemeshOutput remesh(const Soup& soup, const RemeshInput& input, const PlaneClasses& classes = {});
 
 // Every input re-triangulated, side by side, each output in its input's slot.
-std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs);
+std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs,
+                                     const PlaneClasses& classes = {});
 
 }  // namespace csgeval::arrangement

@@ -5,7 +5,7 @@ csgeval_add_gtest(arrangement_tests
   SOURCES named_cases_test.cpp cdt_test.cpp determinism_test.cpp recipe_collinear_test.cpp
     box_intersection_test.cpp self_intersections_test.cpp rational_self_intersections.cpp winding_vector_test.cpp
     coplanar_merge_test.cpp cull_tree_test.cpp pair_filter_test.cpp plane_line_test.cpp only_pairs_test.cpp
-    vertex_buckets_test.cpp radix_sort_test.cpp block_scan_test.cpp
+    vertex_buckets_test.cpp radix_sort_test.cpp block_scan_test.cpp plane_classes_test.cpp
   LIBS csgeval_test_arrangement CGAL::CGAL)
 
 # CGAL Nef over Gmpq (one heavy translation unit), for the oracle tests and the geometry fuzzer.
