@@ -141,11 +141,7 @@ Corefinement corefine(const Soup& soup, const std::vector<bool>& clean_operands,
       intersecting += plan.add(t, u, found[i - chunk]);
     }
   }
-  // The planes of the triangles that intersect, named once (plane_classes.hpp).
-  std::vector<char> crossed(n, 0);
-  for (size_t i = 0; i < pairs.size(); ++i)
-    if (!hits[i].points.empty()) crossed[pairs[i].first] = crossed[pairs[i].second] = 1;
-  const std::vector<RemeshOutput> outputs = remesh_all(soup, plan.inputs(), PlaneClasses(soup, crossed));
+  const std::vector<RemeshOutput> outputs = remesh_all(soup, plan.inputs());
   Corefinement result =
       detail::assemble(soup, n, plan, outputs, [&](uint32_t t) { return !dropped || !(*dropped)[t]; });
   result.stats.candidate_pairs = pairs.size();

@@ -473,10 +473,7 @@ std::optional<Corefinement> corefine_culled(Soup& soup, const CullTree& tree, co
     in.culling = &tree;
     in.group_edges_given = in.triangles.size() > 1;
   }
-  std::vector<char> crossed(n, 0);  // (plane_classes.hpp; a wall is the one triangle of its plane)
-  for (size_t i = 0; i < lp.pairs.size(); ++i)
-    if (!hits[i].points.empty()) crossed[lp.pairs[i].first] = crossed[lp.pairs[i].second] = 1;
-  const std::vector<RemeshOutput> outputs = remesh_all(soup, plan.inputs(), PlaneClasses(soup, crossed));
+  const std::vector<RemeshOutput> outputs = remesh_all(soup, plan.inputs());
   Corefinement result = detail::assemble(soup, n, plan, outputs, [&](uint32_t t) { return kept_whole(soup, tree, t); });
   result.stats.candidate_pairs = lp.pairs.size();
   result.stats.intersecting_pairs = intersecting;

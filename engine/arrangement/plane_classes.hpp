@@ -21,10 +21,11 @@ class PlaneClasses {
  public:
   // Every triangle its own class: renames nothing.
   PlaneClasses() = default;
-  // Classes among the triangles flagged in `member` (one flag per soup triangle). A triangle
-  // joins another's class only when its corners lie exactly in that one's plane; triangles
-  // of one plane whose planes look different in double arithmetic (slivers) may stay apart,
-  // which costs a repeated name, not a wrong one.
+  // Classes among the triangles flagged in `member` (one flag per soup triangle), in the order
+  // of their planes in double arithmetic. A triangle joins the class before it only when its
+  // corners lie exactly in that one's plane; triangles of one plane whose planes look
+  // different in double arithmetic (slivers), or that another plane within rounding of theirs
+  // comes between, stay apart, which costs a repeated name, not a wrong one.
   PlaneClasses(const Soup& soup, const std::vector<char>& member);
 
   // The smallest triangle of t's class.

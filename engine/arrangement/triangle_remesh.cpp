@@ -5,6 +5,7 @@
 #include <tbb/partitioner.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <optional>
 #include <unordered_map>
@@ -261,34 +262,38 @@ std::vector<PointKey> spatially_sorted(const Soup& soup, std::vector<PointKey> k
 
 // Per point of `fresh` (the oracle's points, in insertion order): the vertex it is when an
 // earlier one of `known` (already vertices) or of `fresh` is the same point, else -1 (to be
-// inserted). Only points whose boxes meet are compared exactly.
+// inserted). Only points whose boxes meet are compared exactly. Each takes the smallest index
+// equal to it: the boxes of equal points all hold that point, so they meet pairwise. (Known
+// points are distinct vertices.)
 std::vector<int> first_names(const PlanarOracle& geometry, const std::vector<int>& known, const std::vector<int>& fresh) {
   const size_t k = known.size(), n = k + fresh.size();
   const auto point = [&](size_t i) -> const LazyPoint& { return geometry.point(i < k ? known[i] : fresh[i - k]); };
-  std::vector<Box3> boxes(n);
-  for (size_t i = 0; i < n; ++i)
+  const auto vertex = [&](size_t i) { return i < k ? known[i] : fresh[i - k]; };
+  const auto box_of = [&](size_t i) {
+    Box3 b;
     for (int c = 0; c < 3; ++c) {
-      boxes[i].lo[c] = point(i).box().c[c].lo;
-      boxes[i].hi[c] = point(i).box().c[c].hi;
+      b.lo[c] = point(i).box().c[c].lo;
+      b.hi[c] = point(i).box().c[c].hi;
     }
-  PairList pairs;
-  if (n <= 48) {
-    for (uint32_t i = 0; i < n; ++i)
-      for (uint32_t j = std::max<uint32_t>(i + 1, uint32_t(k)); j < n; ++j)
-        if (boxes_intersect(boxes[i], boxes[j])) pairs.push_back({i, j});
-  } else {
-    pairs = intersecting_pairs(boxes);  // sorted
-  }
-  // Each fresh point takes the smallest index equal to it: the boxes of equal points all hold
-  // that point, so they meet pairwise, and pairs come sorted by their first index, so the
-  // first equal one found is the smallest. (Known points are distinct vertices.)
-  std::vector<uint32_t> first(n);
-  for (uint32_t i = 0; i < n; ++i) first[i] = i;
-  for (auto [i, j] : pairs)
-    if (j >= k && first[j] == j && lexicographic_compare(point(i), point(j)) == Sign::Zero) first[j] = i;
+    return b;
+  };
   std::vector<int> out(fresh.size(), -1);
-  for (size_t i = k; i < n; ++i)
-    if (first[i] != i) out[i - k] = first[i] < k ? known[first[i]] : fresh[first[i] - k];
+  if (n <= 48) {  // (most re-triangulations: a few points, no allocation but the answer)
+    Box3 boxes[48];
+    for (size_t i = 0; i < n; ++i) boxes[i] = box_of(i);
+    for (size_t j = k; j < n; ++j)
+      for (size_t i = 0; i < j; ++i)
+        if (boxes_intersect(boxes[i], boxes[j]) && lexicographic_compare(point(i), point(j)) == Sign::Zero) {
+          out[j - k] = vertex(i);
+          break;
+        }
+    return out;
+  }
+  std::vector<Box3> boxes(n);
+  for (size_t i = 0; i < n; ++i) boxes[i] = box_of(i);
+  // Pairs come sorted by their first index: the first equal one found is the smallest.
+  for (auto [i, j] : intersecting_pairs(boxes))
+    if (j >= k && out[j - k] < 0 && lexicographic_compare(point(i), point(j)) == Sign::Zero) out[j - k] = vertex(i);
   return out;
 }
 
@@ -358,20 +363,14 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input, const PlaneClass
   // crossing at an input vertex) located again walked to its vertex through exact zero
   // orientations, mostly ones no recipe proves (fractal_sierpinski_spiral: 37 % of 531 k).
   {
-    std::vector<PointKey> fresh_keys;
-    std::vector<int> fresh;
     std::vector<PointKey> named(input.points.size());
     for (size_t i = 0; i < named.size(); ++i) named[i] = classes.canonical(input.points[i]);
+    std::vector<int> fresh;  // the oracle's points of the keys not yet vertices
     for (const PointKey& p : spatially_sorted(soup, std::move(named), geometry.axis()))
-      if (!vertex_of.find(p)) {
-        fresh_keys.push_back(p);
-        fresh.push_back(geometry.add_point(p));
-      }
+      if (!vertex_of.find(p)) fresh.push_back(geometry.add_point(p));
     const std::vector<int> first = first_names(geometry, known_points, fresh);
-    for (size_t i = 0; i < fresh.size(); ++i) {
-      const int v = first[i] < 0 ? cdt->insert_point(fresh[i]) : first[i];
-      vertex_of.insert(fresh_keys[i], v);
-    }
+    for (size_t i = 0; i < fresh.size(); ++i)
+      vertex_of.insert(geometry.key(fresh[i]), first[i] < 0 ? cdt->insert_point(fresh[i]) : first[i]);
   }
   if (member_edges)
     for (uint32_t t : input.triangles) {
@@ -461,8 +460,27 @@ RemeshOutput remesh(const Soup& soup, const RemeshInput& input, const PlaneClass
   return out;
 }
 
-std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs,
-                                     const PlaneClasses& classes) {
+std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs) {
+  // The triangles whose planes the inputs' keys and supports name (plane_classes.hpp), flagged
+  // side by side (the same byte written by several tasks, atomically).
+  std::vector<char> named(soup.triangles.size(), 0);
+  const auto flag = [&](uint32_t t) { std::atomic_ref<char>(named[t]).store(1, std::memory_order_relaxed); };
+  const auto name = [&](const PointKey& k) {
+    if (k.kind == PointKind::EdgePlane) flag(k.id[2]);
+    if (k.kind == PointKind::ThreePlanes)
+      for (int i = 0; i < 3; ++i) flag(k.id[i]);
+  };
+  tbb::parallel_for(size_t(0), inputs.size(), [&](size_t i) {
+    const RemeshInput& in = inputs[i];
+    for (uint32_t t : in.triangles) flag(t);
+    for (const PointKey& k : in.points) name(k);
+    for (const ConstraintSegment& s : in.segments) {
+      name(s.from);
+      name(s.to);
+      if (s.support.kind == Support::Kind::Plane) flag(s.support.a);
+    }
+  });
+  const PlaneClasses classes(soup, named);
   std::vector<RemeshOutput> outputs(inputs.size());
   // One input per task: the few large inputs (a coplanar group of hundreds of triangles takes
   // a tenth of a second, a triangle crossed once microseconds) sit side by side in the list,

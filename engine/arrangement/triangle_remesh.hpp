@@ -56,8 +56,8 @@ struct RemeshOutput {
 // The points' and crossings' keys are renamed after `classes` (the same points).
 RemeshOutput remesh(const Soup& soup, const RemeshInput& input, const PlaneClasses& classes = {});
 
-// Every input re-triangulated, side by side, each output in its input's slot.
-std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs,
-                                     const PlaneClasses& classes = {});
+// Every input re-triangulated, side by side, each output in its input's slot; keys renamed
+// after the classes of the triangles the inputs name.
+std::vector<RemeshOutput> remesh_all(const Soup& soup, const std::vector<RemeshInput>& inputs);
 
 }  // namespace csgeval::arrangement

@@ -70,6 +70,22 @@ TEST(PlaneClasses, ExactlyCoplanarTrianglesOnly) {
   EXPECT_EQ(none.canonical(edge_plane_key(0, 1, 5)), edge_plane_key(0, 1, 5));
 }
 
+TEST(PlaneClasses, ManyParallelPlanesCloseTogether) {
+  // Fifty unit boxes shifted by 1e-7 along x: a hundred planes x = c a little apart, and the
+  // planes y = 0, 1 and z = 0, 1 that all share.
+  std::vector<TriangleMesh> operands;
+  for (int k = 0; k < 50; ++k) operands.push_back(testing::box({k * 1e-7, 0, 0}, {1 + k * 1e-7, 1, 1}));
+  const Soup soup = make_soup(operands);
+  const uint32_t n = uint32_t(soup.triangles.size());
+  const PlaneClasses classes(soup, std::vector<char>(n, 1));
+  size_t distinct = 0;
+  for (uint32_t t = 0; t < n; ++t) {
+    distinct += classes.of(t) == t;
+    for (uint32_t u = t + 1; u < n; ++u) EXPECT_EQ(classes.of(t) == classes.of(u), coplanar(soup, t, u)) << t << " " << u;
+  }
+  EXPECT_EQ(distinct, 104u);
+}
+
 // Where an edge of the big triangle crosses a wall's plane, once per triangle of that plane.
 std::vector<PointKey> crossings_of_the_walls(const Soup& soup, uint32_t big) {
   std::vector<PointKey> keys;
