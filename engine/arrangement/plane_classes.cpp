@@ -5,10 +5,10 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numeric>
 #include <span>
+#include <tuple>
 
 #include "engine/arrangement/triangle_intersection.hpp"
 #include "engine/mesh/block_scan.hpp"
