@@ -10,6 +10,7 @@
 
 #include "engine/arrangement/triangle_remesh.hpp"
 #include "kernel/predicates.hpp"
+#include "tests/arrangement/soup_checks.hpp"
 #include "tests/arrangement/test_meshes.hpp"
 
 namespace csgeval::arrangement {
@@ -17,12 +18,7 @@ namespace {
 
 using kernel::Sign;
 
-bool coplanar(const Soup& soup, uint32_t t, uint32_t u) {
-  for (int k = 0; k < 3; ++k)
-    if (kernel::orient3d(soup.corner(t, 0), soup.corner(t, 1), soup.corner(t, 2), soup.corner(u, k)) != Sign::Zero)
-      return false;
-  return true;
-}
+using testing::coplanar_triangles;
 
 bool same_point(const kernel::ExactPoint3& a, const kernel::ExactPoint3& b) {
   for (int k = 0; k < 3; ++k)
@@ -53,10 +49,10 @@ TEST(PlaneClasses, ExactlyCoplanarTrianglesOnly) {
     for (uint32_t u = t + 1; u < n; ++u) {
       const bool same = classes.of(t) == classes.of(u);
       if (same) {
-        EXPECT_TRUE(coplanar(soup, t, u)) << t << " " << u;
+        EXPECT_TRUE(coplanar_triangles(soup, t, u)) << t << " " << u;
       }
       // Axis-aligned and the turned cube's own halves: every coplanar pair is found.
-      if (member[t] && member[u] && coplanar(soup, t, u)) {
+      if (member[t] && member[u] && coplanar_triangles(soup, t, u)) {
         EXPECT_TRUE(same) << t << " " << u;
       }
       joined += same;
@@ -81,7 +77,8 @@ TEST(PlaneClasses, ManyParallelPlanesCloseTogether) {
   size_t distinct = 0;
   for (uint32_t t = 0; t < n; ++t) {
     distinct += classes.of(t) == t;
-    for (uint32_t u = t + 1; u < n; ++u) EXPECT_EQ(classes.of(t) == classes.of(u), coplanar(soup, t, u)) << t << " " << u;
+    for (uint32_t u = t + 1; u < n; ++u)
+      EXPECT_EQ(classes.of(t) == classes.of(u), coplanar_triangles(soup, t, u)) << t << " " << u;
   }
   EXPECT_EQ(distinct, 104u);
 }

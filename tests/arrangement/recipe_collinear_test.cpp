@@ -14,6 +14,7 @@
 #include "engine/arrangement/lazy_point.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 #include "kernel/predicates.hpp"
+#include "tests/arrangement/soup_checks.hpp"
 #include "tests/arrangement/test_meshes.hpp"
 
 namespace csgeval::arrangement {
@@ -21,12 +22,7 @@ namespace {
 
 using kernel::Sign;
 
-bool coplanar_triangles(const Soup& soup, uint32_t t, uint32_t u) {
-  for (int k = 0; k < 3; ++k)
-    if (kernel::orient3d(soup.corner(t, 0), soup.corner(t, 1), soup.corner(t, 2), soup.corner(u, k)) != Sign::Zero)
-      return false;
-  return true;
-}
+using testing::coplanar_triangles;
 
 // Points in the plane of triangle t: its corners, where other triangles' edges cross its
 // plane, where its edges cross other triangles' planes, and (for coplanar triangles) where
