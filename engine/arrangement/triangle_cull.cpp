@@ -13,6 +13,7 @@
 #include <numeric>
 
 #include "engine/arrangement/face_points.hpp"
+#include "engine/arrangement/point_box.hpp"
 #include "engine/arrangement/segment_trace.hpp"
 #include "engine/arrangement/triangle_box.hpp"
 #include "engine/mesh/block_scan.hpp"
@@ -25,15 +26,6 @@ namespace csgeval::arrangement {
 using kernel::Sign;
 
 namespace {
-
-Box3 box_of(const kernel::IntervalPoint3& p) {
-  Box3 b;
-  for (int k = 0; k < 3; ++k) {
-    b.lo[k] = p.c[k].lo;
-    b.hi[k] = p.c[k].hi;
-  }
-  return b;
-}
 
 // The start of a trace to point p (approximately) from outside box b: along +x, so that the
 // segment's box is thin and meets few triangles; tilted a little more each attempt, so that a

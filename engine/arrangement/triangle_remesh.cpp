@@ -14,6 +14,7 @@
 #include "engine/arrangement/cdt.hpp"
 #include "engine/arrangement/morton.hpp"
 #include "engine/arrangement/planar_oracle.hpp"
+#include "engine/arrangement/point_box.hpp"
 #include "engine/arrangement/triangle_intersection.hpp"
 #include "engine/mesh/union_find.hpp"
 
@@ -184,10 +185,7 @@ class Coverage {
     std::vector<uint32_t> ids(centroids.size());
     for (uint32_t i = 0; i < centroids.size(); ++i) {
       ids[i] = i;
-      for (int k = 0; k < 3; ++k) {
-        boxes[i].lo[k] = centroids[i].c[k].lo;
-        boxes[i].hi[k] = centroids[i].c[k].hi;
-      }
+      boxes[i] = box_of(centroids[i]);
     }
     PairList pairs;
     BoxTree(boxes, ids).pairs_with(BoxTree(boxes_, everyone_), pairs, /*ordered=*/true);
@@ -269,28 +267,19 @@ std::vector<int> first_names(const PlanarOracle& geometry, const std::vector<int
   const size_t k = known.size(), n = k + fresh.size();
   const auto point = [&](size_t i) -> const LazyPoint& { return geometry.point(i < k ? known[i] : fresh[i - k]); };
   const auto vertex = [&](size_t i) { return i < k ? known[i] : fresh[i - k]; };
-  const auto box_of = [&](size_t i) {
-    Box3 b;
-    for (int c = 0; c < 3; ++c) {
-      b.lo[c] = point(i).box().c[c].lo;
-      b.hi[c] = point(i).box().c[c].hi;
-    }
-    return b;
-  };
   std::vector<int> out(fresh.size(), -1);
   if (n <= 48) {  // (most re-triangulations: a few points, no allocation but the answer)
-    Box3 boxes[48];
-    for (size_t i = 0; i < n; ++i) boxes[i] = box_of(i);
     for (size_t j = k; j < n; ++j)
       for (size_t i = 0; i < j; ++i)
-        if (boxes_intersect(boxes[i], boxes[j]) && lexicographic_compare(point(i), point(j)) == Sign::Zero) {
+        if (kernel::may_coincide(point(i).box(), point(j).box()) &&
+            lexicographic_compare(point(i), point(j)) == Sign::Zero) {
           out[j - k] = vertex(i);
           break;
         }
     return out;
   }
   std::vector<Box3> boxes(n);
-  for (size_t i = 0; i < n; ++i) boxes[i] = box_of(i);
+  for (size_t i = 0; i < n; ++i) boxes[i] = box_of(point(i).box());
   // Pairs come sorted by their first index: the first equal one found is the smallest.
   for (auto [i, j] : intersecting_pairs(boxes))
     if (j >= k && out[j - k] < 0 && lexicographic_compare(point(i), point(j)) == Sign::Zero) out[j - k] = vertex(i);
