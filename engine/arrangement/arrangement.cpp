@@ -53,13 +53,21 @@ constexpr double kTreePairsPerTriangle = 2.5;
 // Nor for arrangements of fewer triangles than this: the tree's fixed costs outweigh what it can
 // save (OpenSCAD/tree.csg's 64 nested unions of ~1200 triangles: 1.4 s of trees, all declined).
 constexpr size_t kMinCulledTriangles = 2000;
-// Unless they cross very much in coplanar stacks (this share of the triangles lie in planes of
+// Unless they cross much in coplanar stacks (this share of the triangles lie in planes of
 // several operands' faces): multi_rot_cube's 70 rotated cubes (840 triangles, 253 pairs per
-// triangle, a third of them in their tops' and bottoms' planes) 3.0 -> 0.9 s culled.
-// (multi_rot_cube_rand20_inter's 20 cubes, 240 triangles: 0.08 -> 0.18 s culled.)
-constexpr double kSmallPairsPerTriangle = 40;
+// triangle, a third of them in their tops' and bottoms' planes) 3.0 -> 0.9 s culled;
+// multi_rot_cube_rand20's 20 (240 triangles, 56 pairs per triangle) 0.18 -> 0.08 s, nasty_gear_0
+// 0.48 -> 0.16 s, ujoint (1332 triangles, 13 pairs per triangle) 0.103 -> 0.087 s. Culling by
+// whole triangles is taken first there when it pays (multi_rot_cube_rand20_inter: 0.07 s, the
+// tree 0.09 s).
+constexpr double kSmallPairsPerTriangle = 12;
 constexpr double kStackedShare = 0.1;
-constexpr size_t kMinStackedTriangles = 500;
+constexpr size_t kMinStackedTriangles = 200;
+// With coplanar stacks the full arrangement also overlays the stacks' faces, which the pairs do
+// not count: a tree keeping up to this share of the full pairs together (not CullOptions::gain)
+// still pays there (nasty_gear_2: 40 %, 1.08 -> 0.52 s; 14_LightSaber 0.43 -> 0.24 s; tape_dispenser,
+// example022, madcat_arm a little; block, 0.07 s, a little slower).
+constexpr double kStackedGain = 0.5;
 // Nor when the tree's first 12 levels (CullOptions::preview_depth) still keep more than this
 // share of the full pairs together: finishing a tree parted at most 2.7x more of them in the
 // corpus (seven_sins_3 0.35 -> 0.13; gear 0.56 -> 0.24, the highest share among the 14 culled
@@ -225,10 +233,16 @@ std::optional<Arrangement> try_culled(Prepared& p, const BooleanFormula& formula
     // where the full arrangement would overlay them all.
     const bool stacked =
         triangles >= kMinStackedTriangles && double(stacked_triangles(soup)) >= kStackedShare * double(triangles);
-    if (triangles < kMinCulledTriangles && !(stacked && per_triangle >= kSmallPairsPerTriangle))
-      return by_triangles(kTriangleCullGain);
-    // The tree may then visit about as many (box, triangle) pairs as co-refining everything tests.
-    if (stacked) cull.work_bonus = full_pairs.size();
+    if (triangles < kMinCulledTriangles) {
+      if (std::optional<Arrangement> culled = by_triangles(kTriangleCullGain)) return culled;
+      if (!(stacked && per_triangle >= kSmallPairsPerTriangle)) return std::nullopt;
+    }
+    // The tree may then visit about as many (box, triangle) pairs as co-refining everything
+    // tests, and keep more of them together (kStackedGain).
+    if (stacked) {
+      cull.work_bonus = full_pairs.size();
+      cull.gain = std::max(cull.gain, kStackedGain);
+    }
   }
   const auto cull_start = t;
   const auto culling_seconds = [&] {

@@ -21,6 +21,21 @@ using kernel::Sign;
 
 namespace {
 
+// Where a box is split, as a fraction of its side: off the middle, because the middles of a
+// symmetric model's boxes lie in its planes of symmetry, where mirrored parts cross (the walls
+// of cubes turned by +a and -a meet in x = 0 and y = 0): an intersection segment in a box face
+// is a configuration culled co-refinement does not handle (nasty_gear_2 fell back to the full
+// arrangement).
+constexpr double kOffMiddle = 0.4619397662556434;
+
+// A split along an axis is taken over the one that copies the fewest triangles into both halves
+// when it copies at most this share of the box's triangles more (kSplitSlack): the longest such
+// axis. Choosing by the count alone, a vertex coordinate inside the box that saves one triangle
+// decided the axis again and again, and boxes came out a thousand times longer than wide,
+// crossing the envelope of a union that squarer boxes find decided (multi_rot_cube: 44 k
+// arrangement faces -> 29 k, 1.00 -> 0.40 s).
+constexpr double kSplitSlack = 0.2;
+
 // The distinct vertex coordinates on each axis: split planes avoid them.
 struct VertexCoordinates {
   std::vector<double> axis[3];
@@ -33,9 +48,10 @@ struct VertexCoordinates {
     }
   }
   bool is_vertex_coordinate(int k, double c) const { return std::binary_search(axis[k].begin(), axis[k].end(), c); }
-  // A coordinate strictly inside (lo, hi), near its middle, that no vertex has.
+  // A coordinate strictly inside (lo, hi), near its middle but off it (kOffMiddle), that no
+  // vertex has.
   std::optional<double> split(int k, double lo, double hi) const {
-    const double m = 0.5 * (lo + hi);
+    const double m = lo + kOffMiddle * (hi - lo);
     if (!(lo < m && m < hi)) return std::nullopt;
     if (!is_vertex_coordinate(k, m)) return m;
     const auto& a = axis[k];
@@ -320,30 +336,36 @@ class Builder {
                      hi = std::min(std::max(planes[i].h, planes[j].h), t.box.hi[k]);
         // Off the middle: between two parallel planes of a model, the middle is where its
         // symmetric features meet (an intersection segment there would lie in the box's face).
-        const double c = lo + (hi - lo) * 0.4619397662556434;
+        const double c = lo + (hi - lo) * kOffMiddle;
         if (lo < c && c < hi && !coordinates_.is_vertex_coordinate(k, c)) return std::pair{k, c};
         if (std::optional<double> m = coordinates_.split(k, lo, hi)) return std::pair{k, *m};
       }
     return std::nullopt;
   }
 
-  // The split plane: on each axis the middle (moved off vertex coordinates); the axis whose
-  // split copies the fewest triangles' boxes into both halves (features constant along an axis,
-  // like a vertical band, get boxes long along it), ties to the longest side.
+  // The split plane: on each axis near the middle (moved off vertex coordinates); among the
+  // axes whose split copies the fewest triangles' boxes into both halves, give or take
+  // kSplitSlack (features constant along an axis, like a vertical band, get boxes long along
+  // it), the longest side. Triangles lying in an axis plane are not counted: every split across
+  // them copies a stack's large faces, which the plane decides (reduce_by_plane, meets_flat), and
+  // counting them made the splits of a box around a stack plane go along its axis again and
+  // again (nasty_gear_2: slabs 4e-6 thick that were never split across the walls).
   std::optional<std::pair<int, double>> split_of(const Task& task, int excluded_axis = -1) const {
-    std::optional<std::pair<int, double>> best;
-    size_t best_cost = SIZE_MAX;
-    double best_length = 0;
+    std::optional<double> cut[3];
+    size_t both[3] = {0, 0, 0}, least = SIZE_MAX;
     for (int k = 0; k < 3; ++k) {
-      if (k == excluded_axis) continue;
-      const std::optional<double> c = coordinates_.split(k, task.box.lo[k], task.box.hi[k]);
-      if (!c) continue;
-      size_t both = 0;
-      for (uint32_t t : task.triangles) both += boxes_[t].lo[k] < *c && boxes_[t].hi[k] > *c;
+      if (k == excluded_axis || !(cut[k] = coordinates_.split(k, task.box.lo[k], task.box.hi[k]))) continue;
+      for (uint32_t t : task.triangles)
+        both[k] += flat_axis_[t] < 0 && boxes_[t].lo[k] < *cut[k] && boxes_[t].hi[k] > *cut[k];
+      least = std::min(least, both[k]);
+    }
+    std::optional<std::pair<int, double>> best;
+    double best_length = -1;
+    for (int k = 0; k < 3; ++k) {
+      if (!cut[k] || double(both[k]) > double(least) + kSplitSlack * double(task.triangles.size())) continue;
       const double length = task.box.hi[k] - task.box.lo[k];
-      if (both < best_cost || (both == best_cost && length > best_length)) {
-        best = std::pair{k, *c};
-        best_cost = both;
+      if (length > best_length) {
+        best = std::pair{k, *cut[k]};
         best_length = length;
       }
     }

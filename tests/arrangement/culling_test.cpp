@@ -66,12 +66,15 @@ struct Both {
   ExactResult full, culled;
   bool was_culled = false;
   size_t plane_leaves = 0;  // leaves a coplanar stack's plane decided
+  size_t full_faces = 0, culled_faces = 0;
 };
 
 // The function through the full arrangement and through a forced, deep culled one.
 Both evaluate_both(const std::vector<TriangleMesh>& solids, const F& f, uint32_t leaf_triangles = 3) {
   Both b;
-  b.full = evaluate_exact(arrangement::build_arrangement(solids), inside_of(f));
+  const arrangement::Arrangement full = arrangement::build_arrangement(solids);
+  b.full_faces = full.stats.faces;
+  b.full = evaluate_exact(full, inside_of(f));
   arrangement::ArrangementOptions options;
   options.formula = &f;
   options.always_cull = true;
@@ -80,6 +83,7 @@ Both evaluate_both(const std::vector<TriangleMesh>& solids, const F& f, uint32_t
   const arrangement::Arrangement arr = arrangement::build_arrangement(solids, options);
   b.was_culled = arr.stats.culled;
   b.plane_leaves = arr.stats.cull_plane_leaves;
+  b.culled_faces = arr.stats.faces;
   b.culled = evaluate_exact(arr, inside_of(f));
   return b;
 }
@@ -213,6 +217,30 @@ TEST(Culling, CoplanarStacksDecidedByTheirPlane) {
     if (c.faces_stand) {
       EXPECT_GT(plane_leaves, 0u) << c.what;
     }
+  }
+}
+
+// Mirrored parts cross in their planes of symmetry, which are the middles of a symmetric model's
+// boxes: the tree splits off the middle (cull_tree.cpp, kOffMiddle), or an intersection segment
+// would lie in a box face and culling would give up. A gear of cubes turned both ways about z
+// (nasty_gear's): culled, against the full arrangement exactly, and its squarer boxes find the
+// union decided inside the gear's envelope (fewer than half the full arrangement's faces).
+TEST(Culling, MirroredPartsCrossingInTheBoxMiddles) {
+  const double turns[][2] = {{0.8, 0.6},           {12.0 / 13, 5.0 / 13},  {15.0 / 17, 8.0 / 17},
+                             {24.0 / 25, 7.0 / 25}, {21.0 / 29, 20.0 / 29}, {35.0 / 37, 12.0 / 37}};
+  // Two gears, the second half as wide, standing in the first one's top (nasty_gear_2).
+  std::vector<TriangleMesh> cubes = {box({-2, -2, -1}, {2, 2, 1}), box({-1, -1, 0}, {1, 1, 2})};
+  for (const auto& t : turns)
+    for (double s : {t[1], -t[1]}) {
+      cubes.push_back(turned(box({-2, -2, -1}, {2, 2, 1}), t[0], s));
+      cubes.push_back(turned(box({-1, -1, 0}, {1, 1, 2}), t[0], s));
+    }
+  const F f = formula_of(F::Op::kUnion, uint32_t(cubes.size()));
+  for (uint32_t leaf : {6u, 24u}) {
+    const Both b = evaluate_both(cubes, f, leaf);
+    ASSERT_TRUE(b.was_culled) << "leaves of " << leaf;
+    expect_same(b, "mirrored turned cubes, leaves of " + std::to_string(leaf));
+    EXPECT_LT(2 * b.culled_faces, b.full_faces) << "leaves of " << leaf;
   }
 }
 
