@@ -44,12 +44,17 @@ constexpr double kOrient3dBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
 
 // Inline filters; non-finite intermediate results (overflow) fall through to the exact path.
 inline Sign orient2d(Vec2 a, Vec2 b, Vec2 c) {
-  double l = (a.x - c.x) * (b.y - c.y);
-  double r = (a.y - c.y) * (b.x - c.x);
+  const double acx = a.x - c.x, acy = a.y - c.y, bcx = b.x - c.x, bcy = b.y - c.y;
+  double l = acx * bcy;
+  double r = acy * bcx;
   double det = l - r;
   double bound = detail::kOrient2dBound * (std::fabs(l) + std::fabs(r)) + 0x1p-1073;
   if (std::fabs(det) > bound) [[likely]]
     return det > 0 ? Sign::Positive : Sign::Negative;
+  // A row or column of exactly zero differences (x - y is zero only when x == y): points on one
+  // axis-parallel line, or a repeated point. The determinant is zero; the filter cannot say so.
+  if ((acx == 0 && bcx == 0) || (acy == 0 && bcy == 0) || (acx == 0 && acy == 0) || (bcx == 0 && bcy == 0))
+    return Sign::Zero;
   return detail::orient2d_exact(a, b, c);
 }
 
@@ -78,6 +83,11 @@ inline Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   // det is Shewchuk's det[a-d; b-d; c-d], the opposite of our orient3d.
   if (std::fabs(det) > bound) [[likely]]
     return det > 0 ? Sign::Negative : Sign::Positive;
+  // Four points in one axis plane (a 2.5D model's caps), or a repeated point: a column or row of
+  // differences is exactly zero (x - y is zero only when x == y), and so is the determinant.
+  if ((adx == 0 && bdx == 0 && cdx == 0) || (ady == 0 && bdy == 0 && cdy == 0) || (adz == 0 && bdz == 0 && cdz == 0) ||
+      (adx == 0 && ady == 0 && adz == 0) || (bdx == 0 && bdy == 0 && bdz == 0) || (cdx == 0 && cdy == 0 && cdz == 0))
+    return Sign::Zero;
   return detail::orient3d_exact(a, b, c, d);
 }
 

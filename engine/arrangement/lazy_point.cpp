@@ -1,6 +1,7 @@
 #include "engine/arrangement/lazy_point.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 
 #include "kernel/nearest_construction.hpp"
 
@@ -19,12 +20,28 @@ double near_radius(const LazyPoint& p, Vec3& centre) {
   }
   return r * (1.0 + 0x1p-50);  // (the width's own rounding)
 }
+
+// Whether the points' coordinate k is one double, the same for all: known exactly (a box of no
+// width encloses the exact value), so that column of the orientation's differences is zero and
+// so is the determinant (points in one axis plane: the caps of 2.5D models and the points
+// constructed on them), which no filter can tell and exact coordinates would be built for.
+bool same_exact_coordinate(std::initializer_list<const LazyPoint*> ps, int k) {
+  const kernel::Interval& first = (*ps.begin())->box().c[k];
+  if (first.lo != first.hi) return false;
+  for (const LazyPoint* p : ps) {
+    const kernel::Interval& c = p->box().c[k];
+    if (c.lo != first.lo || c.hi != first.lo) return false;
+  }
+  return true;
+}
 }  // namespace
 
 std::optional<Sign> orient2d_filtered(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, int axis) {
   if (a.has_doubles() && b.has_doubles() && c.has_doubles()) return kernel::orient2d(a.doubles(), b.doubles(), c.doubles(), axis);
   Sign s = kernel::orient2d(a.box(), b.box(), c.box(), axis);
   if (s != Sign::Zero) return s;
+  if (same_exact_coordinate({&a, &b, &c}, (axis + 1) % 3) || same_exact_coordinate({&a, &b, &c}, (axis + 2) % 3))
+    return Sign::Zero;
   return std::nullopt;
 }
 
@@ -38,6 +55,8 @@ Sign orient3d(const LazyPoint& a, const LazyPoint& b, const LazyPoint& c, const 
     return kernel::orient3d(a.doubles(), b.doubles(), c.doubles(), d.doubles());
   Sign s = kernel::orient3d(a.box(), b.box(), c.box(), d.box());
   if (s != Sign::Zero) return s;
+  for (int k = 0; k < 3; ++k)
+    if (same_exact_coordinate({&a, &b, &c, &d}, k)) return Sign::Zero;
   return kernel::orient3d(a.exact(), b.exact(), c.exact(), d.exact());
 }
 

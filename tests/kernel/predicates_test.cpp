@@ -168,6 +168,32 @@ TEST(Orient3dDouble, MatchesRational) {
   }
 }
 
+// Points sharing one coordinate (an axis plane, an axis-parallel line) or repeated, with
+// coordinates of every flavor (not lattice points: the filters fail on them and only the
+// zero-difference shortcut decides), and the same one ulp off: against the rational sign.
+TEST(OrientDouble, AxisPlanesLinesAndRepeatedPoints) {
+  for (int i = 0; i < 200000; ++i) {
+    uint64_t seed = 3000000 + i;
+    std::mt19937_64 rng(seed);
+    const auto flavor = testing::kFlavors[i % 4];
+    Vec3 p[4];
+    for (Vec3& x : p) x = testing::random_point(rng, flavor);
+    const int k = int(rng() % 3), kind = int(rng() % 4);
+    if (kind < 2) {
+      for (Vec3& x : p) x[k] = p[0][k];  // one axis plane (in 2-D: one axis-parallel line)
+    } else {
+      p[1 + rng() % 3] = p[0];  // a repeated point
+    }
+    if (kind % 2) p[3] = testing::nudge(rng, p[3]);
+    const Sign e3 = reference::orient3d(reference::q(p[0]), reference::q(p[1]), reference::q(p[2]), reference::q(p[3]));
+    ASSERT_EQ(orient3d(p[0], p[1], p[2], p[3]), e3) << "seed " << seed;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Sign e2 = reference::orient2d(reference::q(p[0]), reference::q(p[1]), reference::q(p[3]), axis);
+      ASSERT_EQ(orient2d(p[0], p[1], p[3], axis), e2) << "seed " << seed << " axis " << axis;
+    }
+  }
+}
+
 // --- predicates on constructed (homogeneous) points ---
 
 // A constructed point with its exact, interval and rational forms.
