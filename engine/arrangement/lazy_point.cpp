@@ -26,12 +26,9 @@ double near_radius(const LazyPoint& p, Vec3& centre) {
 // so is the determinant (points in one axis plane: the caps of 2.5D models and the points
 // constructed on them), which no filter can tell and exact coordinates would be built for.
 bool same_exact_coordinate(std::initializer_list<const LazyPoint*> ps, int k) {
-  const kernel::Interval& first = (*ps.begin())->box().c[k];
-  if (first.lo != first.hi) return false;
-  for (const LazyPoint* p : ps) {
-    const kernel::Interval& c = p->box().c[k];
-    if (c.lo != first.lo || c.hi != first.lo) return false;
-  }
+  const kernel::IntervalPoint3& first = (*ps.begin())->box();
+  for (const LazyPoint* p : ps)
+    if (kernel::compare_coordinate(first, p->box(), k) != Sign::Zero) return false;
   return true;
 }
 }  // namespace

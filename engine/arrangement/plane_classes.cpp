@@ -46,13 +46,7 @@ PlaneOrder order_of(const Soup& soup, uint32_t t) {
 // Every corner of triangle t in triangle r's plane, exactly.
 bool in_plane_of(const Soup& soup, uint32_t r, uint32_t t) {
   const Vec3 a = soup.corner(r, 0), b = soup.corner(r, 1), c = soup.corner(r, 2);
-  for (int k = 0; k < 3; ++k)  // (an axis-aligned plane: one coordinate compared)
-    if (a[k] == b[k] && b[k] == c[k]) {
-      for (int m = 0; m < 3; ++m)
-        if (soup.corner(t, m)[k] != a[k]) return false;
-      return true;
-    }
-  for (int m = 0; m < 3; ++m)
+  for (int m = 0; m < 3; ++m)  // (axis-aligned planes: kernel::orient3d's zero column)
     if (kernel::orient3d(a, b, c, soup.corner(t, m)) != kernel::Sign::Zero) return false;
   return true;
 }
